@@ -1,0 +1,7 @@
+# `ltlcg`: each command group is one cmd_*.cc that registers itself (command_registry.h),
+# so adding a command never touches main.cc or this file.
+file(GLOB LTLCG_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cc)
+get_property(core_libs GLOBAL PROPERTY LTLCG_CORE_LIBS)
+ltlcg_library(ltlcg_cli SOURCES args.cc command_registry.cc DEPS absl::status absl::statusor absl::strings)
+ltlcg_executable(ltlcg SOURCES main.cc ${LTLCG_COMMAND_SOURCES}
+  DEPS ltlcg_cli ${core_libs} ${LTLCG_CLI_EXTRA_LIBS})
