@@ -2,6 +2,9 @@
 # so adding a command never touches main.cc or this file.
 file(GLOB LTLCG_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cc)
 get_property(core_libs GLOBAL PROPERTY LTLCG_CORE_LIBS)
-ltlcg_library(ltlcg_cli SOURCES args.cc command_registry.cc DEPS absl::status absl::statusor absl::strings)
+add_library(ltlcg_cli STATIC args.cc command_registry.cc)
+target_include_directories(ltlcg_cli PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(ltlcg_cli PRIVATE ${LTLCG_WARNINGS})
+target_link_libraries(ltlcg_cli PUBLIC absl::status absl::statusor absl::strings)
 ltlcg_executable(ltlcg SOURCES main.cc ${LTLCG_COMMAND_SOURCES}
   DEPS ltlcg_cli ${core_libs} ${LTLCG_CLI_EXTRA_LIBS})
