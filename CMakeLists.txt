@@ -68,9 +68,7 @@ add_subdirectory(core)
 if(LTLCG_BUILD_SERVICE AND EXISTS ${PROJECT_SOURCE_DIR}/proto/CMakeLists.txt)
   add_subdirectory(proto)
 endif()
-if(LTLCG_BUILD_SERVICE AND EXISTS ${PROJECT_SOURCE_DIR}/server/CMakeLists.txt)
-  add_subdirectory(server)
-endif()
+add_subdirectory(server)  # always: the mock LLM is needed without the service too
 add_subdirectory(client)
 
 if(LTLCG_BUILD_TESTS OR LTLCG_BUILD_BENCHMARKS OR LTLCG_BUILD_FUZZERS)

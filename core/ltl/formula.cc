@@ -59,6 +59,13 @@ bool SameKey(const Node& n, Op op, std::string_view name, const std::vector<Form
   return n.op == op && n.name == name && n.children == children;
 }
 
+// Deleting a node drops its children's handles, which may delete them in turn. Done
+// naively that recursion is as deep as the formula; instead, a release that happens while
+// this thread is already deleting a node is queued and the outermost release drains the
+// queue, so destroying a formula of any depth uses constant stack.
+thread_local bool releasing = false;
+thread_local std::vector<const Node*> pending_deletes;
+
 void ReleaseNode(const Node* node) {
   Shard& shard = Shards()[node->hash % kShards];
   {
@@ -71,7 +78,18 @@ void ReleaseNode(const Node* node) {
     }
   }
   live_nodes.fetch_sub(1, std::memory_order_relaxed);
+  if (releasing) {
+    pending_deletes.push_back(node);
+    return;
+  }
+  releasing = true;
   delete node;
+  while (!pending_deletes.empty()) {
+    const Node* next = pending_deletes.back();
+    pending_deletes.pop_back();
+    delete next;
+  }
+  releasing = false;
 }
 
 std::uint32_t SaturatingAdd(std::uint32_t a, std::uint32_t b) {
@@ -302,14 +320,21 @@ std::vector<std::string> Formula::Propositions() const {
 }
 
 bool operator<(const Formula& a, const Formula& b) {
-  if (a == b) return false;
-  if (a.op() != b.op()) return a.op() < b.op();
-  if (a.is_ap()) return a.ap_name() < b.ap_name();
-  auto ca = a.children(), cb = b.children();
-  for (std::size_t i = 0; i < ca.size() && i < cb.size(); ++i) {
-    if (ca[i] != cb[i]) return ca[i] < cb[i];
+  // Lexicographic on (op, name, children); descends only into the first differing child,
+  // so a loop instead of recursion.
+  const Formula* x = &a;
+  const Formula* y = &b;
+  for (;;) {
+    if (*x == *y) return false;
+    if (x->op() != y->op()) return x->op() < y->op();
+    if (x->is_ap()) return x->ap_name() < y->ap_name();
+    auto cx = x->children(), cy = y->children();
+    std::size_t i = 0;
+    while (i < cx.size() && i < cy.size() && cx[i] == cy[i]) ++i;
+    if (i == cx.size() || i == cy.size()) return cx.size() < cy.size();
+    x = &cx[i];
+    y = &cy[i];
   }
-  return ca.size() < cb.size();
 }
 
 std::size_t LiveFormulaNodes() { return live_nodes.load(std::memory_order_relaxed); }

@@ -10,3 +10,20 @@ foreach(src ${fuzz_sources})
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(${name} PRIVATE ${core_libs})
 endforeach()
+
+# Each fuzzer also runs as a brief ctest smoke run over its seed corpus; new inputs go to a
+# scratch corpus in the build tree so the source tree stays clean.
+set(LTLCG_FUZZ_SECONDS 10 CACHE STRING "Seconds each fuzzer runs under ctest")
+foreach(src ${fuzz_sources})
+  get_filename_component(name ${src} NAME_WE)
+  string(REGEX REPLACE "^fuzz_" "" corpus ${name})
+  set(scratch ${CMAKE_CURRENT_BINARY_DIR}/scratch/${corpus})
+  file(MAKE_DIRECTORY ${scratch})
+  set(seeds "")
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${corpus})
+    set(seeds ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${corpus})
+  endif()
+  add_test(NAME ${name} COMMAND ${name} -max_total_time=${LTLCG_FUZZ_SECONDS} -rss_limit_mb=2048
+           -artifact_prefix=${CMAKE_CURRENT_BINARY_DIR}/ ${scratch} ${seeds})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 300 LABELS fuzz)
+endforeach()

@@ -1,0 +1,32 @@
+# LTLCodeGen planning service image: a build stage with the full toolchain, and a slim runtime
+# stage with only the shared libraries, a non-root user and a gRPC health check.
+# Both stages install their packages with deploy/install-deps.sh, like the README and CI.
+#   podman build --isolation=chroot --pull=never -t ltlcodegen .   (see deploy/check-image.sh)
+FROM docker.io/library/debian:bookworm AS build
+COPY deploy/install-deps.sh /src/deploy/install-deps.sh
+RUN /src/deploy/install-deps.sh
+COPY . /src
+RUN cmake -S /src -B /build -G Ninja -DCMAKE_BUILD_TYPE=Release \
+      -DLTLCG_BUILD_TESTS=OFF -DLTLCG_BUILD_BENCHMARKS=OFF \
+ && cmake --build /build -j "$(nproc)" \
+ && mkdir -p /out/bin \
+ && cp /build/bin/ltlcg /build/bin/ltlcg-server /build/bin/ltlcg-mock-llm /out/bin/ \
+ && strip /out/bin/*
+
+FROM docker.io/library/debian:bookworm AS runtime
+COPY deploy/install-deps.sh /tmp/install-deps.sh
+RUN /tmp/install-deps.sh --runtime && rm -rf /var/lib/apt/lists/* /tmp/install-deps.sh \
+ && useradd --system --uid 10001 --home-dir /var/lib/ltlcg --create-home ltlcg \
+ && mkdir -p /var/lib/ltlcg/sessions && chown -R ltlcg:ltlcg /var/lib/ltlcg
+COPY --from=build /out/bin/ /usr/local/bin/
+COPY prompts /usr/share/ltlcg/prompts
+COPY deploy/demo /usr/share/ltlcg/demo
+USER ltlcg
+WORKDIR /var/lib/ltlcg
+EXPOSE 50051 9464
+VOLUME /var/lib/ltlcg/sessions
+HEALTHCHECK --interval=10s --timeout=3s --start-period=5s --retries=3 \
+  CMD ["ltlcg", "health", "--target", "127.0.0.1:50051"]
+ENTRYPOINT ["ltlcg-server"]
+CMD ["--listen=0.0.0.0:50051", "--metrics_listen=0.0.0.0:9464", \
+     "--session_dir=/var/lib/ltlcg/sessions", "--prompt_dir=/usr/share/ltlcg/prompts"]

@@ -1,0 +1,145 @@
+#include "core/plan/diagnosis.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "absl/container/flat_hash_set.h"
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
+#include "core/automaton/build_planning_dfa.h"
+#include "core/plan/grid_search.h"
+
+namespace ltlcg::plan {
+namespace {
+
+std::string Quoted(const std::vector<std::string>& names) {
+  std::vector<std::string> q;
+  for (const auto& n : names) q.push_back(absl::StrCat("'", n, "'"));
+  return absl::StrJoin(q, ", ");
+}
+
+std::string LabelText(const map::LabelMap& labels, std::uint32_t label) {
+  std::vector<std::string> names;
+  for (std::uint32_t p : labels.label_sets[label]) names.push_back(labels.propositions[p]);
+  return names.empty() ? "{}" : absl::StrCat("{", absl::StrJoin(names, ", "), "}");
+}
+
+// True iff every first letter leads to a sink: no word over the automaton's letters is accepted.
+bool NothingAccepted(const automaton::PlanningDfa& dfa) {
+  for (std::size_t a = 0; a < dfa.num_letters(); ++a) {
+    if (!dfa.IsSink(dfa.Next(dfa.initial, static_cast<automaton::LetterId>(a)))) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::string DiagnoseInfeasible(const DiagnosisInput& in, const CancelToken& cancel) {
+  const map::LabelMap& labels = *in.labels;
+  const GridGraph& graph = *in.graph;
+  std::vector<std::string> findings;
+
+  // Which propositions occur anywhere, and on safe cells reachable from the start.
+  const std::size_t num_props = labels.propositions.size();
+  std::vector<std::uint8_t> on_map(num_props, 0), reachable(num_props, 0);
+  std::vector<std::uint8_t> label_seen(labels.label_sets.size(), 0), label_reached(labels.label_sets.size(), 0);
+  for (std::uint32_t l : labels.cell_label) label_seen[l] = 1;
+  const bool start_ok = graph.InBounds(in.start) && graph.Safe(graph.Pad(in.start));
+  if (start_ok) {
+    absl::StatusOr<FloodResult> flood =
+        DijkstraFlood(graph, in.connectivity, graph.Pad(in.start), cancel);
+    if (flood.ok()) {
+      for (std::int32_t r = 0; r < graph.height(); ++r) {
+        for (std::int32_t c = 0; c < graph.width(); ++c) {
+          if (std::isfinite(flood->dist[graph.Pad({c, r})])) {
+            label_reached[labels.cell_label[static_cast<std::size_t>(r) * graph.width() + c]] = 1;
+          }
+        }
+      }
+    }
+  }
+  for (std::size_t l = 0; l < labels.label_sets.size(); ++l) {
+    for (std::uint32_t p : labels.label_sets[l]) {
+      on_map[p] |= label_seen[l];
+      reachable[p] |= label_reached[l];
+    }
+  }
+  std::vector<std::string> missing, unreachable;
+  for (const std::string& ap : in.formula->Propositions()) {
+    const auto it = std::find(labels.propositions.begin(), labels.propositions.end(), ap);
+    const std::size_t p = static_cast<std::size_t>(it - labels.propositions.begin());
+    if (it == labels.propositions.end() || !on_map[p]) {
+      missing.push_back(ap);
+    } else if (start_ok && !reachable[p]) {
+      unreachable.push_back(ap);
+    }
+  }
+  if (!missing.empty()) {
+    findings.push_back(absl::StrCat("the formula needs ", Quoted(missing),
+                                    " but the map has no cell labelled so (map propositions: ",
+                                    labels.propositions.empty() ? "none" : Quoted(labels.propositions),
+                                    ")"));
+  }
+  if (!unreachable.empty()) {
+    findings.push_back(absl::StrCat(Quoted(unreachable),
+                                    unreachable.size() == 1 ? " is" : " are",
+                                    " on the map but on no safe cell reachable from the start (",
+                                    in.start.col, ",", in.start.row, ")"));
+  }
+  if (!start_ok) {
+    findings.push_back(absl::StrCat("the start cell (", in.start.col, ",", in.start.row,
+                                    ") is not safe (an obstacle or within the safety margin)"));
+  }
+
+  // The formula itself.
+  bool formula_blamed = false;
+  absl::StatusOr<automaton::PlanningDfa> full =
+      automaton::BuildPlanningDfaFullAlphabet(*in.formula, {}, &cancel);
+  if (full.ok() && NothingAccepted(*full)) {
+    findings.push_back(absl::StrCat("the formula ", in.formula->ToString(),
+                                    " is unsatisfiable: no path, on any map, satisfies it"));
+    formula_blamed = true;
+  } else if (in.dfa != nullptr && NothingAccepted(*in.dfa) && missing.empty()) {
+    findings.push_back(absl::StrCat(
+        "no sequence of the label sets this map has satisfies ", in.formula->ToString(),
+        " (propositions it needs together never occur together)"));
+    formula_blamed = true;
+  }
+
+  // The start.
+  if (!formula_blamed && start_ok && in.dfa != nullptr && in.dfa->IsSink(in.start_state)) {
+    const std::uint32_t l = labels.cell_label[static_cast<std::size_t>(in.start.row) * graph.width() + in.start.col];
+    if (in.start_state_given) {
+      findings.push_back(absl::StrCat("the given start state ", in.start_state,
+                                      " can no longer satisfy the task"));
+    } else {
+      findings.push_back(absl::StrCat("the start cell (", in.start.col, ",", in.start.row,
+                                      ") with label ", LabelText(labels, l),
+                                      " already violates ", in.formula->ToString()));
+    }
+    formula_blamed = true;
+  }
+
+  if (findings.empty() || (!formula_blamed && missing.empty() && unreachable.empty() && start_ok)) {
+    std::vector<std::string> obligations;
+    if (in.reached != nullptr && in.dfa != nullptr) {
+      for (std::size_t q = 0; q < in.reached->size() && obligations.size() < 4; ++q) {
+        if ((*in.reached)[q] && !in.dfa->IsSink(static_cast<automaton::StateId>(q)) &&
+            q < in.dfa->obligations.size()) {
+          obligations.push_back(in.dfa->obligations[q].ToString());
+        }
+      }
+    }
+    std::string text = absl::StrCat(
+        "every safe path from the start (", in.start.col, ",", in.start.row,
+        ") is blocked by a constraint of ", in.formula->ToString(),
+        " (e.g. an avoided region or an ordering that cannot be kept on this map)");
+    if (!obligations.empty()) {
+      absl::StrAppend(&text, "; obligations the search reached: ", absl::StrJoin(obligations, " | "));
+    }
+    findings.push_back(text);
+  }
+  return absl::StrJoin(findings, "; ");
+}
+
+}  // namespace ltlcg::plan

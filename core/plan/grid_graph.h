@@ -1,0 +1,101 @@
+// The robot's motion graph on a grid (the "X" factor of the product graph X x Q): which cells
+// the robot may occupy (safe cells) and which single-step moves are legal.
+//
+// Rules (issue 3 section 2): 8-connected moves (4-connected as an option); a diagonal move
+// needs both orthogonal neighbours safe (no corner cutting); step cost 1 or sqrt 2 in cell
+// units (the planner multiplies by the resolution at the end, so costs of equal paths are
+// bit-identical however they were summed).
+//
+// Storage is padded with a one-cell unsafe border: the neighbours of any safe cell are
+// `index + offset` with no bounds checks, which keeps the search's inner loop branch-light.
+// Every search in core/plan works on padded indices; Pad/Unpad convert at the boundary.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "core/map/semantic_grid.h"
+
+namespace ltlcg::plan {
+
+enum class Connectivity { k4, k8 };
+
+using PaddedIndex = std::uint32_t;
+
+inline constexpr double kSqrt2 = 1.41421356237309504880;
+
+class GridGraph {
+ public:
+  // `safe` is row-major, width * height entries, nonzero = the robot may occupy the cell.
+  // Errors: INVALID_ARGUMENT for non-positive sizes, a wrong mask size, or a grid too large for
+  // 32-bit padded indices.
+  static absl::StatusOr<GridGraph> Create(std::int32_t width, std::int32_t height,
+                                          std::span<const std::uint8_t> safe);
+
+  std::int32_t width() const { return width_; }
+  std::int32_t height() const { return height_; }
+  std::int32_t stride() const { return width_ + 2; }
+  std::size_t padded_size() const { return safe_.size(); }
+
+  PaddedIndex Pad(map::Cell c) const {
+    return static_cast<PaddedIndex>((c.row + 1) * stride() + (c.col + 1));
+  }
+  map::Cell Unpad(PaddedIndex p) const {
+    return {static_cast<std::int32_t>(p % stride()) - 1,
+            static_cast<std::int32_t>(p / stride()) - 1};
+  }
+  bool InBounds(map::Cell c) const {
+    return c.col >= 0 && c.row >= 0 && c.col < width_ && c.row < height_;
+  }
+  bool Safe(PaddedIndex p) const { return safe_[p] != 0; }
+  bool Safe(map::Cell c) const { return InBounds(c) && Safe(Pad(c)); }
+  const std::vector<std::uint8_t>& padded_safe() const { return safe_; }
+
+  // Directions 0..3 are orthogonal (+x, -x, +y, -y), 4..7 diagonal (+x+y, -x+y, +x-y, -x-y).
+  static constexpr std::array<int, 8> kDx = {1, -1, 0, 0, 1, -1, 1, -1};
+  static constexpr std::array<int, 8> kDy = {0, 0, 1, -1, 1, 1, -1, -1};
+  static constexpr double StepCost(int dir) { return dir < 4 ? 1.0 : kSqrt2; }
+  std::int32_t Offset(int dir) const { return kDx[dir] + kDy[dir] * stride(); }
+
+  // Calls f(neighbour, dir) for every legal move out of safe cell p, orthogonal moves first.
+  template <typename F>
+  void ForEachMove(PaddedIndex p, Connectivity connectivity, F&& f) const {
+    const std::uint8_t* s = safe_.data();
+    const std::int32_t w = stride();
+    const bool e = s[p + 1], west = s[p - 1], south = s[p + w], north = s[p - w];
+    if (e) f(p + 1, 0);
+    if (west) f(p - 1, 1);
+    if (south) f(p + w, 2);
+    if (north) f(p - w, 3);
+    if (connectivity == Connectivity::k4) return;
+    if (e && south && s[p + 1 + w]) f(p + 1 + w, 4);
+    if (west && south && s[p - 1 + w]) f(p - 1 + w, 5);
+    if (e && north && s[p + 1 - w]) f(p + 1 - w, 6);
+    if (west && north && s[p - 1 - w]) f(p - 1 - w, 7);
+  }
+
+  // Direction of the legal move a -> b, or -1 if there is none (not adjacent, unsafe, corner
+  // cut, or diagonal under 4-connectivity).
+  int MoveDirection(map::Cell a, map::Cell b, Connectivity connectivity) const;
+
+ private:
+  std::int32_t width_ = 0, height_ = 0;
+  std::vector<std::uint8_t> safe_;  // padded, (width + 2) * (height + 2)
+};
+
+// Lays a row-major per-cell array out in padded order, `border` on the one-cell frame.
+template <typename T>
+std::vector<T> PadArray(const GridGraph& g, std::span<const T> cells, T border) {
+  std::vector<T> out(g.padded_size(), border);
+  for (std::int32_t r = 0; r < g.height(); ++r) {
+    const T* src = cells.data() + static_cast<std::size_t>(r) * g.width();
+    std::copy(src, src + g.width(), out.begin() + g.Pad({0, r}));
+  }
+  return out;
+}
+
+}  // namespace ltlcg::plan

@@ -1,0 +1,53 @@
+#include "core/plan/product_problem.h"
+
+#include "absl/strings/str_cat.h"
+
+namespace ltlcg::plan {
+
+absl::Status ValidateProblem(const ProductProblem& p) {
+  if (p.graph == nullptr) return absl::InvalidArgumentError("problem has no grid graph");
+  if (p.classes == nullptr) return absl::InvalidArgumentError("problem has no automaton");
+  if (p.cell_class.size() != p.graph->padded_size()) {
+    return absl::InvalidArgumentError(absl::StrCat("cell classes have ", p.cell_class.size(),
+                                                   " entries, expected ",
+                                                   p.graph->padded_size()));
+  }
+  const LetterClasses& lc = *p.classes;
+  if (lc.num_states <= 0 || lc.num_classes <= 0 ||
+      lc.next.size() != static_cast<std::size_t>(lc.num_states) * lc.num_classes ||
+      lc.stop.size() != lc.next.size() || lc.sink.size() != static_cast<std::size_t>(lc.num_states)) {
+    return absl::InvalidArgumentError("automaton tables are inconsistent");
+  }
+  for (StateId q : lc.next) {
+    if (q < 0 || q >= lc.num_states) {
+      return absl::InvalidArgumentError(absl::StrCat("automaton transition to unknown state ", q));
+    }
+  }
+  for (std::int32_t k : p.cell_class) {
+    if (k < 0 || k >= lc.num_classes) {
+      return absl::InvalidArgumentError(absl::StrCat("cell class ", k, " out of range"));
+    }
+  }
+  if (p.start >= p.graph->padded_size() || !p.graph->InBounds(p.graph->Unpad(p.start))) {
+    return absl::InvalidArgumentError("start is outside the grid");
+  }
+  if (p.start_state < 0 || p.start_state >= lc.num_states) {
+    return absl::InvalidArgumentError(absl::StrCat("start state ", p.start_state,
+                                                   " out of range [0, ", lc.num_states, ")"));
+  }
+  return absl::OkStatus();
+}
+
+std::vector<std::int32_t> PaddedCellClasses(const GridGraph& graph,
+                                            std::span<const std::uint32_t> cell_letter,
+                                            const LetterClasses& classes) {
+  std::vector<std::int32_t> out(graph.padded_size(), 0);
+  for (std::int32_t r = 0; r < graph.height(); ++r) {
+    const std::uint32_t* src = cell_letter.data() + static_cast<std::size_t>(r) * graph.width();
+    std::int32_t* dst = out.data() + graph.Pad({0, r});
+    for (std::int32_t c = 0; c < graph.width(); ++c) dst[c] = classes.class_of_letter[src[c]];
+  }
+  return out;
+}
+
+}  // namespace ltlcg::plan

@@ -1,0 +1,189 @@
+#include "core/plan/product_search.h"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+#include <memory>
+
+#include "absl/strings/str_cat.h"
+
+namespace ltlcg::plan {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr int kPageBits = 10;
+constexpr std::uint32_t kPageMask = (1u << kPageBits) - 1;
+
+struct NodeRecord {
+  double g = kInf;
+  StateId parent_state = -1;
+  std::uint8_t parent_dir = 0;  // direction of the move INTO this node
+  std::uint8_t closed = 0;
+};
+
+// (state, padded cell) -> record, paged per state.
+class NodeTable {
+ public:
+  NodeTable(std::int32_t num_states, std::size_t padded_size)
+      : pages_(num_states,
+               std::vector<std::unique_ptr<NodeRecord[]>>((padded_size >> kPageBits) + 1)) {}
+
+  NodeRecord& Get(StateId q, PaddedIndex p) {
+    auto& page = pages_[q][p >> kPageBits];
+    if (!page) page = std::make_unique<NodeRecord[]>(std::size_t{1} << kPageBits);
+    return page[p & kPageMask];
+  }
+
+  // Cells closed in at least one state.
+  std::int64_t DistinctClosedCells() const {
+    std::int64_t count = 0;
+    const std::size_t num_pages = pages_.empty() ? 0 : pages_[0].size();
+    for (std::size_t i = 0; i < num_pages; ++i) {
+      const bool any = std::any_of(pages_.begin(), pages_.end(),
+                                   [i](const auto& state_pages) { return !!state_pages[i]; });
+      if (!any) continue;
+      for (std::uint32_t off = 0; off <= kPageMask; ++off) {
+        for (const auto& state_pages : pages_) {
+          if (state_pages[i] && state_pages[i][off].closed) {
+            ++count;
+            break;
+          }
+        }
+      }
+    }
+    return count;
+  }
+
+ private:
+  std::vector<std::vector<std::unique_ptr<NodeRecord[]>>> pages_;
+};
+
+struct OpenEntry {
+  double f;
+  double g;
+  PaddedIndex p;
+  StateId q;
+};
+
+// Min-heap order on f, then larger g first.
+struct OpenAfter {
+  bool operator()(const OpenEntry& a, const OpenEntry& b) const {
+    return a.f > b.f || (a.f == b.f && a.g < b.g);
+  }
+};
+
+struct ZeroHeuristic {
+  float Value(PaddedIndex, StateId, std::int32_t) { return 0.0f; }
+};
+
+template <typename Heuristic>
+absl::StatusOr<ProductPath> Search(const ProductProblem& problem, Heuristic& heuristic,
+                                   const SearchOptions& options, const CancelToken& cancel) {
+  if (absl::Status s = ValidateProblem(problem); !s.ok()) return s;
+  const auto t0 = std::chrono::steady_clock::now();
+  const GridGraph& graph = *problem.graph;
+  const LetterClasses& lc = *problem.classes;
+  const std::int32_t* cls = problem.cell_class.data();
+
+  ProductPath out;
+  out.reached.assign(lc.num_states, 0);
+  NodeTable table(lc.num_states, graph.padded_size());
+  std::vector<OpenEntry> open;
+  const OpenAfter after;
+
+  const PaddedIndex start = problem.start;
+  const StateId q0 = problem.start_state;
+  if (graph.Safe(start) && !lc.IsSink(q0)) {
+    const float h0 = heuristic.Value(start, q0, cls[start]);
+    if (h0 != std::numeric_limits<float>::infinity()) {
+      table.Get(q0, start).g = 0;
+      open.push_back({h0, 0.0, start, q0});
+      out.reached[q0] = 1;
+    }
+  }
+
+  PaddedIndex goal_p = 0;
+  StateId goal_q = -1;
+  while (!open.empty()) {
+    std::pop_heap(open.begin(), open.end(), after);
+    const OpenEntry e = open.back();
+    open.pop_back();
+    NodeRecord& rec = table.Get(e.q, e.p);
+    if (e.g > rec.g || rec.closed) continue;  // stale entry
+    rec.closed = 1;
+    if ((++out.stats.expanded & 4095) == 0) {
+      if (absl::Status s = cancel.Check(); !s.ok()) return s;
+      if (out.stats.expanded > options.max_expanded) {
+        return absl::ResourceExhaustedError(
+            absl::StrCat("search expanded more than ", options.max_expanded, " nodes"));
+      }
+    }
+    if (lc.Stop(e.q, cls[e.p])) {
+      goal_p = e.p;
+      goal_q = e.q;
+      break;
+    }
+    const StateId* next_row = lc.next.data() + static_cast<std::size_t>(e.q) * lc.num_classes;
+    graph.ForEachMove(e.p, problem.connectivity, [&](PaddedIndex n, int dir) {
+      const std::int32_t k = cls[n];
+      const StateId q2 = next_row[k];
+      if (lc.IsSink(q2)) return;
+      const double g2 = e.g + GridGraph::StepCost(dir);
+      NodeRecord& r2 = table.Get(q2, n);
+      if (g2 >= r2.g) return;
+      const float h2 = heuristic.Value(n, q2, k);
+      if (h2 == std::numeric_limits<float>::infinity()) return;
+      if (r2.closed) {
+        r2.closed = 0;
+        ++out.stats.reopened;
+      }
+      r2.g = g2;
+      r2.parent_state = e.q;
+      r2.parent_dir = static_cast<std::uint8_t>(dir);
+      out.reached[q2] = 1;
+      ++out.stats.generated;
+      open.push_back({g2 + h2, g2, n, q2});
+      std::push_heap(open.begin(), open.end(), after);
+    });
+  }
+
+  if (goal_q >= 0) {
+    out.found = true;
+    PaddedIndex p = goal_p;
+    StateId q = goal_q;
+    while (true) {
+      out.cells.push_back(p);
+      out.states.push_back(q);
+      const NodeRecord& r = table.Get(q, p);
+      if (r.parent_state < 0) break;  // the root (start, q0)
+      const int dir = r.parent_dir;
+      (dir < 4 ? out.straight_moves : out.diagonal_moves) += 1;
+      p -= graph.Offset(dir);
+      q = r.parent_state;
+    }
+    std::reverse(out.cells.begin(), out.cells.end());
+    std::reverse(out.states.begin(), out.states.end());
+  }
+  out.stats.distinct_cells = table.DistinctClosedCells();
+  out.stats.search_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace
+
+absl::StatusOr<ProductPath> SearchProductAStar(const ProductProblem& problem,
+                                               LtlHeuristic& heuristic,
+                                               const SearchOptions& options,
+                                               const CancelToken& cancel) {
+  return Search(problem, heuristic, options, cancel);
+}
+
+absl::StatusOr<ProductPath> SearchProductDijkstra(const ProductProblem& problem,
+                                                  const SearchOptions& options,
+                                                  const CancelToken& cancel) {
+  ZeroHeuristic zero;
+  return Search(problem, zero, options, cancel);
+}
+
+}  // namespace ltlcg::plan

@@ -1,0 +1,86 @@
+// The planner facade: one call from (prepared map, formula, start) to an optimal plan, used by
+// the CLI, the gRPC server and the translation pipeline.
+//
+//   PrepareMap (once per map): labels (paper Definition 3), the safety margin, the motion
+//   graph. PlanTask (per request): the planning automaton over the map's label sets (DFA letter
+//   id == map label id), letter classes, the LTL heuristic, product A*, waypoints, and on
+//   failure a diagnosis a person can act on (diagnosis.h).
+//
+// Thread safety: a PreparedMap is immutable and may be shared by concurrent PlanTask calls.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "core/automaton/planning_dfa.h"
+#include "core/ltl/formula.h"
+#include "core/map/label_map.h"
+#include "core/map/semantic_grid.h"
+#include "core/plan/grid_graph.h"
+#include "core/util/cancel.h"
+
+namespace ltlcg::plan {
+
+struct PreparedMap {
+  std::shared_ptr<const map::SemanticGrid> grid;
+  map::LabelMap labels;
+  std::vector<std::uint8_t> safe;  // row-major, 1 = the robot may occupy the cell
+  double safety_margin = 0;
+  // Additions to the contract: the padded motion graph (built from `safe` when null) and the
+  // time PrepareMap took (labels + margin + graph), part of a plan's prepare_ms.
+  std::shared_ptr<const GridGraph> graph;
+  double prepare_ms = 0;
+};
+
+// INVALID_ARGUMENT for a null grid or a negative / non-finite margin; errors of the label
+// computation are passed through.
+absl::StatusOr<std::shared_ptr<const PreparedMap>> PrepareMap(
+    std::shared_ptr<const map::SemanticGrid> grid, double safety_margin_m);
+
+struct PlanRequest {
+  ltl::Formula formula;
+  map::Cell start;
+  // State AFTER reading the start cell's label (a task already partly done, e.g. when an
+  // execution monitor replans). Default: Next(initial, l(start)).
+  std::optional<automaton::StateId> start_state;
+  Connectivity connectivity = Connectivity::k8;
+  // Additions: line-of-sight shortcutting of the waypoints (safe and task-preserving), and
+  // the planner (product Dijkstra only for comparisons: same optimal cost, more expansions).
+  bool shortcut_waypoints = true;
+  enum class Algorithm { kAStar, kProductDijkstra } algorithm = Algorithm::kAStar;
+};
+
+enum class PlanStatus { kOk, kInfeasible };
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::kInfeasible;
+  std::string diagnosis;  // empty when kOk
+  double cost = 0;        // metres
+  std::vector<map::Cell> cells;
+  std::vector<std::array<double, 2>> waypoints;  // world coordinates of polyline vertices
+  std::vector<automaton::StateId> states;        // automaton state after each cell
+  std::int64_t expanded = 0;
+  std::shared_ptr<const automaton::PlanningDfa> dfa;
+  struct {
+    // This request's preparation (automaton, letter classes, heuristic tables including the
+    // lazily built per-state fields); the map's own preparation is PreparedMap::prepare_ms.
+    double prepare_ms = 0;
+    double search_ms = 0;
+  } timings;
+  // Additions: average automaton states per expanded cell, heuristic fields built.
+  double states_per_cell = 0;
+  std::int32_t heuristic_fields = 0;
+};
+
+// INVALID_ARGUMENT for a start outside the map or a start_state out of range; automaton
+// limits (RESOURCE_EXHAUSTED), CANCELLED and DEADLINE_EXCEEDED pass through. An unsafe start
+// or no accepting path is a kInfeasible result with a diagnosis, not an error.
+absl::StatusOr<PlanResult> PlanTask(const PreparedMap& map, const PlanRequest& request,
+                                    const CancelToken& cancel = {});
+
+}  // namespace ltlcg::plan

@@ -1,0 +1,96 @@
+#include "core/plan/waypoints.h"
+
+#include <cstdlib>
+
+namespace ltlcg::plan {
+
+std::vector<map::Cell> CollinearVertices(const std::vector<map::Cell>& cells) {
+  std::vector<map::Cell> out;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (i == 0 || i + 1 == cells.size()) {
+      out.push_back(cells[i]);
+      continue;
+    }
+    const std::int64_t dx1 = cells[i].col - cells[i - 1].col;
+    const std::int64_t dy1 = cells[i].row - cells[i - 1].row;
+    const std::int64_t dx2 = cells[i + 1].col - cells[i].col;
+    const std::int64_t dy2 = cells[i + 1].row - cells[i].row;
+    const bool same_direction = dx1 * dy2 == dy1 * dx2 && dx1 * dx2 + dy1 * dy2 > 0;
+    if (!same_direction) out.push_back(cells[i]);
+  }
+  return out;
+}
+
+std::vector<map::Cell> SupercoverLine(map::Cell a, map::Cell b) {
+  const std::int64_t nx = std::abs(b.col - a.col), ny = std::abs(b.row - a.row);
+  const int sx = b.col > a.col ? 1 : -1, sy = b.row > a.row ? 1 : -1;
+  std::vector<map::Cell> out{a};
+  map::Cell c = a;
+  std::int64_t ix = 0, iy = 0;
+  while (ix < nx || iy < ny) {
+    // Which cell boundary the segment crosses next: x at t = (ix + 0.5) / nx, y at
+    // (iy + 0.5) / ny; compared exactly in integers.
+    const std::int64_t decision = (1 + 2 * ix) * ny - (1 + 2 * iy) * nx;
+    if (decision == 0) {  // exactly through a corner: both side cells are touched
+      out.push_back({c.col + sx, c.row});
+      out.push_back({c.col, c.row + sy});
+      c.col += sx;
+      c.row += sy;
+      ++ix;
+      ++iy;
+    } else if (decision < 0) {
+      c.col += sx;
+      ++ix;
+    } else {
+      c.row += sy;
+      ++iy;
+    }
+    out.push_back(c);
+  }
+  return out;
+}
+
+std::vector<map::Cell> ShortcutVertices(const GridGraph& graph,
+                                        std::span<const std::int32_t> cell_class,
+                                        const LetterClasses& classes,
+                                        const std::vector<map::Cell>& cells,
+                                        const std::vector<StateId>& states,
+                                        std::int32_t max_segment_cells) {
+  if (cells.size() <= 2) return cells;
+  auto segment_ok = [&](std::size_t i, std::size_t j) {
+    StateId q = states[i];
+    const std::vector<map::Cell> line = SupercoverLine(cells[i], cells[j]);
+    for (std::size_t t = 1; t < line.size(); ++t) {
+      if (!graph.Safe(line[t])) return false;
+      q = classes.Next(q, cell_class[graph.Pad(line[t])]);
+      if (classes.IsSink(q)) return false;
+    }
+    return q == states[j];
+  };
+  std::vector<map::Cell> out{cells.front()};
+  std::size_t i = 0;
+  while (i + 1 < cells.size()) {
+    std::size_t best = i + 1;  // a single grid move is always valid
+    for (std::size_t j = i + 2; j < cells.size() && j - i <= static_cast<std::size_t>(max_segment_cells);
+         ++j) {
+      if (!segment_ok(i, j)) break;
+      best = j;
+    }
+    out.push_back(cells[best]);
+    i = best;
+  }
+  return CollinearVertices(out);
+}
+
+std::vector<std::array<double, 2>> CellCentres(const std::vector<map::Cell>& cells,
+                                               double resolution, double origin_x,
+                                               double origin_y) {
+  std::vector<std::array<double, 2>> out;
+  out.reserve(cells.size());
+  for (const map::Cell& c : cells) {
+    out.push_back({origin_x + resolution * (c.col + 0.5), origin_y + resolution * (c.row + 0.5)});
+  }
+  return out;
+}
+
+}  // namespace ltlcg::plan

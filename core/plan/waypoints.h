@@ -1,0 +1,43 @@
+// From a grid path to the polyline a robot follows.
+//  - CollinearVertices: the first and last vertex and every vertex where the direction
+//    direction changes (collinear runs merged). Exact: the polyline visits the same cells.
+//  - SupercoverLine: every cell the straight segment between two cell centres touches,
+//    including both side cells where it passes exactly through a corner.
+//  - ShortcutVertices: greedy line-of-sight shortcutting that never changes the task: a
+//    segment replaces a stretch of the path only if every supercover cell is safe and the
+//    automaton, run over the labels of those cells from the state at the segment's start,
+//    ends in the same state the grid path has there (so the rest of the word, and its
+//    acceptance, is unchanged) without passing a sink.
+// Complexity: collinear O(n); shortcut O(n * max_segment) cell checks.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "core/map/semantic_grid.h"
+#include "core/plan/grid_graph.h"
+#include "core/plan/letter_classes.h"
+
+namespace ltlcg::plan {
+
+std::vector<map::Cell> CollinearVertices(const std::vector<map::Cell>& cells);
+
+std::vector<map::Cell> SupercoverLine(map::Cell a, map::Cell b);
+
+// cells/states: a path and the automaton state after each cell; cell_class is padded.
+// Returns polyline vertices (a subsequence of cells, first and last included).
+std::vector<map::Cell> ShortcutVertices(const GridGraph& graph,
+                                        std::span<const std::int32_t> cell_class,
+                                        const LetterClasses& classes,
+                                        const std::vector<map::Cell>& cells,
+                                        const std::vector<StateId>& states,
+                                        std::int32_t max_segment_cells = 256);
+
+// Cell centres in world coordinates: origin + resolution * (index + 0.5).
+std::vector<std::array<double, 2>> CellCentres(const std::vector<map::Cell>& cells,
+                                               double resolution, double origin_x,
+                                               double origin_y);
+
+}  // namespace ltlcg::plan

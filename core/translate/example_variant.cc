@@ -1,0 +1,82 @@
+#include "core/translate/example_variant.h"
+
+#include <vector>
+
+#include "absl/strings/match.h"
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_split.h"
+#include "absl/strings/strip.h"
+
+namespace ltlcg::translate {
+namespace {
+
+constexpr std::string_view kExplanationHeader = "# explanation of the instruction:";
+
+// Offset of the '#' that starts a comment on this line, outside string literals; npos if none.
+std::size_t CommentStart(std::string_view line) {
+  char quote = 0;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quote) {
+      if (c == '\\') {
+        ++i;
+      } else if (c == quote) {
+        quote = 0;
+      }
+    } else if (c == '"' || c == '\'') {
+      quote = c;
+    } else if (c == '#') {
+      return i;
+    }
+  }
+  return std::string_view::npos;
+}
+
+}  // namespace
+
+std::string ApplyVariant(std::string_view code, PromptVariant variant) {
+  if (variant == PromptVariant::kFull) return std::string(code);
+  std::string out;
+  out.reserve(code.size());
+  bool in_explanation = false;
+  std::string_view docstring;  // the open docstring's delimiter, if inside one
+  for (std::string_view line : absl::StrSplit(code, '\n')) {
+    const std::string_view trimmed = absl::StripLeadingAsciiWhitespace(line);
+    // Docstring lines are kept verbatim: a '#' there is text, not a comment.
+    if (!docstring.empty()) {
+      if (absl::StrContains(line, docstring)) docstring = {};
+      absl::StrAppend(&out, line, "\n");
+      continue;
+    }
+    for (std::string_view delim : {std::string_view("\"\"\""), std::string_view("\'\'\'")}) {
+      if (absl::StartsWith(trimmed, delim) &&
+          !absl::StrContains(trimmed.substr(delim.size()), delim)) {
+        docstring = delim;
+      }
+    }
+    if (!docstring.empty()) {
+      in_explanation = false;
+      absl::StrAppend(&out, line, "\n");
+      continue;
+    }
+    const bool whole_comment = absl::StartsWith(trimmed, "#");
+    if (whole_comment && absl::StartsWith(trimmed, kExplanationHeader)) {
+      in_explanation = true;
+    } else if (!whole_comment) {
+      in_explanation = false;
+    }
+    if (variant == PromptVariant::kNoExplanation) {
+      if (in_explanation) continue;
+    } else if (!in_explanation) {  // kNoComment
+      if (whole_comment) continue;
+      if (auto hash = CommentStart(line); hash != std::string_view::npos) {
+        line = absl::StripTrailingAsciiWhitespace(line.substr(0, hash));
+      }
+    }
+    absl::StrAppend(&out, line, "\n");
+  }
+  if (!code.empty() && code.back() != '\n' && !out.empty()) out.pop_back();
+  return out;
+}
+
+}  // namespace ltlcg::translate

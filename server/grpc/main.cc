@@ -1,0 +1,233 @@
+// ltlcg-server: the LTLCodeGen planning service (ltlcodegen.v1.PlannerService) with server
+// reflection, grpc.health.v1.Health, Prometheus metrics and durable sessions.
+//
+// Start-up prints "listening on HOST:PORT" (gRPC) and "metrics listening on HOST:PORT" on
+// stdout once each endpoint accepts connections. SIGTERM / SIGINT: health turns NOT_SERVING,
+// the server stops accepting calls, in-flight calls get --shutdown_grace to finish (then they
+// are cancelled), sessions are flushed, exit 0.
+#include <signal.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "absl/strings/str_cat.h"
+#include "absl/time/clock.h"
+#include "core/llm/openai_backend.h"
+#include "core/translate/prompt_library.h"
+#include "core/translate/translator.h"
+#include "grpcpp/ext/proto_server_reflection_plugin.h"
+#include "grpcpp/grpcpp.h"
+#include "grpcpp/resource_quota.h"
+#include "server/grpc/cancel_watcher.h"
+#include "server/grpc/config.h"
+#include "server/grpc/health_service.h"
+#include "server/grpc/metrics.h"
+#include "server/grpc/rpc_call.h"
+#include "server/grpc/service.h"
+#include "server/grpc/session_store.h"
+
+namespace ltlcg::server {
+namespace {
+
+void Info(std::string_view msg, std::string_view extra = "") { LogJson("info", msg, extra); }
+void Error(std::string_view msg) { LogJson("error", msg, ""); }
+
+// "listening on" uses a host clients can dial: 0.0.0.0 / [::] become 127.0.0.1.
+std::string DialHost(const std::string& listen) {
+  auto colon = listen.rfind(':');
+  std::string host = colon == std::string::npos ? listen : listen.substr(0, colon);
+  if (host.empty() || host == "0.0.0.0" || host == "[::]" || host == "::") return "127.0.0.1";
+  return host;
+}
+
+// Sets up the translator, or says why there is none.
+void SetUpLlm(ServiceEnv& env, const std::shared_ptr<Metrics>& metrics) {
+  if (env.config.llm_url.empty()) {
+    env.llm_unavailable =
+        "no LLM configured: start ltlcg-server with --llm_url (or $LTLCG_LLM_URL) to translate "
+        "instructions; formulas can be planned without one";
+    return;
+  }
+  std::string dir = env.config.prompt_dir;
+  if (dir.empty()) {
+    auto found = translate::FindPromptDir();
+    if (!found.ok()) {
+      env.llm_unavailable = absl::StrCat("no prompt directory: ", found.status().message());
+      return;
+    }
+    dir = *found;
+  }
+  auto prompts = translate::PromptLibrary::LoadDir(dir);
+  if (!prompts.ok()) {
+    env.llm_unavailable = absl::StrCat("prompts failed to load: ", prompts.status().message());
+    return;
+  }
+  llm::OpenAiConfig cfg = env.config.llm;
+  cfg.observer = metrics;
+  auto backend = llm::CreateOpenAiBackend(cfg);
+  if (!backend.ok()) {
+    env.llm_unavailable = absl::StrCat("LLM backend: ", backend.status().message());
+    return;
+  }
+  translate::TranslatorOptions options;
+  options.max_attempts = env.config.translate_retries;
+  options.max_instruction_bytes = static_cast<std::size_t>(env.config.max_instruction_bytes);
+  env.translator = std::make_shared<translate::Translator>(
+      std::shared_ptr<llm::LlmBackend>(std::move(*backend)), *prompts, options);
+  Info("llm", absl::StrCat(",\"url\":\"", llm::ChatCompletionsUrl(cfg), "\",\"model\":\"",
+                           cfg.model, "\",\"prompts\":\"", (*prompts)->version(), "\""));
+}
+
+int Main(int argc, char** argv) {
+  // Block the shutdown signals in every thread; the main thread takes them with sigwait.
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGTERM);
+  sigaddset(&signals, SIGINT);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  signal(SIGPIPE, SIG_IGN);
+
+  auto config = LoadConfig(argc, argv);
+  if (!config.ok()) {
+    std::fprintf(stderr, "ltlcg-server: %s\n", std::string(config.status().message()).c_str());
+    return 2;
+  }
+  ServiceEnv env;
+  env.config = *config;
+
+  auto metrics = std::make_shared<Metrics>();
+  env.metrics = metrics.get();
+  int metrics_port = -1;
+  if (!env.config.metrics_listen.empty()) {
+    std::string error;
+    int port = metrics->Serve(env.config.metrics_listen, &error);
+    if (port < 0) {
+      std::fprintf(stderr, "ltlcg-server: --metrics_listen %s: %s\n",
+                   env.config.metrics_listen.c_str(), error.c_str());
+      return 2;
+    }
+    metrics_port = port;
+  }
+
+  SessionStoreOptions store_options;
+  store_options.dir = env.config.session_dir;
+  store_options.ttl = env.config.session_ttl;
+  store_options.max_sessions = env.config.max_sessions;
+  store_options.max_total_cells = env.config.max_total_cells;
+  SessionStore store(store_options);
+  store.set_size_observer([m = metrics.get()](std::size_t n) { m->SetLiveSessions(n); });
+  std::vector<std::string> problems;
+  absl::Status loaded = store.Load(
+      [&env](const std::string& json, double margin) { return PrepareGridJson(env, json, margin); },
+      &problems);
+  if (!loaded.ok()) {
+    std::fprintf(stderr, "ltlcg-server: %s\n", std::string(loaded.message()).c_str());
+    return 2;
+  }
+  for (const auto& p : problems) LogJson("warn", "session record skipped", absl::StrCat(",\"problem\":\"", p, "\""));
+  if (!env.config.session_dir.empty()) {
+    Info("sessions loaded", absl::StrCat(",\"count\":", store.size(), ",\"dir\":\"",
+                                         env.config.session_dir, "\""));
+  }
+  env.sessions = &store;
+  CancelWatcher watcher;
+  env.cancels = &watcher;
+  SetUpLlm(env, metrics);
+  if (!env.translator) LogJson("warn", "translation disabled", absl::StrCat(",\"reason\":\"", env.llm_unavailable, "\""));
+
+  PlannerServiceImpl planner(&env);
+  HealthService health;
+  grpc::reflection::InitProtoReflectionServerBuilderPlugin();
+  grpc::ServerBuilder builder;
+  std::shared_ptr<grpc::ServerCredentials> creds;
+  if (!env.config.tls_cert_pem.empty()) {
+    grpc::SslServerCredentialsOptions ssl;
+    ssl.pem_key_cert_pairs.push_back({env.config.tls_key_pem, env.config.tls_cert_pem});
+    creds = grpc::SslServerCredentials(ssl);
+  } else {
+    creds = grpc::InsecureServerCredentials();
+  }
+  int port = 0;
+  builder.AddListeningPort(env.config.listen, creds, &port);
+  builder.RegisterService(&planner);
+  builder.RegisterService(&health);
+  builder.SetMaxReceiveMessageSize(env.config.max_message_bytes);
+  builder.SetMaxSendMessageSize(env.config.max_message_bytes);
+  grpc::ResourceQuota quota("ltlcg-server");
+  quota.SetMaxThreads(env.config.max_threads);
+  builder.SetResourceQuota(quota);
+  std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
+  if (!server || port == 0) {
+    std::fprintf(stderr, "ltlcg-server: cannot listen on %s\n", env.config.listen.c_str());
+    return 2;
+  }
+  // gRPC first: tools wait for the first "listening on" line to find the gRPC port.
+  std::printf("listening on %s:%d\n", DialHost(env.config.listen).c_str(), port);
+  if (metrics_port >= 0) {
+    std::printf("metrics listening on %s:%d\n", DialHost(env.config.metrics_listen).c_str(),
+                metrics_port);
+  }
+  std::fflush(stdout);
+  Info("started", absl::StrCat(",\"port\":", port, ",\"tls\":",
+                               env.config.tls_cert_pem.empty() ? "false" : "true", ",\"auth\":",
+                               env.config.auth_token.empty() ? "false" : "true"));
+
+  // TTL eviction, at a tenth of the TTL (at least every second, at most every minute).
+  std::mutex stop_mu;
+  std::condition_variable stop_cv;
+  bool stopping = false;
+  std::thread evictor([&] {
+    const absl::Duration period =
+        env.config.session_ttl == absl::InfiniteDuration()
+            ? absl::Minutes(1)
+            : std::clamp(env.config.session_ttl / 10, absl::Seconds(1), absl::Minutes(1));
+    std::unique_lock<std::mutex> lock(stop_mu);
+    while (!stop_cv.wait_for(lock, absl::ToChronoMilliseconds(period), [&] { return stopping; })) {
+      lock.unlock();
+      if (int n = store.EvictExpired(absl::Now()); n > 0) {
+        Info("sessions evicted", absl::StrCat(",\"count\":", n));
+      }
+      lock.lock();
+    }
+  });
+
+  int signo = 0;
+  sigwait(&signals, &signo);
+  Info("shutting down", absl::StrCat(",\"signal\":", signo, ",\"grace_ms\":",
+                                     absl::ToInt64Milliseconds(env.config.shutdown_grace)));
+  health.SetServing(false);
+  // Shutdown stops accepting at once and waits for in-flight calls until the deadline, then
+  // cancels them; our kernels see the cancellation through their tokens.
+  std::thread canceller([&] {
+    std::unique_lock<std::mutex> lock(stop_mu);
+    if (!stop_cv.wait_for(lock, absl::ToChronoMilliseconds(env.config.shutdown_grace),
+                          [&] { return stopping; })) {
+      watcher.CancelAll();
+    }
+  });
+  server->Shutdown(std::chrono::system_clock::now() +
+                   absl::ToChronoMilliseconds(env.config.shutdown_grace));
+  server->Wait();
+  {
+    std::lock_guard<std::mutex> lock(stop_mu);
+    stopping = true;
+  }
+  stop_cv.notify_all();
+  canceller.join();
+  evictor.join();
+  if (absl::Status s = store.Flush(); !s.ok()) {
+    Error(absl::StrCat("flushing sessions: ", s.message()));
+    return 1;
+  }
+  Info("stopped", absl::StrCat(",\"sessions\":", store.size()));
+  return 0;
+}
+
+}  // namespace
+}  // namespace ltlcg::server
+
+int main(int argc, char** argv) { return ltlcg::server::Main(argc, argv); }

@@ -1,0 +1,152 @@
+#include "server/grpc/tasks.h"
+
+#include <chrono>
+
+#include "absl/strings/str_cat.h"
+#include "core/ltl/parser.h"
+#include "core/ltl/printer.h"
+#include "server/grpc/convert.h"
+
+namespace ltlcg::server {
+namespace {
+
+double MsSince(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+grpc::Status LookupMap(ServiceEnv& env, const std::string& session_id,
+                       std::shared_ptr<Session>* session, std::shared_ptr<const SessionMap>* map) {
+  auto s = env.sessions->Get(session_id);
+  if (!s.ok()) return ToGrpc(s.status());
+  *session = *s;
+  *map = (*s)->map();
+  if (*map == nullptr) {
+    return grpc::Status(grpc::StatusCode::FAILED_PRECONDITION,
+                        absl::StrCat("session ", session_id, " has no map yet: call UploadMap"));
+  }
+  return grpc::Status::OK;
+}
+
+grpc::Status ParseTaskFormula(const ServiceEnv& env, const std::string& text,
+                              ltl::Formula* formula) {
+  if (static_cast<int>(text.size()) > env.config.max_formula_bytes) {
+    return grpc::Status(grpc::StatusCode::RESOURCE_EXHAUSTED,
+                        absl::StrCat("formula of ", text.size(), " bytes exceeds the limit of ",
+                                     env.config.max_formula_bytes));
+  }
+  ltl::ParseOptions options;
+  options.limits.max_length = env.config.max_formula_bytes;
+  // Allow the parser a little more than the limit so an oversize formula is reported as
+  // RESOURCE_EXHAUSTED (by size) rather than as a parse error.
+  options.limits.max_nodes = static_cast<std::size_t>(env.config.max_formula_nodes) * 2 + 16;
+  auto f = ltl::ParseFormula(text, options);
+  if (!f.ok()) {
+    return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
+                        absl::StrCat("formula: ", f.status().message()));
+  }
+  if (static_cast<int>(f->tree_size()) > env.config.max_formula_nodes) {
+    return grpc::Status(grpc::StatusCode::RESOURCE_EXHAUSTED,
+                        absl::StrCat("formula of ", f->tree_size(), " nodes exceeds the limit of ",
+                                     env.config.max_formula_nodes));
+  }
+  *formula = *f;
+  return grpc::Status::OK;
+}
+
+grpc::Status RunTranslation(ServiceEnv& env, RpcCall& call,
+                            const translate::TranslateRequest& request,
+                            translate::TranslationResult* result) {
+  if (env.translator == nullptr) {
+    return grpc::Status(grpc::StatusCode::UNAVAILABLE, env.llm_unavailable);
+  }
+  if (static_cast<int>(request.instruction.size()) > env.config.max_instruction_bytes) {
+    return grpc::Status(grpc::StatusCode::RESOURCE_EXHAUSTED,
+                        absl::StrCat("instruction of ", request.instruction.size(),
+                                     " bytes exceeds the limit of ",
+                                     env.config.max_instruction_bytes));
+  }
+  if (request.instruction.empty()) {
+    return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, "instruction is empty");
+  }
+  // Admission: the counter is taken before the check so concurrent callers cannot overshoot.
+  if (env.inflight_translations.fetch_add(1) >= env.config.max_concurrent_translations) {
+    env.inflight_translations.fetch_sub(1);
+    return grpc::Status(grpc::StatusCode::RESOURCE_EXHAUSTED,
+                        absl::StrCat("too many translations in flight (",
+                                     env.config.max_concurrent_translations, "); retry later"));
+  }
+  env.metrics->AddInflightTranslations(1);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto r = env.translator->Translate(request, call.token());
+  env.metrics->AddInflightTranslations(-1);
+  env.inflight_translations.fetch_sub(1);
+  if (!r.ok()) {
+    env.metrics->RecordTranslation(absl::StatusCodeToString(r.status().code()), 0,
+                                   MsSince(t0) / 1000);
+    return ToGrpc(r.status());
+  }
+  env.metrics->RecordTranslation(translate::StatusName(r->status),
+                                 static_cast<int>(r->attempts.size()), MsSince(t0) / 1000);
+  if (r->status == translate::TranslationStatus::kLlmUnavailable) {
+    return grpc::Status(grpc::StatusCode::UNAVAILABLE,
+                        absl::StrCat("LLM unavailable: ", r->message));
+  }
+  *result = std::move(*r);
+  return grpc::Status::OK;
+}
+
+grpc::Status ResolveTask(ServiceEnv& env, RpcCall& call, const SessionMap& map,
+                         const std::string* formula_text, const std::string* instruction,
+                         const pb::PlanOptions& options, std::optional<map::Cell> start,
+                         ltl::Formula* formula, pb::TranslateResponse* translation) {
+  if (formula_text != nullptr) return ParseTaskFormula(env, *formula_text, formula);
+  if (instruction == nullptr) {
+    return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, "give a formula or an instruction");
+  }
+  translate::TranslateRequest req;
+  req.instruction = *instruction;
+  req.objects = map.prepared->labels.propositions;
+  req.mode = ModeFromProto(options.mode());
+  req.variant = VariantFromProto(options.variant());
+  req.map = map.prepared.get();
+  req.start = start;
+  translate::TranslationResult result;
+  if (grpc::Status s = RunTranslation(env, call, req, &result); !s.ok()) return s;
+  FillTranslation(result, env.translator->model(), translation);
+  using S = translate::TranslationStatus;
+  switch (result.status) {
+    case S::kOk:
+      *formula = result.formula;
+      return grpc::Status::OK;
+    case S::kInfeasible:
+    case S::kUnsatisfiable:
+      return InfeasibleStatus(result.message, result.formula_spot);
+    default:
+      return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
+                          absl::StrCat("instruction could not be translated (",
+                                       translate::StatusName(result.status), "): ",
+                                       result.message));
+  }
+}
+
+grpc::Status RunPlan(ServiceEnv& env, RpcCall& call, const plan::PreparedMap& map,
+                     const plan::PlanRequest& request, plan::PlanResult* result) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto r = plan::PlanTask(map, request, call.token());
+  const double seconds = MsSince(t0) / 1000;
+  if (!r.ok()) {
+    env.metrics->RecordPlan("error", 0, seconds);
+    return ToGrpc(r.status());
+  }
+  if (r->status == plan::PlanStatus::kInfeasible) {
+    env.metrics->RecordPlan("infeasible", r->expanded, seconds);
+    return InfeasibleStatus(r->diagnosis, ltl::ToSpot(request.formula));
+  }
+  env.metrics->RecordPlan("ok", r->expanded, seconds);
+  *result = std::move(*r);
+  return grpc::Status::OK;
+}
+
+}  // namespace ltlcg::server

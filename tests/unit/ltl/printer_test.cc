@@ -1,0 +1,97 @@
+#include "core/ltl/printer.h"
+
+#include "core/ltl/parser.h"
+#include "gtest/gtest.h"
+
+namespace ltlcg::ltl {
+namespace {
+
+Formula A(std::string_view n) { return Formula::Ap(n); }
+
+Formula Spot(std::string_view text) {
+  absl::StatusOr<Formula> f = ParseFormula(text, Syntax::kSpot);
+  EXPECT_TRUE(f.ok()) << text << ": " << f.status();
+  return f.ok() ? *f : Formula::False();
+}
+
+TEST(ToSpot, MinimalParentheses) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"a", "a"},
+      {"!a U b", "!a U b"},
+      {"!(a U b)", "!(a U b)"},
+      {"F(a & F(b))", "F(a & F b)"},
+      {"(a U b) U c", "(a U b) U c"},
+      {"a U (b U c)", "a U b U c"},
+      {"a -> (b -> c)", "a -> b -> c"},
+      {"(a -> b) -> c", "(a -> b) -> c"},
+      {"a & (b | c)", "a & (b | c)"},
+      {"(a & b) | c", "a & b | c"},
+      {"a & (b U c)", "a & b U c"},
+      {"(a & b) U c", "(a & b) U c"},
+      {"G F a", "G F a"},
+      {"! F a", "!F a"},
+      {"X (a | b)", "X(a | b)"},
+      {"F !a", "F !a"},
+      {"(a <-> b) <-> c", "(a <-> b) <-> c"},
+      {"a <-> (b | c)", "a <-> b | c"},
+      {"(a | b) -> c & d", "a | b -> c & d"},
+      {"true & X b", "X b"},
+      {"a W (b R c)", "a W b R c"},
+      {"!(a -> b)", "!(a -> b)"},
+  };
+  for (const auto& [in, out] : cases) EXPECT_EQ(ToSpot(Spot(in)), out) << in;
+}
+
+TEST(ToSpot, ConstantsAndToString) {
+  EXPECT_EQ(ToSpot(Formula::True()), "true");
+  EXPECT_EQ(ToSpot(Formula::False()), "false");
+  const Formula f = Formula::Finally(A("a"));
+  EXPECT_EQ(f.ToString(), ToSpot(f));
+}
+
+TEST(ToSpot, QuotesNamesThatAreNotPlainIdentifiers) {
+  for (const char* name : {"X", "F", "G", "U", "R", "W", "true", "false", "GF", "XXX", "a b",
+                           "1", "", "q\"x", "back\\slash", "-x"}) {
+    const Formula f = Formula::Finally(A(name));
+    const std::string text = ToSpot(f);
+    EXPECT_EQ(Spot(text), f) << name << " printed as " << text;
+    EXPECT_NE(text.find('"'), std::string::npos) << text;
+  }
+  for (const char* name : {"a", "Fa", "Xray", "landmark_1", "T", "i", "e", "t", "f", "V"}) {
+    EXPECT_EQ(ToSpot(A(name)), name);
+  }
+}
+
+TEST(ToLbt, PrefixForms) {
+  EXPECT_EQ(ToLbt(Spot("F(a & F b)")), "F & a F b");
+  EXPECT_EQ(ToLbt(Spot("!a U b")), "U ! a b");
+  EXPECT_EQ(ToLbt(Spot("a & b & c")), "& & a b c");
+  EXPECT_EQ(ToLbt(Spot("(a | b | c | d)")), "| | | a b c d");
+  EXPECT_EQ(ToLbt(Spot("a -> b <-> c")), "i a e b c");
+  EXPECT_EQ(ToLbt(Spot("a R b W X c")), "R a W b X c");
+  EXPECT_EQ(ToLbt(Formula::True()), "t");
+  EXPECT_EQ(ToLbt(Formula::False()), "f");
+  EXPECT_EQ(ToLbt(Formula::And(A("X"), A("t"))), "& \"X\" \"t\"");
+  EXPECT_EQ(ToLbt(A("R")), "\"R\"");
+  EXPECT_EQ(ToLbt(A("true")), "true");
+}
+
+TEST(Printers, DeepFormulasDoNotRecurse) {
+  // Depth 100000 is far beyond the parser's limits; the printers must still cope.
+  Formula f = A("a");
+  for (int i = 0; i < 100000; ++i) f = i % 2 ? Formula::Next(f) : Formula::Until(A("b"), f);
+  const std::string spot = ToSpot(f);
+  const std::string lbt = ToLbt(f);
+  EXPECT_EQ(spot.substr(0, 8), "X(b U X(");
+  EXPECT_EQ(lbt.substr(0, 10), "X U b X U ");
+  ParseOptions big;
+  big.limits.max_depth = 200000;
+  big.limits.max_nodes = 1000000;
+  big.syntax = Syntax::kSpot;
+  EXPECT_EQ(*ParseFormula(spot, big), f);
+  big.syntax = Syntax::kLbt;
+  EXPECT_EQ(*ParseFormula(lbt, big), f);
+}
+
+}  // namespace
+}  // namespace ltlcg::ltl

@@ -1,0 +1,15 @@
+# Unit and property tests of core/plan (search rules, heuristic consistency, diagnoses,
+# waypoints, and the randomised A* vs product Dijkstra comparison).
+ltlcg_test(plan_test
+  SOURCES
+    plan_test_util.cc
+    grid_graph_test.cc
+    octile_distance_test.cc
+    waypoints_test.cc
+    planner_rules_test.cc
+    diagnosis_test.cc
+    heuristic_test.cc
+    random_plan_test.cc
+  DEPS ltlcg_plan ltlcg_map ltlcg_automaton ltlcg_ltl
+  LABELS unit
+  TIMEOUT 120)
