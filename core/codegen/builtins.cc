@@ -5,8 +5,9 @@
 
 #include "absl/strings/ascii.h"
 #include "absl/strings/numbers.h"
-#include "absl/strings/str_cat.h"
+#include "absl/strings/match.h"
 #include "absl/strings/str_join.h"
+#include "absl/strings/str_split.h"
 #include "core/codegen/errors.h"
 #include "core/codegen/status_macros.h"
 
@@ -55,10 +56,10 @@ constexpr std::array<Spec, kNumBuiltins> kSpecs = {{
 constexpr int kLtlCount = kLen;
 
 std::string Plural(std::int64_t n, std::string_view word) {
-  return absl::StrCat(n, " ", word, n == 1 ? "" : "s");
+  return Cat(n, " ", word, n == 1 ? "" : "s");
 }
 
-std::string Given(std::size_t n) { return absl::StrCat(n, n == 1 ? " was" : " were", " given"); }
+std::string Given(std::size_t n) { return Cat(n, n == 1 ? " was" : " were", " given"); }
 
 absl::Status ArityError(const Spec& s, std::size_t given, int line) {
   std::string takes;
@@ -67,13 +68,13 @@ absl::Status ArityError(const Spec& s, std::size_t given, int line) {
   } else if (s.max_args == s.min_args) {
     takes = Plural(s.min_args, "argument");
   } else if (s.max_args == s.min_args + 1) {
-    takes = absl::StrCat(s.min_args, " or ", s.max_args, " arguments");
+    takes = Cat(s.min_args, " or ", s.max_args, " arguments");
   } else if (s.max_args == kVariadic) {
-    takes = absl::StrCat("at least ", Plural(s.min_args, "argument"));
+    takes = Cat("at least ", Plural(s.min_args, "argument"));
   } else {
-    takes = absl::StrCat("from ", s.min_args, " to ", s.max_args, " arguments");
+    takes = Cat("from ", s.min_args, " to ", s.max_args, " arguments");
   }
-  return PyError("TypeError", line, absl::StrCat(s.name, "() takes ", takes, " but ", Given(given)));
+  return PyError("TypeError", line, Cat(s.name, "() takes ", takes, " but ", Given(given)));
 }
 
 // Positional arguments after folding in keywords by parameter name.
@@ -85,14 +86,14 @@ absl::StatusOr<std::vector<Value>> Bind(const Spec& s, CallArgs args, int line) 
     auto it = std::find(s.params.begin(), s.params.end(), name);
     if (name.empty() || it == s.params.end()) {
       return PyError("TypeError", line,
-                     absl::StrCat(s.name, "() got an unexpected keyword argument '", name, "'"));
+                     Cat(s.name, "() got an unexpected keyword argument '", name, "'"));
     }
     std::size_t index = static_cast<std::size_t>(it - s.params.begin());
     // ap(obj=...) names the one-argument form's only parameter.
     if (s.name == "ap" && name == "obj" && out.empty() && args.keywords.size() == 1) index = 0;
     if (index < out.size() && set[index]) {
       return PyError("TypeError", line,
-                     absl::StrCat(s.name, "() got multiple values for argument '", name, "'"));
+                     Cat(s.name, "() got multiple values for argument '", name, "'"));
     }
     if (index >= out.size()) {
       out.resize(index + 1);
@@ -104,7 +105,7 @@ absl::StatusOr<std::vector<Value>> Bind(const Spec& s, CallArgs args, int line) 
   for (std::size_t i = 0; i < set.size(); ++i) {
     if (!set[i]) {
       return PyError("TypeError", line,
-                     absl::StrCat(s.name, "() missing required argument '", s.params[i], "'"));
+                     Cat(s.name, "() missing required argument '", s.params[i], "'"));
     }
   }
   const int n = static_cast<int>(out.size());
@@ -128,12 +129,12 @@ absl::StatusOr<Formula> AsFormula(const Value& v, std::string_view fn, std::size
   if (const auto* f = std::get_if<Formula>(&v)) return *f;
   if (const auto* b = std::get_if<bool>(&v)) return Formula::Constant(*b);
   std::string what =
-      absl::StrCat(fn, "() argument ", position, " must be an LTL formula, not ", TypeName(v));
+      Cat(fn, "() argument ", position, " must be an LTL formula, not ", TypeName(v));
   if (const auto* s = std::get_if<std::string>(&v)) {
-    absl::StrAppend(&what, " ", QuoteForMessage(*s));
+    Append(&what, " ", QuoteForMessage(*s));
     if (LooksLikeName(*s)) {
       return PyError("TypeError", line, what,
-                     absl::StrCat("use ap(", QuoteForMessage(*s), ") to make a proposition"));
+                     Cat("use ap(", QuoteForMessage(*s), ") to make a proposition"));
     }
     return PyError("TypeError", line, what,
                    "build formulas with ap() and the ltl_* functions instead of writing LTL text");
@@ -155,14 +156,14 @@ absl::StatusOr<std::string> AsStr(const Value& v, std::string_view fn, std::stri
                                   int line) {
   if (const auto* s = std::get_if<std::string>(&v)) return *s;
   return PyError("TypeError", line,
-                 absl::StrCat(fn, "() argument '", param, "' must be str, not ", TypeName(v)));
+                 Cat(fn, "() argument '", param, "' must be str, not ", TypeName(v)));
 }
 
 absl::StatusOr<std::int64_t> AsInt(const Value& v, std::string_view what, int line) {
   if (const auto* i = std::get_if<std::int64_t>(&v)) return *i;
   if (const auto* b = std::get_if<bool>(&v)) return *b ? 1 : 0;
   return PyError("TypeError", line,
-                 absl::StrCat(what, " must be an integer, not ", TypeName(v)));
+                 Cat(what, " must be an integer, not ", TypeName(v)));
 }
 
 absl::StatusOr<Value> MakeAp(Interpreter& in, const std::vector<Value>& args, int line) {
@@ -172,7 +173,7 @@ absl::StatusOr<Value> MakeAp(Interpreter& in, const std::vector<Value>& args, in
   CG_ASSIGN_OR_RETURN(std::string name, AsStr(obj, "ap", "obj", line));
   if (!LooksLikeName(name)) {
     return PyError("ValueError", line,
-                   absl::StrCat("ap() expects one object name such as 'object_1', got ",
+                   Cat("ap() expects one object name such as 'object_1', got ",
                                 QuoteForMessage(name)),
                    "make one proposition per object and combine them with the ltl_* functions");
   }
@@ -187,7 +188,7 @@ absl::StatusOr<Value> MakeFormula(Interpreter& in, int id, std::vector<Value> ar
     auto* list = std::get_if<ListObj*>(&args[0]);
     if (list == nullptr) return ArityError(s, 1, line);
     if ((*list)->items.empty()) {
-      return PyError("ValueError", line, absl::StrCat(s.name, "() got an empty list"));
+      return PyError("ValueError", line, Cat(s.name, "() got an empty list"));
     }
     args = (*list)->items;
   }
@@ -230,7 +231,7 @@ absl::StatusOr<Value> PythonBuiltin(Interpreter& in, int id, std::vector<Value> 
       }
       if (const auto* r = std::get_if<RangeValue>(&v)) return r->size();
       return PyError("TypeError", line,
-                     absl::StrCat("object of type '", TypeName(v), "' has no len()"));
+                     Cat("object of type '", TypeName(v), "' has no len()"));
     }
     case kRange: {
       std::array<std::int64_t, 3> n = {0, 0, 1};
@@ -265,7 +266,7 @@ absl::StatusOr<Value> PythonBuiltin(Interpreter& in, int id, std::vector<Value> 
       if (!std::holds_alternative<ListObj*>(args[0]) &&
           !std::holds_alternative<std::string>(args[0])) {
         return PyError("TypeError", line,
-                       absl::StrCat("'", TypeName(args[0]), "' object is not reversible"));
+                       Cat("'", TypeName(args[0]), "' object is not reversible"));
       }
       CG_ASSIGN_OR_RETURN(std::vector<Value> items, in.Materialize(args[0], line));
       std::reverse(items.begin(), items.end());
@@ -290,7 +291,9 @@ absl::StatusOr<Value> PythonBuiltin(Interpreter& in, int id, std::vector<Value> 
     }
     case kEnumerate: {
       std::int64_t start = 0;
-      if (args.size() == 2) CG_ASSIGN_OR_RETURN(start, AsInt(args[1], "enumerate() start", line));
+      if (args.size() == 2) {
+        CG_ASSIGN_OR_RETURN(start, AsInt(args[1], "enumerate() start", line));
+      }
       CG_ASSIGN_OR_RETURN(std::vector<Value> items, in.Materialize(args[0], line));
       std::vector<Value> rows;
       for (std::size_t i = 0; i < items.size(); ++i) {
@@ -303,7 +306,9 @@ absl::StatusOr<Value> PythonBuiltin(Interpreter& in, int id, std::vector<Value> 
     case kList:
     case kTuple: {
       std::vector<Value> items;
-      if (!args.empty()) CG_ASSIGN_OR_RETURN(items, in.Materialize(args[0], line));
+      if (!args.empty()) {
+        CG_ASSIGN_OR_RETURN(items, in.Materialize(args[0], line));
+      }
       return NewSequence(in, std::move(items), id == kTuple);
     }
     case kStr: {
@@ -319,7 +324,7 @@ absl::StatusOr<Value> PythonBuiltin(Interpreter& in, int id, std::vector<Value> 
         std::int64_t v;
         if (!absl::SimpleAtoi(absl::StripAsciiWhitespace(*s), &v)) {
           return PyError("ValueError", line,
-                         absl::StrCat("invalid literal for int() with base 10: ",
+                         Cat("invalid literal for int() with base 10: ",
                                       QuoteForMessage(*s)));
         }
         return v;
@@ -368,9 +373,9 @@ absl::Status MethodArity(MethodId id, std::size_t given, std::size_t min, std::s
                          int line) {
   if (given >= min && given <= max) return absl::OkStatus();
   std::string takes = min == max ? Plural(static_cast<std::int64_t>(min), "argument")
-                                 : absl::StrCat(min, " to ", max, " arguments");
+                                 : Cat(min, " to ", max, " arguments");
   return PyError("TypeError", line,
-                 absl::StrCat(MethodName(id), "() takes ", takes, " but ", Given(given)));
+                 Cat(MethodName(id), "() takes ", takes, " but ", Given(given)));
 }
 
 absl::StatusOr<std::string> FormatString(Interpreter& in, const std::string& templ,
@@ -445,7 +450,9 @@ absl::StatusOr<Value> ListMethod(Interpreter& in, MethodId id, ListObj* list, Ca
       CG_RETURN_IF_ERROR(MethodArity(id, a.size(), 0, 1, line));
       if (items.empty()) return PyError("IndexError", line, "pop from empty list");
       std::int64_t i = -1;
-      if (!a.empty()) CG_ASSIGN_OR_RETURN(i, AsInt(a[0], "pop() index", line));
+      if (!a.empty()) {
+        CG_ASSIGN_OR_RETURN(i, AsInt(a[0], "pop() index", line));
+      }
       const auto n = static_cast<std::int64_t>(items.size());
       if (i < 0) i += n;
       if (i < 0 || i >= n) return PyError("IndexError", line, "pop index out of range");
@@ -477,7 +484,7 @@ absl::StatusOr<Value> ListMethod(Interpreter& in, MethodId id, ListObj* list, Ca
       }
       if (id == MethodId::kCount) return count;
       return PyError("ValueError", line,
-                     absl::StrCat(Repr(a[0], 60), " is not in ",
+                     Cat(Repr(a[0], 60), " is not in ",
                                   list->is_tuple ? "tuple" : "list"));
     }
     default: return absl::InternalError("not a list method");
@@ -490,7 +497,7 @@ absl::StatusOr<Value> StrMethod(Interpreter& in, MethodId id, const std::string&
   const std::string_view name = MethodName(id);
   CG_RETURN_IF_ERROR(in.Charge(line, static_cast<std::int64_t>(s.size() / 16)));
   if (id != MethodId::kFormat && !args.keywords.empty()) {
-    return PyError("TypeError", line, absl::StrCat(name, "() takes no keyword arguments"));
+    return PyError("TypeError", line, Cat(name, "() takes no keyword arguments"));
   }
   auto str_arg = [&](std::size_t i) { return AsStr(a[i], name, "argument", line); };
   switch (id) {
@@ -504,7 +511,9 @@ absl::StatusOr<Value> StrMethod(Interpreter& in, MethodId id, const std::string&
     case MethodId::kStrip: {
       CG_RETURN_IF_ERROR(MethodArity(id, a.size(), 0, 1, line));
       std::string chars = " \t\n\r\f\v";
-      if (!a.empty()) CG_ASSIGN_OR_RETURN(chars, str_arg(0));
+      if (!a.empty()) {
+        CG_ASSIGN_OR_RETURN(chars, str_arg(0));
+      }
       std::size_t b = s.find_first_not_of(chars);
       if (b == std::string::npos) return std::string();
       return s.substr(b, s.find_last_not_of(chars) - b + 1);
@@ -533,7 +542,7 @@ absl::StatusOr<Value> StrMethod(Interpreter& in, MethodId id, const std::string&
         const auto* part = std::get_if<std::string>(&items[i]);
         if (part == nullptr) {
           return PyError("TypeError", line,
-                         absl::StrCat("sequence item ", i, ": expected str instance, ",
+                         Cat("sequence item ", i, ": expected str instance, ",
                                       TypeName(items[i]), " found"));
         }
         if (i) out += s;
@@ -547,14 +556,14 @@ absl::StatusOr<Value> StrMethod(Interpreter& in, MethodId id, const std::string&
       CG_RETURN_IF_ERROR(MethodArity(id, a.size(), 0, 1, line));
       std::vector<Value> parts;
       if (a.empty() || std::holds_alternative<NoneValue>(a[0])) {
-        for (std::string_view w : absl::StrSplit(s, absl::ByAnyChar(" \t\n\r\f\v"),
+        for (absl::string_view w : absl::StrSplit(s, absl::ByAnyChar(" \t\n\r\f\v"),
                                                  absl::SkipEmpty())) {
           parts.emplace_back(std::string(w));
         }
       } else {
         CG_ASSIGN_OR_RETURN(std::string sep, str_arg(0));
         if (sep.empty()) return PyError("ValueError", line, "empty separator");
-        for (std::string_view w : absl::StrSplit(s, sep)) parts.emplace_back(std::string(w));
+        for (absl::string_view w : absl::StrSplit(s, sep)) parts.emplace_back(std::string(w));
       }
       CG_RETURN_IF_ERROR(in.CheckListSize(parts.size(), line));
       ListObj* l = in.NewList();
@@ -636,7 +645,7 @@ absl::StatusOr<Value> CallMethod(Interpreter& in, const BoundMethod& m, CallArgs
   if (m.list != nullptr) {
     if (!args.keywords.empty()) {
       return PyError("TypeError", line,
-                     absl::StrCat(MethodName(m.id), "() takes no keyword arguments"));
+                     Cat(MethodName(m.id), "() takes no keyword arguments"));
     }
     return ListMethod(in, m.id, m.list, args, line);
   }
@@ -644,7 +653,7 @@ absl::StatusOr<Value> CallMethod(Interpreter& in, const BoundMethod& m, CallArgs
 }
 
 std::string MissingNameHint(std::string_view name, const std::vector<std::string>& visible) {
-  std::string lower = absl::AsciiStrToLower(name);
+  std::string lower = absl::AsciiStrToLower(std::string(name));
   if (lower == "ltl_release" || lower == "ltl_r" || lower == "release") {
     return "there is no release operator; write 'a R b' as "
            "ltl_not(ltl_until(ltl_not(a), ltl_not(b)))";
@@ -669,14 +678,14 @@ std::string MissingNameHint(std::string_view name, const std::vector<std::string
        {{"ltl_ap", "atomic_proposition", "prop", "proposition", "atom"}, "ap"}};
   for (const auto& [names, target] : kSynonyms) {
     if (std::find(names.begin(), names.end(), lower) != names.end()) {
-      return absl::StrCat("did you mean ", target, "?");
+      return Cat("did you mean ", target, "?");
     }
   }
   std::string close = ClosestName(name, visible);
-  if (!close.empty()) return absl::StrCat("did you mean ", close, "?");
+  if (!close.empty()) return Cat("did you mean ", close, "?");
   if (absl::StartsWith(lower, "ltl_")) {
     std::vector<std::string> fns(LtlModuleNames().begin(), LtlModuleNames().end() - 1);
-    return absl::StrCat("the available functions are ", absl::StrJoin(fns, ", "));
+    return Cat("the available functions are ", absl::StrJoin(fns, ", "));
   }
   return "";
 }

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-#include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 
 namespace ltlcg::codegen {
@@ -10,9 +9,9 @@ namespace {
 
 std::string Format(std::string_view kind, int line, std::string_view message,
                    std::string_view hint) {
-  std::string out = absl::StrCat(kind, ": ", message);
-  if (line > 0) absl::StrAppend(&out, " (line ", line, ")");
-  if (!hint.empty()) absl::StrAppend(&out, "; ", hint);
+  std::string out = Cat(kind, ": ", message);
+  if (line > 0) Append(&out, " (line ", line, ")");
+  if (!hint.empty()) Append(&out, "; ", hint);
   return out;
 }
 

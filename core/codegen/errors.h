@@ -4,6 +4,7 @@
 //   NameError: name 'ltl_untill' is not defined (line 7); did you mean ltl_until?
 #pragma once
 
+#include <concepts>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -11,6 +12,29 @@
 #include "absl/status/status.h"
 
 namespace ltlcg::codegen {
+
+// String concatenation over std::string_view and integers. (Debian's Abseil is built with
+// its own absl::string_view, which absl::StrCat does not accept from std::string_view.)
+namespace internal {
+inline void AppendPiece(std::string& out, std::string_view s) { out.append(s); }
+inline void AppendPiece(std::string& out, const char* s) { out.append(s); }
+template <std::integral T>
+  requires(!std::same_as<T, char> && !std::same_as<T, bool>)
+void AppendPiece(std::string& out, T v) {
+  out.append(std::to_string(v));
+}
+}  // namespace internal
+
+template <typename... Args>
+void Append(std::string* out, const Args&... args) {
+  (internal::AppendPiece(*out, args), ...);
+}
+template <typename... Args>
+std::string Cat(const Args&... args) {
+  std::string out;
+  Append(&out, args...);
+  return out;
+}
 
 // "<kind>: <message> (line N)[; <hint>]" as INVALID_ARGUMENT; line <= 0 omits the line.
 absl::Status PyError(std::string_view kind, int line, std::string_view message,

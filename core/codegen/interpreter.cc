@@ -4,7 +4,6 @@
 #include <limits>
 
 #include "absl/cleanup/cleanup.h"
-#include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "core/codegen/builtins.h"
 #include "core/codegen/errors.h"
@@ -177,7 +176,7 @@ absl::StatusOr<Value> ApplyBinary(Interpreter& in, BinaryOp op, const Value& a, 
     if (IsSequence(a) && AsNumber(b, &y)) return Repeat(in, a, y, line);
     if (IsSequence(b) && AsNumber(a, &x)) return Repeat(in, b, x, line);
   }
-  const std::string msg = absl::StrCat("unsupported operand type(s) for ", BinaryOpText(op),
+  const std::string msg = Cat("unsupported operand type(s) for ", BinaryOpText(op),
                                        ": '", TypeName(a), "' and '", TypeName(b), "'");
   const bool formula =
       std::holds_alternative<Formula>(a) || std::holds_alternative<Formula>(b);
@@ -224,7 +223,7 @@ absl::StatusOr<Value> ApplyCompare(Interpreter& in, CompareOp op, const Value& a
         const auto* needle = std::get_if<std::string>(&a);
         if (needle == nullptr) {
           return PyError("TypeError", line,
-                         absl::StrCat("'in <string>' requires string as left operand, not ",
+                         Cat("'in <string>' requires string as left operand, not ",
                                       TypeName(a)));
         }
         CG_RETURN_IF_ERROR(in.Charge(line, static_cast<std::int64_t>(hay->size() / 16)));
@@ -244,7 +243,7 @@ absl::StatusOr<Value> ApplyCompare(Interpreter& in, CompareOp op, const Value& a
         }
       } else {
         return PyError("TypeError", line,
-                       absl::StrCat("argument of type '", TypeName(b), "' is not iterable"));
+                       Cat("argument of type '", TypeName(b), "' is not iterable"));
       }
       return found == (op == CompareOp::kIn);
     }
@@ -259,7 +258,7 @@ absl::StatusOr<Value> ApplyCompare(Interpreter& in, CompareOp op, const Value& a
   } else {
     static constexpr std::string_view kText[] = {"==", "!=", "<", "<=", ">", ">="};
     return PyError("TypeError", line,
-                   absl::StrCat("'", kText[static_cast<int>(op)],
+                   Cat("'", kText[static_cast<int>(op)],
                                 "' not supported between instances of '", TypeName(a), "' and '",
                                 TypeName(b), "'"));
   }
@@ -291,7 +290,7 @@ absl::Status NotSubscriptable(const Value& v, int line) {
                    "formulas are built with the ltl_* functions and cannot be taken apart");
   }
   return PyError("TypeError", line,
-                 absl::StrCat("'", TypeName(v), "' object is not subscriptable"));
+                 Cat("'", TypeName(v), "' object is not subscriptable"));
 }
 
 }  // namespace
@@ -305,13 +304,13 @@ absl::StatusOr<Value> GetItem(Interpreter& in, const Value& container, const Val
   std::int64_t i;
   if (!AsNumber(index, &i)) {
     return PyError("TypeError", line,
-                   absl::StrCat(SequenceName(container), " indices must be integers, not ",
+                   Cat(SequenceName(container), " indices must be integers, not ",
                                 TypeName(index)));
   }
   const std::int64_t n = Length(container);
   if (i < 0) i += n;
   if (i < 0 || i >= n) {
-    return PyError("IndexError", line, absl::StrCat(SequenceName(container), " index out of range"));
+    return PyError("IndexError", line, Cat(SequenceName(container), " index out of range"));
   }
   if (const auto* s = std::get_if<std::string>(&container)) {
     return std::string(1, (*s)[static_cast<std::size_t>(i)]);
@@ -371,7 +370,10 @@ absl::StatusOr<Value> GetSlice(Interpreter& in, const Value& container, const Va
   return out;
 }
 
-Interpreter::Interpreter(const SandboxLimits& limits) : limits_(limits) {}
+Interpreter::Interpreter(const SandboxLimits& limits) : limits_(limits) {
+  // So that the usual `if __name__ == "__main__": print(question())` tail runs harmlessly.
+  globals_.vars["__name__"] = std::string("__main__");
+}
 Interpreter::~Interpreter() = default;
 
 ListObj* Interpreter::NewList(bool tuple) {
@@ -384,31 +386,31 @@ absl::Status Interpreter::Charge(int line, std::int64_t units) {
   steps_ += std::max<std::int64_t>(units, 0);
   if (steps_ <= limits_.max_steps) return absl::OkStatus();
   return LimitError("TimeoutError", line,
-                    absl::StrCat("the code ran for more than ", limits_.max_steps,
+                    Cat("the code ran for more than ", limits_.max_steps,
                                  " steps; loops must be small and finite"));
 }
 
 absl::Status Interpreter::CheckStringSize(std::size_t size, int line) const {
   if (size <= limits_.max_string_length) return absl::OkStatus();
   return LimitError("MemoryError", line,
-                    absl::StrCat("string longer than ", limits_.max_string_length, " characters"));
+                    Cat("string longer than ", limits_.max_string_length, " characters"));
 }
 
 absl::Status Interpreter::CheckListSize(std::size_t size, int line) const {
   if (size <= limits_.max_list_length) return absl::OkStatus();
   return LimitError("MemoryError", line,
-                    absl::StrCat("list longer than ", limits_.max_list_length, " elements"));
+                    Cat("list longer than ", limits_.max_list_length, " elements"));
 }
 
 absl::Status Interpreter::CheckFormula(const Formula& f, int line) const {
   if (f.tree_size() > limits_.max_formula_size) {
     return LimitError("MemoryError", line,
-                      absl::StrCat("LTL formula too large (more than ", limits_.max_formula_size,
+                      Cat("LTL formula too large (more than ", limits_.max_formula_size,
                                    " nodes)"));
   }
   if (f.depth() > limits_.max_formula_depth) {
     return LimitError("MemoryError", line,
-                      absl::StrCat("LTL formula nested too deeply (more than ",
+                      Cat("LTL formula nested too deeply (more than ",
                                    limits_.max_formula_depth, " levels)"));
   }
   return absl::OkStatus();
@@ -440,12 +442,12 @@ absl::StatusOr<std::vector<Value>> Interpreter::Materialize(const Value& v, int 
   }
   std::string hint;
   if (std::holds_alternative<Formula>(v)) hint = "only lists, tuples, strings and range() are";
-  return PyError("TypeError", line, absl::StrCat("'", TypeName(v), "' object is not iterable"),
-                 hint.empty() ? "" : absl::StrCat(hint, " iterable"));
+  return PyError("TypeError", line, Cat("'", TypeName(v), "' object is not iterable"),
+                 hint.empty() ? "" : Cat(hint, " iterable"));
 }
 
 const Value* Interpreter::Global(std::string_view name) const {
-  auto it = globals_.vars.find(name);
+  auto it = globals_.vars.find(std::string(name));
   return it == globals_.vars.end() ? nullptr : &it->second;
 }
 
@@ -563,11 +565,11 @@ absl::Status Interpreter::ExecImport(const Stmt& s, Env& env) {
                      "write 'from ltl_operators import ap, ltl_and, ...'");
     }
     return PyError("ImportError", s.line,
-                   absl::StrCat("import of '", s.name, "' is not allowed in the sandbox"), only);
+                   Cat("import of '", s.name, "' is not allowed in the sandbox"), only);
   }
   if (s.name != kLtlModule) {
     return PyError("ImportError", s.line,
-                   absl::StrCat("import from '", s.name, "' is not allowed in the sandbox"), only);
+                   Cat("import from '", s.name, "' is not allowed in the sandbox"), only);
   }
   const auto& names = LtlModuleNames();
   for (const ImportName& n : s.names) {
@@ -575,10 +577,10 @@ absl::Status Interpreter::ExecImport(const Stmt& s, Env& env) {
       std::string hint = MissingNameHint(n.name, names);
       if (hint.empty()) {
         std::vector<std::string> fns(names.begin(), names.end() - 1);
-        hint = absl::StrCat("the available functions are ", absl::StrJoin(fns, ", "));
+        hint = Cat("the available functions are ", absl::StrJoin(fns, ", "));
       }
       return PyError("ImportError", s.line,
-                     absl::StrCat("cannot import name '", n.name, "' from 'ltl_operators'"),
+                     Cat("cannot import name '", n.name, "' from 'ltl_operators'"),
                      hint);
     }
     // The paper's library exposes `prefix` (output format); here printing is the caller's
@@ -602,17 +604,17 @@ absl::Status Interpreter::Assign(const Expr& target, Value value, Env& env) {
       if (!std::holds_alternative<ListObj*>(value) && !std::holds_alternative<RangeValue>(value) &&
           !std::holds_alternative<std::string>(value)) {
         return PyError("TypeError", target.line,
-                       absl::StrCat("cannot unpack non-iterable ", TypeName(value), " object"));
+                       Cat("cannot unpack non-iterable ", TypeName(value), " object"));
       }
       CG_ASSIGN_OR_RETURN(std::vector<Value> items, Materialize(value, target.line));
       const std::size_t want = target.items.size();
       if (items.size() > want) {
         return PyError("ValueError", target.line,
-                       absl::StrCat("too many values to unpack (expected ", want, ")"));
+                       Cat("too many values to unpack (expected ", want, ")"));
       }
       if (items.size() < want) {
         return PyError("ValueError", target.line,
-                       absl::StrCat("not enough values to unpack (expected ", want, ", got ",
+                       Cat("not enough values to unpack (expected ", want, ", got ",
                                     items.size(), ")"));
       }
       for (std::size_t i = 0; i < want; ++i) {
@@ -626,13 +628,13 @@ absl::Status Interpreter::Assign(const Expr& target, Value value, Env& env) {
       auto* list = std::get_if<ListObj*>(&container);
       if (list == nullptr || (*list)->is_tuple) {
         return PyError("TypeError", target.line,
-                       absl::StrCat("'", TypeName(container),
+                       Cat("'", TypeName(container),
                                     "' object does not support item assignment"));
       }
       std::int64_t i;
       if (!AsNumber(index, &i)) {
         return PyError("TypeError", target.line,
-                       absl::StrCat("list indices must be integers, not ", TypeName(index)));
+                       Cat("list indices must be integers, not ", TypeName(index)));
       }
       const auto n = static_cast<std::int64_t>((*list)->items.size());
       if (i < 0) i += n;
@@ -671,7 +673,7 @@ absl::Status Interpreter::AugAssign(const Stmt& s, Env& env) {
   auto* list = std::get_if<ListObj*>(&container);
   if (list == nullptr || (*list)->is_tuple) {
     return PyError("TypeError", t.line,
-                   absl::StrCat("'", TypeName(container),
+                   Cat("'", TypeName(container),
                                 "' object does not support item assignment"));
   }
   std::int64_t i = 0;
@@ -737,7 +739,7 @@ absl::StatusOr<Value> Interpreter::EvalInner(const Expr& e, Env& env) {
         std::string_view hint =
             std::holds_alternative<Formula>(v) ? "negate a formula with ltl_not(f)" : "";
         return PyError("TypeError", e.line,
-                       absl::StrCat("bad operand type for unary ",
+                       Cat("bad operand type for unary ",
                                     kText[static_cast<int>(e.unary_op)], ": '", TypeName(v), "'"),
                        hint);
       }
@@ -775,7 +777,9 @@ absl::StatusOr<Value> Interpreter::EvalInner(const Expr& e, Env& env) {
       Value bounds[3];
       const Expr* exprs[3] = {e.b.get(), e.c.get(), e.d.get()};
       for (int k = 0; k < 3; ++k) {
-        if (exprs[k]) CG_ASSIGN_OR_RETURN(bounds[k], Eval(*exprs[k], env));
+        if (exprs[k]) {
+          CG_ASSIGN_OR_RETURN(bounds[k], Eval(*exprs[k], env));
+        }
       }
       return GetSlice(*this, c, &bounds[0], &bounds[1], &bounds[2], e.line);
     }
@@ -857,7 +861,7 @@ absl::StatusOr<Value> Interpreter::EvalAttribute(const Expr& e, Env& env) {
            "endswith";
   }
   return PyError("AttributeError", e.line,
-                 absl::StrCat("'", TypeName(receiver), "' object has no attribute '", e.text, "'"),
+                 Cat("'", TypeName(receiver), "' object has no attribute '", e.text, "'"),
                  hint);
 }
 
@@ -870,7 +874,7 @@ absl::StatusOr<Value> Interpreter::EvalCall(const Expr& e, Env& env) {
       if (!std::holds_alternative<ListObj*>(seq) && !std::holds_alternative<RangeValue>(seq) &&
           !std::holds_alternative<std::string>(seq)) {
         return PyError("TypeError", item->line,
-                       absl::StrCat("argument after * must be an iterable, not ", TypeName(seq)));
+                       Cat("argument after * must be an iterable, not ", TypeName(seq)));
       }
       CG_ASSIGN_OR_RETURN(std::vector<Value> more, Materialize(seq, item->line));
       for (auto& v : more) args.positional.push_back(std::move(v));
@@ -898,7 +902,7 @@ absl::StatusOr<Value> Interpreter::Call(const Value& callee, CallArgs args, int 
   if (std::holds_alternative<Formula>(callee)) {
     hint = "a variable holding a formula was called like a function";
   }
-  return PyError("TypeError", line, absl::StrCat("'", TypeName(callee), "' object is not callable"),
+  return PyError("TypeError", line, Cat("'", TypeName(callee), "' object is not callable"),
                  hint);
 }
 
@@ -908,7 +912,7 @@ absl::StatusOr<Value> Interpreter::CallUser(FunctionObj* fn, CallArgs args, int 
   const std::size_t n = def.params.size();
   if (args.positional.size() > n) {
     return PyError("TypeError", line,
-                   absl::StrCat(name, "() takes ", n, n == 1 ? " argument" : " arguments",
+                   Cat(name, "() takes ", n, n == 1 ? " argument" : " arguments",
                                 " but ", args.positional.size(),
                                 args.positional.size() == 1 ? " was" : " were", " given"));
   }
@@ -921,11 +925,11 @@ absl::StatusOr<Value> Interpreter::CallUser(FunctionObj* fn, CallArgs args, int 
     while (i < n && def.params[i].name != key) ++i;
     if (i == n) {
       return PyError("TypeError", line,
-                     absl::StrCat(name, "() got an unexpected keyword argument '", key, "'"));
+                     Cat(name, "() got an unexpected keyword argument '", key, "'"));
     }
     if (bound[i]) {
       return PyError("TypeError", line,
-                     absl::StrCat(name, "() got multiple values for argument '", key, "'"));
+                     Cat(name, "() got multiple values for argument '", key, "'"));
     }
     bound[i] = std::move(value);
   }
@@ -935,18 +939,18 @@ absl::StatusOr<Value> Interpreter::CallUser(FunctionObj* fn, CallArgs args, int 
     if (def.params[i].default_value) {
       bound[i] = fn->defaults[i];
     } else {
-      missing.push_back(absl::StrCat("'", def.params[i].name, "'"));
+      missing.push_back(Cat("'", def.params[i].name, "'"));
     }
   }
   if (!missing.empty()) {
     return PyError("TypeError", line,
-                   absl::StrCat(name, "() missing ", missing.size(), " required argument",
+                   Cat(name, "() missing ", missing.size(), " required argument",
                                 missing.size() == 1 ? "" : "s", ": ",
                                 absl::StrJoin(missing, ", ")));
   }
   if (call_depth_ >= limits_.max_call_depth) {
     return LimitError("RecursionError", line,
-                      absl::StrCat("maximum recursion depth exceeded in ", name, "()"));
+                      Cat("maximum recursion depth exceeded in ", name, "()"));
   }
   auto frame = std::make_unique<Env>();
   frame->parent = fn->closure;
@@ -963,7 +967,7 @@ absl::StatusOr<Value> Interpreter::CallUser(FunctionObj* fn, CallArgs args, int 
   }
   if (*flow != Flow::kNormal) {
     return PyError("SyntaxError", def.line,
-                   absl::StrCat("'", *flow == Flow::kBreak ? "break" : "continue",
+                   Cat("'", *flow == Flow::kBreak ? "break" : "continue",
                                 "' outside loop in ", name, "()"));
   }
   return NoneValue{};
@@ -984,7 +988,7 @@ absl::Status Interpreter::NameError(const std::string& name, Env& env, int line)
     for (const auto& [n, v] : e->vars) visible.push_back(n);
   }
   std::sort(visible.begin(), visible.end());  // deterministic hints
-  return PyError("NameError", line, absl::StrCat("name '", name, "' is not defined"),
+  return PyError("NameError", line, Cat("name '", name, "' is not defined"),
                  MissingNameHint(name, visible));
 }
 

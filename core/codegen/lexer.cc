@@ -3,7 +3,6 @@
 #include <array>
 #include <limits>
 
-#include "absl/strings/str_cat.h"
 #include "core/codegen/errors.h"
 
 namespace ltlcg::codegen {
@@ -96,7 +95,7 @@ class Lexer {
     }
     if (!brackets_.empty()) {
       return PyError("SyntaxError", brackets_.back().second,
-                     absl::StrCat("'", std::string(1, brackets_.back().first),
+                     Cat("'", std::string(1, brackets_.back().first),
                                   "' was never closed"));
     }
     if (!expr_only_) {
@@ -116,7 +115,7 @@ class Lexer {
   absl::Status Push(TokenKind kind, std::string text) {
     if (tokens_.size() >= limits_.max_tokens) {
       return LimitError("MemoryError", line_,
-                        absl::StrCat("the code has more than ", limits_.max_tokens, " tokens"));
+                        Cat("the code has more than ", limits_.max_tokens, " tokens"));
     }
     Token t;
     t.kind = kind;
@@ -285,7 +284,7 @@ class Lexer {
     std::string_view body = src_.substr(body_start, body_end - body_start);
     if (body.size() > limits_.max_string_length) {
       return LimitError("MemoryError", start_line,
-                        absl::StrCat("string literal longer than ", limits_.max_string_length,
+                        Cat("string literal longer than ", limits_.max_string_length,
                                      " characters"));
     }
     std::string text;
@@ -327,13 +326,13 @@ class Lexer {
       brackets_.emplace_back(c, line_);
     } else if (op.size() == 1 && (c == ')' || c == ']' || c == '}')) {
       if (brackets_.empty()) {
-        return PyError("SyntaxError", line_, absl::StrCat("unmatched '", op, "'"));
+        return PyError("SyntaxError", line_, Cat("unmatched '", op, "'"));
       }
       char open = brackets_.back().first;
       char expected = open == '(' ? ')' : open == '[' ? ']' : '}';
       if (c != expected) {
         return PyError("SyntaxError", line_,
-                       absl::StrCat("closing parenthesis '", op,
+                       Cat("closing parenthesis '", op,
                                     "' does not match opening parenthesis '",
                                     std::string(1, open), "'"));
       }
@@ -355,7 +354,7 @@ class Lexer {
     if (c == '!') return PyError("SyntaxError", line_, "invalid syntax '!'", "use 'not' or !=");
     if (c == '$' || c == '?' || c == '`') {
       return PyError("SyntaxError", line_,
-                     absl::StrCat("invalid character '", std::string(1, c), "'"));
+                     Cat("invalid character '", std::string(1, c), "'"));
     }
     return PyError("SyntaxError", line_, "invalid character in code");
   }
@@ -408,7 +407,7 @@ absl::StatusOr<std::string> DecodeEscapes(std::string_view body, int line) {
           int d = i + 1 + k < body.size() ? HexValue(body[i + 1 + k]) : -1;
           if (d < 0) {
             return PyError("SyntaxError", line,
-                           absl::StrCat("truncated \\", std::string(1, e), " escape"));
+                           Cat("truncated \\", std::string(1, e), " escape"));
           }
           cp = cp * 16 + static_cast<std::uint32_t>(d);
         }

@@ -3,8 +3,7 @@
 #include <algorithm>
 #include <set>
 
-#include "absl/container/flat_hash_set.h"
-#include "absl/strings/str_cat.h"
+#include <optional>
 #include "core/codegen/errors.h"
 #include "core/codegen/lexer.h"
 #include "core/codegen/status_macros.h"
@@ -12,8 +11,8 @@
 namespace ltlcg::codegen {
 namespace {
 
-const absl::flat_hash_set<std::string_view>& Keywords() {
-  static const auto* k = new absl::flat_hash_set<std::string_view>{
+const std::set<std::string, std::less<>>& Keywords() {
+  static const auto* k = new std::set<std::string, std::less<>>{
       "False", "None",   "True",    "and",      "as",     "assert", "async", "await",
       "break", "class",  "continue", "def",     "del",    "elif",   "else",  "except",
       "finally", "for",  "from",    "global",   "if",     "import", "in",    "is",
@@ -96,7 +95,7 @@ class Parser {
   }
   absl::Status ExpectOp(std::string_view op) {
     if (AcceptOp(op)) return absl::OkStatus();
-    return PyError("SyntaxError", Peek().line, absl::StrCat("expected '", op, "'"),
+    return PyError("SyntaxError", Peek().line, Cat("expected '", op, "'"),
                    DescribeFound());
   }
   std::string DescribeFound() const {
@@ -107,7 +106,7 @@ class Parser {
       case TokenKind::kIndent: return "found an unexpected indent";
       case TokenKind::kDedent: return "found the end of the block";
       case TokenKind::kString: return "found a string";
-      default: return absl::StrCat("found '", t.text, "'");
+      default: return Cat("found '", t.text, "'");
     }
   }
   absl::Status Unexpected(std::string_view where = "") const {
@@ -118,10 +117,10 @@ class Parser {
     std::string what = t.kind == TokenKind::kNewline || t.kind == TokenKind::kEnd
                            ? "the line ends early"
                            : t.kind == TokenKind::kString ? "unexpected string"
-                                                          : absl::StrCat("unexpected '", t.text,
+                                                          : Cat("unexpected '", t.text,
                                                                          "'");
-    if (!where.empty()) absl::StrAppend(&what, " ", where);
-    return PyError("SyntaxError", t.line, absl::StrCat("invalid syntax: ", what));
+    if (!where.empty()) Append(&what, " ", where);
+    return PyError("SyntaxError", t.line, Cat("invalid syntax: ", what));
   }
 
   // Bounds parser recursion (and so the C++ stack) by the source's nesting.
@@ -172,13 +171,13 @@ class Parser {
                                   "assert", "raise", "yield", "await", "except", "finally"}) {
         if (t.text == kw) {
           return PyError("SyntaxError", t.line,
-                         absl::StrCat("'", kw, "' is not supported in this sandbox"),
+                         Cat("'", kw, "' is not supported in this sandbox"),
                          UnsupportedStatementHint(kw));
         }
       }
       if (t.text == "else" || t.text == "elif") {
         return PyError("SyntaxError", t.line,
-                       absl::StrCat("'", t.text, "' without a matching 'if' (check the indentation)"));
+                       Cat("'", t.text, "' without a matching 'if' (check the indentation)"));
       }
     }
     return ParseSimpleStatements(out);
@@ -309,7 +308,7 @@ class Parser {
   absl::StatusOr<std::string> ExpectName(std::string_view what) {
     const Token& t = Peek();
     if (t.kind != TokenKind::kName || Keywords().contains(t.text)) {
-      return PyError("SyntaxError", t.line, absl::StrCat("expected ", what), DescribeFound());
+      return PyError("SyntaxError", t.line, Cat("expected ", what), DescribeFound());
     }
     ++pos_;
     return t.text;
@@ -319,7 +318,7 @@ class Parser {
     CG_ASSIGN_OR_RETURN(std::string name, ExpectName("a module name"));
     while (AcceptOp(".")) {
       CG_ASSIGN_OR_RETURN(std::string part, ExpectName("a module name"));
-      absl::StrAppend(&name, ".", part);
+      Append(&name, ".", part);
     }
     return name;
   }
@@ -369,7 +368,7 @@ class Parser {
     ++pos_;
     if (Peek().kind != TokenKind::kIndent) {
       return PyError("IndentationError", Peek().line,
-                     absl::StrCat("expected an indented block after ", owner, " on line ",
+                     Cat("expected an indented block after ", owner, " on line ",
                                   owner_line));
     }
     ++pos_;
@@ -406,7 +405,7 @@ class Parser {
         CG_ASSIGN_OR_RETURN(p.name, ExpectName("a parameter name"));
         if (!seen.insert(p.name).second) {
           return PyError("SyntaxError", s->line,
-                         absl::StrCat("duplicate argument '", p.name, "' in function definition"));
+                         Cat("duplicate argument '", p.name, "' in function definition"));
         }
         if (AcceptOp(":")) CG_RETURN_IF_ERROR(ParseTest().status());  // annotation: ignored
         if (AcceptOp("=")) {
@@ -428,7 +427,7 @@ class Parser {
 
   absl::Status ParseIf(Block& out) {
     auto s = NewStmt(StmtKind::kIf, Peek().line);
-    std::string owner = absl::StrCat("'", Peek().text, "' statement");
+    std::string owner = Cat("'", Peek().text, "' statement");
     ++pos_;  // if / elif
     CG_ASSIGN_OR_RETURN(s->test, ParseNamedTest());
     CG_RETURN_IF_ERROR(ParseBlock(s->body, owner, s->line));
@@ -517,7 +516,7 @@ class Parser {
     }
     if (IsKeyword("yield") || IsKeyword("await")) {
       return PyError("SyntaxError", Peek().line,
-                     absl::StrCat("'", Peek().text, "' is not supported in this sandbox"));
+                     Cat("'", Peek().text, "' is not supported in this sandbox"));
     }
     CG_RETURN_IF_ERROR(Enter());
     CG_ASSIGN_OR_RETURN(ExprPtr e, ParseOr());
@@ -710,7 +709,7 @@ class Parser {
         for (const auto& other : call->keywords) {
           if (other.name == k.name) {
             return PyError("SyntaxError", Peek().line,
-                           absl::StrCat("keyword argument repeated: ", k.name));
+                           Cat("keyword argument repeated: ", k.name));
           }
         }
         CG_ASSIGN_OR_RETURN(k.value, ParseTest());
@@ -874,7 +873,7 @@ class Parser {
       total += t.text.size();
       if (total > limits_.max_string_length) {
         return LimitError("MemoryError", line,
-                          absl::StrCat("string literal longer than ", limits_.max_string_length,
+                          Cat("string literal longer than ", limits_.max_string_length,
                                        " characters"));
       }
       if (!t.fstring) {

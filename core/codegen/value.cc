@@ -1,6 +1,5 @@
 #include "core/codegen/value.h"
 
-#include "absl/strings/str_cat.h"
 #include "core/codegen/errors.h"
 #include "core/ltl/printer.h"
 
@@ -60,7 +59,7 @@ void AppendRepr(const Value& v, std::string& out, std::size_t max_length, int de
   switch (v.index()) {
     case 0: out += "None"; return;
     case 1: out += std::get<bool>(v) ? "True" : "False"; return;
-    case 2: absl::StrAppend(&out, std::get<std::int64_t>(v)); return;
+    case 2: Append(&out, std::get<std::int64_t>(v)); return;
     case 3: {
       const auto& s = std::get<std::string>(v);
       if (as_str) {
@@ -91,8 +90,8 @@ void AppendRepr(const Value& v, std::string& out, std::size_t max_length, int de
     case 8: out += "<method>"; return;
     default: {
       const auto& r = std::get<RangeValue>(v);
-      absl::StrAppend(&out, "range(", r.start, ", ", r.stop);
-      if (r.step != 1) absl::StrAppend(&out, ", ", r.step);
+      Append(&out, "range(", r.start, ", ", r.stop);
+      if (r.step != 1) Append(&out, ", ", r.step);
       out += ')';
     }
   }

@@ -445,6 +445,11 @@ absl::StatusOr<std::unique_ptr<LlmBackend>> CreateOpenAiBackend(OpenAiConfig con
       config.connect_timeout <= milliseconds(0)) {
     return absl::InvalidArgumentError("LLM timeouts must be positive");
   }
+  constexpr auto kMaxTimeout = std::chrono::hours(24);  // keeps deadline arithmetic finite
+  if (config.attempt_timeout > kMaxTimeout || config.total_timeout > kMaxTimeout ||
+      config.connect_timeout > kMaxTimeout) {
+    return absl::InvalidArgumentError("LLM timeouts must not exceed 24 hours");
+  }
   auto key = ResolveKey(config);
   if (!key.ok()) return key.status();
   std::string url = ChatCompletionsUrl(config);

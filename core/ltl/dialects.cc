@@ -40,9 +40,9 @@ absl::StatusOr<ParseOptions> DatasetDialect(std::string_view domain) {
 
 absl::StatusOr<std::vector<std::string>> DatasetPropositions(std::string_view domain) {
   if (domain == "drone") {
-    return std::vector<std::string>{"blue_room",   "green_room",   "orange_room", "purple_room",
-                                    "red_room",    "yellow_room",  "first_floor", "second_floor",
-                                    "third_floor", "landmark_1",   "landmark_2",  "landmark_3"};
+    return std::vector<std::string>{"blue_room",   "green_room",  "orange_room", "purple_room",
+                                    "red_room",    "yellow_room", "first_floor", "second_floor",
+                                    "third_floor", "landmark_1",  "landmark_2",  "landmark_3"};
   }
   if (domain == "cleanup") return CleanupLetters();
   if (domain == "pick") return PickLetters();

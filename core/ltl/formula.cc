@@ -12,6 +12,7 @@
 
 #include "absl/container/flat_hash_map.h"
 #include "absl/container/flat_hash_set.h"
+#include "absl/container/inlined_vector.h"
 
 namespace ltlcg::ltl {
 
@@ -44,7 +45,8 @@ std::uint64_t HashString(std::string_view s) {
 
 struct Shard {
   std::mutex mu;
-  absl::flat_hash_map<std::uint64_t, std::vector<const Node*>> buckets;
+  // Hash collisions are rare, so a bucket holds its single node inline (no allocation).
+  absl::flat_hash_map<std::uint64_t, absl::InlinedVector<const Node*, 1>> buckets;
 };
 
 constexpr std::size_t kShards = 16;
@@ -102,20 +104,34 @@ std::uint32_t SaturatingAdd(std::uint32_t a, std::uint32_t b) {
 
 std::string_view OpName(Op op) {
   switch (op) {
-    case Op::kTrue: return "true";
-    case Op::kFalse: return "false";
-    case Op::kAp: return "ap";
-    case Op::kNot: return "!";
-    case Op::kNext: return "X";
-    case Op::kFinally: return "F";
-    case Op::kGlobally: return "G";
-    case Op::kAnd: return "&";
-    case Op::kOr: return "|";
-    case Op::kImplies: return "->";
-    case Op::kEquiv: return "<->";
-    case Op::kUntil: return "U";
-    case Op::kRelease: return "R";
-    case Op::kWeakUntil: return "W";
+    case Op::kTrue:
+      return "true";
+    case Op::kFalse:
+      return "false";
+    case Op::kAp:
+      return "ap";
+    case Op::kNot:
+      return "!";
+    case Op::kNext:
+      return "X";
+    case Op::kFinally:
+      return "F";
+    case Op::kGlobally:
+      return "G";
+    case Op::kAnd:
+      return "&";
+    case Op::kOr:
+      return "|";
+    case Op::kImplies:
+      return "->";
+    case Op::kEquiv:
+      return "<->";
+    case Op::kUntil:
+      return "U";
+    case Op::kRelease:
+      return "R";
+    case Op::kWeakUntil:
+      return "W";
   }
   return "?";
 }
@@ -202,12 +218,22 @@ namespace {
 std::vector<Formula> FlattenOperands(Op op, std::vector<Formula> operands, bool* absorbed) {
   std::vector<Formula> flat;
   flat.reserve(operands.size());
+  // Duplicates are found by a linear scan while the operand list is short (the common
+  // case, and no allocation), by a hash set once it is long.
+  constexpr std::size_t kLinearScan = 16;
   absl::flat_hash_set<std::uint64_t> seen;
   const Op zero = op == Op::kAnd ? Op::kFalse : Op::kTrue;
   const Op unit = op == Op::kAnd ? Op::kTrue : Op::kFalse;
   auto add = [&](const Formula& f) {
     if (f.op() == zero) *absorbed = true;
     if (f.op() == unit) return;
+    if (flat.size() < kLinearScan) {
+      if (std::find(flat.begin(), flat.end(), f) == flat.end()) flat.push_back(f);
+      return;
+    }
+    if (seen.empty()) {
+      for (const Formula& g : flat) seen.insert(g.id());
+    }
     if (seen.insert(f.id()).second) flat.push_back(f);
   };
   for (Formula& f : operands) {
@@ -276,20 +302,34 @@ Formula Formula::WeakUntil(Formula a, Formula b) {
 
 Formula Formula::Make(Op op, std::vector<Formula> operands) {
   switch (op) {
-    case Op::kTrue: return True();
-    case Op::kFalse: return False();
-    case Op::kAp: return True();  // APs are built with Ap(name); Make has no name
-    case Op::kNot: return Not(operands.at(0));
-    case Op::kNext: return Next(operands.at(0));
-    case Op::kFinally: return Finally(operands.at(0));
-    case Op::kGlobally: return Globally(operands.at(0));
-    case Op::kAnd: return And(std::move(operands));
-    case Op::kOr: return Or(std::move(operands));
-    case Op::kImplies: return Implies(operands.at(0), operands.at(1));
-    case Op::kEquiv: return Equiv(operands.at(0), operands.at(1));
-    case Op::kUntil: return Until(operands.at(0), operands.at(1));
-    case Op::kRelease: return Release(operands.at(0), operands.at(1));
-    case Op::kWeakUntil: return WeakUntil(operands.at(0), operands.at(1));
+    case Op::kTrue:
+      return True();
+    case Op::kFalse:
+      return False();
+    case Op::kAp:
+      return True();  // APs are built with Ap(name); Make has no name
+    case Op::kNot:
+      return Not(operands.at(0));
+    case Op::kNext:
+      return Next(operands.at(0));
+    case Op::kFinally:
+      return Finally(operands.at(0));
+    case Op::kGlobally:
+      return Globally(operands.at(0));
+    case Op::kAnd:
+      return And(std::move(operands));
+    case Op::kOr:
+      return Or(std::move(operands));
+    case Op::kImplies:
+      return Implies(operands.at(0), operands.at(1));
+    case Op::kEquiv:
+      return Equiv(operands.at(0), operands.at(1));
+    case Op::kUntil:
+      return Until(operands.at(0), operands.at(1));
+    case Op::kRelease:
+      return Release(operands.at(0), operands.at(1));
+    case Op::kWeakUntil:
+      return WeakUntil(operands.at(0), operands.at(1));
   }
   return True();
 }

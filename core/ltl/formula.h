@@ -24,18 +24,18 @@ namespace ltlcg::ltl {
 enum class Op : std::uint8_t {
   kTrue,
   kFalse,
-  kAp,        // atomic proposition
-  kNot,       // ! f
-  kNext,      // X f
-  kFinally,   // F f
-  kGlobally,  // G f
-  kAnd,       // f1 & f2 & ... (n-ary, n >= 2)
-  kOr,        // f1 | f2 | ... (n-ary, n >= 2)
-  kImplies,   // f -> g
-  kEquiv,     // f <-> g
-  kUntil,     // f U g   (strong until)
-  kRelease,   // f R g   (dual of U)
-  kWeakUntil, // f W g   (= (f U g) | G f)
+  kAp,         // atomic proposition
+  kNot,        // ! f
+  kNext,       // X f
+  kFinally,    // F f
+  kGlobally,   // G f
+  kAnd,        // f1 & f2 & ... (n-ary, n >= 2)
+  kOr,         // f1 | f2 | ... (n-ary, n >= 2)
+  kImplies,    // f -> g
+  kEquiv,      // f <-> g
+  kUntil,      // f U g   (strong until)
+  kRelease,    // f R g   (dual of U)
+  kWeakUntil,  // f W g   (= (f U g) | G f)
 };
 
 // Printable operator name, e.g. "U", "&", "ap".

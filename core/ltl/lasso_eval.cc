@@ -72,12 +72,17 @@ bool EvaluateOnLasso(const Formula& f, const std::vector<Letter>& prefix,
     auto arg = [&](std::size_t c) -> const Values& { return val[dag.IndexOf(g.child(c))]; };
     Values v(n, 0);
     switch (g.op()) {
-      case Op::kTrue: v = all_true; break;
-      case Op::kFalse: break;
+      case Op::kTrue:
+        v = all_true;
+        break;
+      case Op::kFalse:
+        break;
       case Op::kAp:
         for (std::size_t i = 0; i < n; ++i) v[i] = w.Holds(i, g.ap_name());
         break;
-      case Op::kNot: v = Negate(arg(0)); break;
+      case Op::kNot:
+        v = Negate(arg(0));
+        break;
       case Op::kAnd:
         v = all_true;
         for (std::size_t c = 0; c < g.num_children(); ++c) {
@@ -98,10 +103,18 @@ bool EvaluateOnLasso(const Formula& f, const std::vector<Letter>& prefix,
       case Op::kNext:
         for (std::size_t i = 0; i < n; ++i) v[i] = arg(0)[w.succ(i)];
         break;
-      case Op::kFinally: v = w.Until(all_true, arg(0), /*weak=*/false); break;
-      case Op::kGlobally: v = w.Until(arg(0), all_false, /*weak=*/true); break;
-      case Op::kUntil: v = w.Until(arg(0), arg(1), /*weak=*/false); break;
-      case Op::kWeakUntil: v = w.Until(arg(0), arg(1), /*weak=*/true); break;
+      case Op::kFinally:
+        v = w.Until(all_true, arg(0), /*weak=*/false);
+        break;
+      case Op::kGlobally:
+        v = w.Until(arg(0), all_false, /*weak=*/true);
+        break;
+      case Op::kUntil:
+        v = w.Until(arg(0), arg(1), /*weak=*/false);
+        break;
+      case Op::kWeakUntil:
+        v = w.Until(arg(0), arg(1), /*weak=*/true);
+        break;
       case Op::kRelease:  // a R b = !(!a U !b)
         v = Negate(w.Until(Negate(arg(0)), Negate(arg(1)), /*weak=*/false));
         break;

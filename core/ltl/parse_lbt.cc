@@ -24,18 +24,37 @@ Op WordOp(std::string_view w, std::uint8_t* arity) {
   *arity = 0;
   if (w.size() != 1) return Op::kAp;
   switch (w[0]) {
-    case 't': return Op::kTrue;
-    case 'f': return Op::kFalse;
-    case 'X': *arity = 1; return Op::kNext;
-    case 'F': *arity = 1; return Op::kFinally;
-    case 'G': *arity = 1; return Op::kGlobally;
-    case 'i': *arity = 2; return Op::kImplies;
-    case 'e': *arity = 2; return Op::kEquiv;
-    case 'U': *arity = 2; return Op::kUntil;
+    case 't':
+      return Op::kTrue;
+    case 'f':
+      return Op::kFalse;
+    case 'X':
+      *arity = 1;
+      return Op::kNext;
+    case 'F':
+      *arity = 1;
+      return Op::kFinally;
+    case 'G':
+      *arity = 1;
+      return Op::kGlobally;
+    case 'i':
+      *arity = 2;
+      return Op::kImplies;
+    case 'e':
+      *arity = 2;
+      return Op::kEquiv;
+    case 'U':
+      *arity = 2;
+      return Op::kUntil;
     case 'R':
-    case 'V': *arity = 2; return Op::kRelease;
-    case 'W': *arity = 2; return Op::kWeakUntil;
-    default: return Op::kAp;
+    case 'V':
+      *arity = 2;
+      return Op::kRelease;
+    case 'W':
+      *arity = 2;
+      return Op::kWeakUntil;
+    default:
+      return Op::kAp;
   }
 }
 
@@ -48,17 +67,28 @@ bool IsLetterAp(std::string_view w, const std::vector<std::string>& letters) {
 
 Formula Build(Op op, Formula* args) {
   switch (op) {
-    case Op::kNot: return Formula::Not(std::move(args[0]));
-    case Op::kNext: return Formula::Next(std::move(args[0]));
-    case Op::kFinally: return Formula::Finally(std::move(args[0]));
-    case Op::kGlobally: return Formula::Globally(std::move(args[0]));
-    case Op::kAnd: return Formula::And(std::move(args[0]), std::move(args[1]));
-    case Op::kOr: return Formula::Or(std::move(args[0]), std::move(args[1]));
-    case Op::kImplies: return Formula::Implies(std::move(args[0]), std::move(args[1]));
-    case Op::kEquiv: return Formula::Equiv(std::move(args[0]), std::move(args[1]));
-    case Op::kUntil: return Formula::Until(std::move(args[0]), std::move(args[1]));
-    case Op::kRelease: return Formula::Release(std::move(args[0]), std::move(args[1]));
-    default: return Formula::WeakUntil(std::move(args[0]), std::move(args[1]));
+    case Op::kNot:
+      return Formula::Not(std::move(args[0]));
+    case Op::kNext:
+      return Formula::Next(std::move(args[0]));
+    case Op::kFinally:
+      return Formula::Finally(std::move(args[0]));
+    case Op::kGlobally:
+      return Formula::Globally(std::move(args[0]));
+    case Op::kAnd:
+      return Formula::And(std::move(args[0]), std::move(args[1]));
+    case Op::kOr:
+      return Formula::Or(std::move(args[0]), std::move(args[1]));
+    case Op::kImplies:
+      return Formula::Implies(std::move(args[0]), std::move(args[1]));
+    case Op::kEquiv:
+      return Formula::Equiv(std::move(args[0]), std::move(args[1]));
+    case Op::kUntil:
+      return Formula::Until(std::move(args[0]), std::move(args[1]));
+    case Op::kRelease:
+      return Formula::Release(std::move(args[0]), std::move(args[1]));
+    default:
+      return Formula::WeakUntil(std::move(args[0]), std::move(args[1]));
   }
 }
 

@@ -44,12 +44,17 @@ class Lexer {
     };
     auto at = [&](std::size_t i) { return pos_ + i < text_.size() ? text_[pos_ + i] : '\0'; };
     switch (c) {
-      case '(': return symbol(Tok::kLParen, Op::kTrue, 1);
-      case ')': return symbol(Tok::kRParen, Op::kTrue, 1);
+      case '(':
+        return symbol(Tok::kLParen, Op::kTrue, 1);
+      case ')':
+        return symbol(Tok::kRParen, Op::kTrue, 1);
       case '!':
-      case '~': return symbol(Tok::kUnary, Op::kNot, 1);
-      case '&': return symbol(Tok::kBinary, Op::kAnd, at(1) == '&' ? 2 : 1);
-      case '|': return symbol(Tok::kBinary, Op::kOr, at(1) == '|' ? 2 : 1);
+      case '~':
+        return symbol(Tok::kUnary, Op::kNot, 1);
+      case '&':
+        return symbol(Tok::kBinary, Op::kAnd, at(1) == '&' ? 2 : 1);
+      case '|':
+        return symbol(Tok::kBinary, Op::kOr, at(1) == '|' ? 2 : 1);
       case '-':
         if (at(1) == '>') return symbol(Tok::kBinary, Op::kImplies, 2);
         break;
@@ -73,7 +78,8 @@ class Lexer {
         t->end = end;
         return absl::OkStatus();
       }
-      default: break;
+      default:
+        break;
     }
     if (c >= '0' && c <= '9') {
       std::size_t end = pos_ + 1;
@@ -89,13 +95,20 @@ class Lexer {
       if (word == "false") return symbol(Tok::kConst, Op::kFalse, len);
       if (len == 1) {
         switch (c) {
-          case 'X': return symbol(Tok::kUnary, Op::kNext, 1);
-          case 'F': return symbol(Tok::kUnary, Op::kFinally, 1);
-          case 'G': return symbol(Tok::kUnary, Op::kGlobally, 1);
-          case 'U': return symbol(Tok::kBinary, Op::kUntil, 1);
-          case 'R': return symbol(Tok::kBinary, Op::kRelease, 1);
-          case 'W': return symbol(Tok::kBinary, Op::kWeakUntil, 1);
-          default: break;
+          case 'X':
+            return symbol(Tok::kUnary, Op::kNext, 1);
+          case 'F':
+            return symbol(Tok::kUnary, Op::kFinally, 1);
+          case 'G':
+            return symbol(Tok::kUnary, Op::kGlobally, 1);
+          case 'U':
+            return symbol(Tok::kBinary, Op::kUntil, 1);
+          case 'R':
+            return symbol(Tok::kBinary, Op::kRelease, 1);
+          case 'W':
+            return symbol(Tok::kBinary, Op::kWeakUntil, 1);
+          default:
+            break;
         }
       }
       if (word.find_first_not_of("FGX") == std::string_view::npos) {
@@ -130,16 +143,18 @@ struct Pending {
 std::uint8_t Precedence(Op op) {
   switch (op) {
     case Op::kImplies:
-    case Op::kEquiv: return 1;
-    case Op::kOr: return 2;
-    case Op::kAnd: return 3;
-    default: return 4;  // U R W
+    case Op::kEquiv:
+      return 1;
+    case Op::kOr:
+      return 2;
+    case Op::kAnd:
+      return 3;
+    default:
+      return 4;  // U R W
   }
 }
 
-Op UnaryLetter(char c) {
-  return c == 'X' ? Op::kNext : c == 'F' ? Op::kFinally : Op::kGlobally;
-}
+Op UnaryLetter(char c) { return c == 'X' ? Op::kNext : c == 'F' ? Op::kFinally : Op::kGlobally; }
 
 class SpotParser {
  public:
@@ -157,16 +172,25 @@ class SpotParser {
       if (auto s = lexer_.Next(&t); !s.ok()) return s;
       if (expect_operand) {
         switch (t.kind) {
-          case Tok::kName: vals_.push_back(Formula::Ap(t.name)); break;
-          case Tok::kConst: vals_.push_back(Formula::Constant(t.op == Op::kTrue)); break;
-          case Tok::kUnary: ops_.push_back({t.op, Kind::kUnary, 5, 1, t.pos}); break;
+          case Tok::kName:
+            vals_.push_back(Formula::Ap(t.name));
+            break;
+          case Tok::kConst:
+            vals_.push_back(Formula::Constant(t.op == Op::kTrue));
+            break;
+          case Tok::kUnary:
+            ops_.push_back({t.op, Kind::kUnary, 5, 1, t.pos});
+            break;
           case Tok::kUnaryRun:
             for (std::size_t i = t.pos; i < t.end; ++i) {
               ops_.push_back({UnaryLetter(text_[i]), Kind::kUnary, 5, 1, i});
             }
             break;
-          case Tok::kLParen: ops_.push_back({Op::kTrue, Kind::kParen, 0, 0, t.pos}); break;
-          default: return ExpectedFormula(t, prev);
+          case Tok::kLParen:
+            ops_.push_back({Op::kTrue, Kind::kParen, 0, 0, t.pos});
+            break;
+          default:
+            return ExpectedFormula(t, prev);
         }
         if (t.kind == Tok::kName || t.kind == Tok::kConst) expect_operand = false;
         nodes += t.kind == Tok::kUnaryRun ? t.end - t.pos : t.kind == Tok::kLParen ? 0 : 1;
@@ -181,8 +205,7 @@ class SpotParser {
                 ops_.back().kind == Kind::kNary) {
               ++ops_.back().nargs;
             } else {
-              const Kind kind =
-                  t.op == Op::kAnd || t.op == Op::kOr ? Kind::kNary : Kind::kBinary;
+              const Kind kind = t.op == Op::kAnd || t.op == Op::kOr ? Kind::kNary : Kind::kBinary;
               ops_.push_back({t.op, kind, prec, 2, t.pos});
             }
             expect_operand = true;
@@ -216,7 +239,9 @@ class SpotParser {
           }
         }
       }
-      if (ops_.size() > limits_.max_depth) return DepthError(t.pos, limits_);
+      // Each tree level contributes at most its own pending operator and one parenthesis,
+      // so the stack of printed formulas within max_depth stays within 2 * max_depth.
+      if (ops_.size() > 2 * limits_.max_depth) return DepthError(t.pos, limits_);
       if (nodes > limits_.max_nodes) return NodesError(t.pos, limits_);
       prev = t;
     }
@@ -250,8 +275,8 @@ class SpotParser {
     switch (p.kind) {
       case Kind::kUnary: {
         Formula& a = vals_.back();
-        a = p.op == Op::kNot    ? Formula::Not(std::move(a))
-            : p.op == Op::kNext ? Formula::Next(std::move(a))
+        a = p.op == Op::kNot       ? Formula::Not(std::move(a))
+            : p.op == Op::kNext    ? Formula::Next(std::move(a))
             : p.op == Op::kFinally ? Formula::Finally(std::move(a))
                                    : Formula::Globally(std::move(a));
         break;
@@ -261,11 +286,21 @@ class SpotParser {
         vals_.pop_back();
         Formula& a = vals_.back();
         switch (p.op) {
-          case Op::kImplies: a = Formula::Implies(std::move(a), std::move(b)); break;
-          case Op::kEquiv: a = Formula::Equiv(std::move(a), std::move(b)); break;
-          case Op::kUntil: a = Formula::Until(std::move(a), std::move(b)); break;
-          case Op::kRelease: a = Formula::Release(std::move(a), std::move(b)); break;
-          default: a = Formula::WeakUntil(std::move(a), std::move(b)); break;
+          case Op::kImplies:
+            a = Formula::Implies(std::move(a), std::move(b));
+            break;
+          case Op::kEquiv:
+            a = Formula::Equiv(std::move(a), std::move(b));
+            break;
+          case Op::kUntil:
+            a = Formula::Until(std::move(a), std::move(b));
+            break;
+          case Op::kRelease:
+            a = Formula::Release(std::move(a), std::move(b));
+            break;
+          default:
+            a = Formula::WeakUntil(std::move(a), std::move(b));
+            break;
         }
         break;
       }
@@ -278,7 +313,8 @@ class SpotParser {
                                          : Formula::Or(std::move(operands)));
         break;
       }
-      case Kind::kParen: break;  // never reduced: ReduceToParen stops at parentheses
+      case Kind::kParen:
+        break;  // never reduced: ReduceToParen stops at parentheses
     }
     if (vals_.back().depth() > limits_.max_depth) return DepthError(p.pos, limits_);
     return absl::OkStatus();

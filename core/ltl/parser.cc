@@ -34,9 +34,12 @@ absl::StatusOr<Formula> ParseFormula(std::string_view text, const ParseOptions& 
                                                    options.limits.max_length, " (max_length)"));
   }
   switch (options.syntax) {
-    case Syntax::kSpot: return internal::ParseSpot(text, options);
-    case Syntax::kLbt: return internal::ParseLbt(text, options);
-    case Syntax::kAuto: break;
+    case Syntax::kSpot:
+      return internal::ParseSpot(text, options);
+    case Syntax::kLbt:
+      return internal::ParseLbt(text, options);
+    case Syntax::kAuto:
+      break;
   }
   absl::StatusOr<Formula> infix = internal::ParseSpot(text, options);
   if (infix.ok()) return infix;
@@ -55,8 +58,8 @@ absl::StatusOr<Syntax> ParseSyntaxName(std::string_view name) {
   if (name == "auto") return Syntax::kAuto;
   if (name == "spot") return Syntax::kSpot;
   if (name == "lbt") return Syntax::kLbt;
-  return absl::InvalidArgumentError(
-      absl::StrCat("unknown formula syntax '", internal::Sv(name), "' (expected auto, spot or lbt)"));
+  return absl::InvalidArgumentError(absl::StrCat("unknown formula syntax '", internal::Sv(name),
+                                                 "' (expected auto, spot or lbt)"));
 }
 
 }  // namespace ltlcg::ltl

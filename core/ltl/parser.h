@@ -46,7 +46,9 @@ namespace ltlcg::ltl {
 
 struct ParseLimits {
   std::size_t max_length = 1 << 20;  // bytes of input
-  std::size_t max_depth = 1000;      // nesting: open parentheses + pending operators, tree depth
+  // Tree depth of the formula (an AP has depth 1); the infix parser also rejects more than
+  // 2 * max_depth open parentheses and pending operators at any point.
+  std::size_t max_depth = 1000;
   std::size_t max_nodes = 100000;    // operators + operands in the input
 };
 

@@ -21,32 +21,46 @@ int Level(Op op) {
   switch (op) {
     case Op::kTrue:
     case Op::kFalse:
-    case Op::kAp: return 6;
+    case Op::kAp:
+      return 6;
     case Op::kNot:
     case Op::kNext:
     case Op::kFinally:
-    case Op::kGlobally: return 5;
+    case Op::kGlobally:
+      return 5;
     case Op::kUntil:
     case Op::kRelease:
-    case Op::kWeakUntil: return 4;
-    case Op::kAnd: return 3;
-    case Op::kOr: return 2;
+    case Op::kWeakUntil:
+      return 4;
+    case Op::kAnd:
+      return 3;
+    case Op::kOr:
+      return 2;
     case Op::kImplies:
-    case Op::kEquiv: return 1;
+    case Op::kEquiv:
+      return 1;
   }
   return 0;
 }
 
 std::string_view InfixSymbol(Op op) {
   switch (op) {
-    case Op::kAnd: return " & ";
-    case Op::kOr: return " | ";
-    case Op::kImplies: return " -> ";
-    case Op::kEquiv: return " <-> ";
-    case Op::kUntil: return " U ";
-    case Op::kRelease: return " R ";
-    case Op::kWeakUntil: return " W ";
-    default: return "";
+    case Op::kAnd:
+      return " & ";
+    case Op::kOr:
+      return " | ";
+    case Op::kImplies:
+      return " -> ";
+    case Op::kEquiv:
+      return " <-> ";
+    case Op::kUntil:
+      return " U ";
+    case Op::kRelease:
+      return " R ";
+    case Op::kWeakUntil:
+      return " W ";
+    default:
+      return "";
   }
 }
 
@@ -62,7 +76,8 @@ bool SpotNeedsQuotes(std::string_view name) {
 
 bool LbtNeedsQuotes(std::string_view name) {
   if (!internal::IsIdentifier(name)) return true;
-  return name.size() == 1 && std::string_view("tfieXFGURVW").find(name[0]) != std::string_view::npos;
+  return name.size() == 1 &&
+         std::string_view("tfieXFGURVW").find(name[0]) != std::string_view::npos;
 }
 
 void AppendName(std::string_view name, bool quote, std::string* out) {
@@ -97,9 +112,15 @@ std::string ToSpot(const Formula& root) {
     const Formula& f = *piece.f;
     const Op op = f.op();
     switch (op) {
-      case Op::kTrue: out.append("true"); break;
-      case Op::kFalse: out.append("false"); break;
-      case Op::kAp: AppendName(f.ap_name(), SpotNeedsQuotes(f.ap_name()), &out); break;
+      case Op::kTrue:
+        out.append("true");
+        break;
+      case Op::kFalse:
+        out.append("false");
+        break;
+      case Op::kAp:
+        AppendName(f.ap_name(), SpotNeedsQuotes(f.ap_name()), &out);
+        break;
       case Op::kNot:
       case Op::kNext:
       case Op::kFinally:
@@ -141,9 +162,15 @@ std::string ToLbt(const Formula& root) {
     if (!out.empty()) out.push_back(' ');
     const Op op = f.op();
     switch (op) {
-      case Op::kTrue: out.push_back('t'); break;
-      case Op::kFalse: out.push_back('f'); break;
-      case Op::kAp: AppendName(f.ap_name(), LbtNeedsQuotes(f.ap_name()), &out); break;
+      case Op::kTrue:
+        out.push_back('t');
+        break;
+      case Op::kFalse:
+        out.push_back('f');
+        break;
+      case Op::kAp:
+        AppendName(f.ap_name(), LbtNeedsQuotes(f.ap_name()), &out);
+        break;
       case Op::kAnd:
       case Op::kOr:
         // k operands: k-1 binary operators leaning left, `& & a b c` = (a & b) & c.
@@ -152,9 +179,15 @@ std::string ToLbt(const Formula& root) {
           out.push_back(op == Op::kAnd ? '&' : '|');
         }
         break;
-      case Op::kImplies: out.push_back('i'); break;
-      case Op::kEquiv: out.push_back('e'); break;
-      default: out.append(OpName(op)); break;  // ! X F G U R W
+      case Op::kImplies:
+        out.push_back('i');
+        break;
+      case Op::kEquiv:
+        out.push_back('e');
+        break;
+      default:
+        out.append(OpName(op));
+        break;  // ! X F G U R W
     }
     auto kids = f.children();
     for (std::size_t i = kids.size(); i-- > 0;) stack.push_back(&kids[i]);

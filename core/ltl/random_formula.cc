@@ -38,8 +38,8 @@ class Generator {
   }
 
   Formula Leaf() {
-    const bool constant = aps_.empty() ||
-                          std::bernoulli_distribution(options_.constant_probability)(rng_);
+    const bool constant =
+        aps_.empty() || std::bernoulli_distribution(options_.constant_probability)(rng_);
     if (constant) return Formula::Constant(Uniform(2) == 0);
     return Formula::Ap(aps_[Uniform(aps_.size())]);
   }

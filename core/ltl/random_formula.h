@@ -18,9 +18,9 @@ namespace ltlcg::ltl {
 
 struct RandomFormulaOptions {
   // Operators to draw from; default: all of ! X F G & | -> <-> U R W.
-  std::vector<Op> ops = {Op::kNot,     Op::kNext,  Op::kFinally, Op::kGlobally,
-                         Op::kAnd,     Op::kOr,    Op::kImplies, Op::kEquiv,
-                         Op::kUntil,   Op::kRelease, Op::kWeakUntil};
+  std::vector<Op> ops = {Op::kNot,   Op::kNext,    Op::kFinally,  Op::kGlobally,
+                         Op::kAnd,   Op::kOr,      Op::kImplies,  Op::kEquiv,
+                         Op::kUntil, Op::kRelease, Op::kWeakUntil};
   // Probability that a leaf is `true` or `false` rather than an AP.
   double constant_probability = 0.05;
 };

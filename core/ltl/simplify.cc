@@ -76,15 +76,17 @@ Formula SimplifyNode(const Formula& g, const std::vector<Formula>& k) {
   switch (g.op()) {
     case Op::kTrue:
     case Op::kFalse:
-    case Op::kAp: return g;
-    case Op::kNot: return Formula::Not(k[0]);
+    case Op::kAp:
+      return g;
+    case Op::kNot:
+      return Formula::Not(k[0]);
     case Op::kNext:
       if (SuffixInvariant(k[0])) return k[0];
       return Formula::Next(k[0]);
     case Op::kFinally: {
       const Formula& a = k[0];
-      if (a.op() == Op::kFinally || SuffixInvariant(a)) return a;       // FF a = F a
-      if (a.op() == Op::kUntil) return Formula::Finally(a.child(1));   // F(a U b) = F b
+      if (a.op() == Op::kFinally || SuffixInvariant(a)) return a;     // FF a = F a
+      if (a.op() == Op::kUntil) return Formula::Finally(a.child(1));  // F(a U b) = F b
       if (a.op() == Op::kGlobally && a.child(0).op() == Op::kNext) {  // FGX a = FG a
         return Formula::Finally(Formula::Globally(a.child(0).child(0)));
       }
@@ -92,15 +94,15 @@ Formula SimplifyNode(const Formula& g, const std::vector<Formula>& k) {
     }
     case Op::kGlobally: {
       const Formula& a = k[0];
-      if (a.op() == Op::kGlobally || SuffixInvariant(a)) return a;      // GG a = G a
+      if (a.op() == Op::kGlobally || SuffixInvariant(a)) return a;       // GG a = G a
       if (a.op() == Op::kRelease) return Formula::Globally(a.child(1));  // G(a R b) = G b
-      if (a.op() == Op::kFinally && a.child(0).op() == Op::kNext) {     // GFX a = GF a
+      if (a.op() == Op::kFinally && a.child(0).op() == Op::kNext) {      // GFX a = GF a
         return Formula::Globally(Formula::Finally(a.child(0).child(0)));
       }
       return Formula::Globally(a);
     }
     case Op::kUntil:
-      if (k[1].op() == Op::kFinally) return k[1];        // a U F b = F b
+      if (k[1].op() == Op::kFinally) return k[1];         // a U F b = F b
       if (k[0].is_true()) return Formula::Finally(k[1]);  // true U b = F b
       return Formula::Until(k[0], k[1]);
     case Op::kRelease:
@@ -109,10 +111,12 @@ Formula SimplifyNode(const Formula& g, const std::vector<Formula>& k) {
       return Formula::Release(k[0], k[1]);
     case Op::kWeakUntil:
       if (k[1].is_false()) return Formula::Globally(k[0]);  // a W false = G a
-      if (k[0].is_true()) return Formula::True();            // true W b = true
+      if (k[0].is_true()) return Formula::True();           // true W b = true
       return Formula::WeakUntil(k[0], k[1]);
-    case Op::kImplies: return Formula::Implies(k[0], k[1]);
-    case Op::kEquiv: return Formula::Equiv(k[0], k[1]);
+    case Op::kImplies:
+      return Formula::Implies(k[0], k[1]);
+    case Op::kEquiv:
+      return Formula::Equiv(k[0], k[1]);
     case Op::kAnd:
     case Op::kOr: {
       const bool is_and = g.op() == Op::kAnd;

@@ -8,6 +8,13 @@ ltlcg_library(ltlcg_map
     distance_transform.cc
     labels.cc
     safety.cc
+    pnm.cc
+    class_table.cc
+    ros_map.cc
+    projection.cc
+    octomap_import.cc
+    semantic_octree.cc
+    load.cc
   DEPS
     absl::flat_hash_map absl::flat_hash_set absl::status absl::statusor absl::strings
     nlohmann_json::nlohmann_json yaml-cpp octomap::octomap)

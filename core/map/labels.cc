@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "absl/container/flat_hash_set.h"
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "core/map/distance_transform.h"
@@ -14,67 +15,109 @@ namespace {
 
 constexpr std::uint32_t kUnmapped = std::numeric_limits<std::uint32_t>::max();
 
-struct Box {
-  std::int32_t col0 = std::numeric_limits<std::int32_t>::max(), row0 = col0;
-  std::int32_t col1 = -1, row1 = -1;  // inclusive
-  bool empty() const { return col1 < col0; }
-  void Add(Cell c) {
-    col0 = std::min(col0, c.col);
-    row0 = std::min(row0, c.row);
-    col1 = std::max(col1, c.col);
-    row1 = std::max(row1, c.row);
-  }
+struct Rect {
+  std::int32_t c0, r0, c1, r1;  // inclusive
+  std::int64_t area() const { return std::int64_t{c1 - c0 + 1} * (r1 - r0 + 1); }
 };
 
 // Folds one proposition into the label map: every cell within the radius of a seed gets
-// label_sets[old] + {p}. Seeds are given by a predicate over grid cells inside `box`.
+// label_sets[old] + {p}. Seeds are given as sorted, distinct cell indices plus the same set as a
+// predicate (for building windowed masks).
+//
+// Windows: the seeds' bounding box dilated by the radius m (in whole cells) is the baseline.
+// When the seeds are sparse, square tiles of side T >= 2m are used instead: a tile is active if
+// it lies within m of a seed, and each active tile runs the EDT over itself dilated by m. Every
+// cell within m of a seed lies in an active tile, and every seed within m of a cell lies in that
+// tile's dilated window, so the result is exact; the cheaper of the two plans is used, so the
+// cost never exceeds the dilated bounding box.
 class LabelFolder {
  public:
   LabelFolder(const SemanticGrid& grid, LabelMap& labels) : grid_(grid), labels_(labels) {}
 
   template <typename IsSeed>
-  void Fold(std::uint32_t p, Box box, double radius_m, IsSeed is_seed) {
-    if (box.empty()) return;
-    const double thr = RadiusThresholdCells2(radius_m, grid_.resolution());
-    // Dilate by the largest whole number of cells within the radius, clipped to the map.
-    const double reach = std::floor(std::sqrt(thr));
-    const std::int64_t m =
-        static_cast<std::int64_t>(std::min(reach, static_cast<double>(grid_.width()) +
-                                                      grid_.height()));
-    const std::int32_t c0 = static_cast<std::int32_t>(std::max<std::int64_t>(0, box.col0 - m));
-    const std::int32_t r0 = static_cast<std::int32_t>(std::max<std::int64_t>(0, box.row0 - m));
-    const std::int32_t c1 = static_cast<std::int32_t>(
-        std::min<std::int64_t>(grid_.width() - 1, box.col1 + m));
-    const std::int32_t r1 = static_cast<std::int32_t>(
-        std::min<std::int64_t>(grid_.height() - 1, box.row1 + m));
-    const std::int32_t bw = c1 - c0 + 1, bh = r1 - r0 + 1;
-    const std::size_t area = static_cast<std::size_t>(bw) * bh;
-
+  void Fold(std::uint32_t p, const std::vector<std::int64_t>& seeds, double radius_m,
+            IsSeed is_seed) {
+    if (seeds.empty()) return;
     remap_.assign(labels_.label_sets.size(), kUnmapped);
-    seeds_.assign(area, 0);
-    for (std::int32_t r = r0; r <= r1; ++r) {
-      for (std::int32_t c = c0; c <= c1; ++c) {
-        seeds_[static_cast<std::size_t>(r - r0) * bw + (c - c0)] = is_seed(Cell{c, r}) ? 1 : 0;
-      }
-    }
+    const double thr = RadiusThresholdCells2(radius_m, grid_.resolution());
+    // The largest whole number of cells within the radius, capped by the map size.
+    const std::int64_t w = grid_.width(), h = grid_.height();
+    const std::int64_t m = static_cast<std::int64_t>(
+        std::min(std::floor(std::sqrt(thr)), static_cast<double>(w + h)));
     if (m == 0) {
       // Radius below one cell: only the seeds themselves are near; no transform needed.
-      for (std::size_t i = 0; i < area; ++i) {
-        if (seeds_[i]) Add(p, c0, r0, bw, i);
-      }
+      for (std::int64_t i : seeds) Add(p, i);
       return;
     }
-    dist_.resize(area);
-    SquaredDistanceTransform(bw, bh, seeds_, dist_);
-    for (std::size_t i = 0; i < area; ++i) {
-      if (dist_[i] != kEdtInfinity && static_cast<double>(dist_[i]) <= thr) Add(p, c0, r0, bw, i);
+    Rect box{grid_.width(), grid_.height(), -1, -1};
+    for (std::int64_t i : seeds) {
+      const Cell c = grid_.CellOf(i);
+      box = {std::min(box.c0, c.col), std::min(box.r0, c.row), std::max(box.c1, c.col),
+             std::max(box.r1, c.row)};
+    }
+    const Rect whole = Dilate(box, m);
+    const std::int64_t t = std::max<std::int64_t>(64, 2 * m);
+    const std::int64_t tiles_x = (w + t - 1) / t;
+    tiles_.clear();
+    for (std::int64_t i : seeds) {
+      const Cell c = grid_.CellOf(i);
+      const std::int64_t tx0 = std::max<std::int64_t>(0, c.col - m) / t;
+      const std::int64_t tx1 = std::min<std::int64_t>(w - 1, c.col + m) / t;
+      const std::int64_t ty0 = std::max<std::int64_t>(0, c.row - m) / t;
+      const std::int64_t ty1 = std::min<std::int64_t>(h - 1, c.row + m) / t;
+      for (std::int64_t ty = ty0; ty <= ty1; ++ty) {
+        for (std::int64_t tx = tx0; tx <= tx1; ++tx) tiles_.push_back(ty * tiles_x + tx);
+      }
+    }
+    std::sort(tiles_.begin(), tiles_.end());
+    tiles_.erase(std::unique(tiles_.begin(), tiles_.end()), tiles_.end());
+    const std::int64_t tiled_cost = static_cast<std::int64_t>(tiles_.size()) * (t + 2 * m) * (t + 2 * m);
+    if (tiled_cost >= whole.area()) {
+      Window(p, whole, whole, thr, is_seed);
+      return;
+    }
+    for (std::int64_t id : tiles_) {
+      const auto tc0 = static_cast<std::int32_t>((id % tiles_x) * t);
+      const auto tr0 = static_cast<std::int32_t>((id / tiles_x) * t);
+      const Rect tile{tc0, tr0, static_cast<std::int32_t>(std::min<std::int64_t>(w - 1, tc0 + t - 1)),
+                      static_cast<std::int32_t>(std::min<std::int64_t>(h - 1, tr0 + t - 1))};
+      Window(p, tile, Dilate(tile, m), thr, is_seed);
     }
   }
 
  private:
-  void Add(std::uint32_t p, std::int32_t c0, std::int32_t r0, std::int32_t bw, std::size_t i) {
-    const Cell cell{c0 + static_cast<std::int32_t>(i % bw), r0 + static_cast<std::int32_t>(i / bw)};
-    std::uint32_t& label = labels_.cell_label[static_cast<std::size_t>(grid_.Index(cell))];
+  Rect Dilate(Rect r, std::int64_t m) const {
+    return {static_cast<std::int32_t>(std::max<std::int64_t>(0, r.c0 - m)),
+            static_cast<std::int32_t>(std::max<std::int64_t>(0, r.r0 - m)),
+            static_cast<std::int32_t>(std::min<std::int64_t>(grid_.width() - 1, r.c1 + m)),
+            static_cast<std::int32_t>(std::min<std::int64_t>(grid_.height() - 1, r.r1 + m))};
+  }
+
+  // EDT over `window`; cells of `assign` (inside window) within the threshold get p.
+  template <typename IsSeed>
+  void Window(std::uint32_t p, Rect assign, Rect window, double thr, IsSeed is_seed) {
+    const std::int32_t bw = window.c1 - window.c0 + 1, bh = window.r1 - window.r0 + 1;
+    const std::size_t area = static_cast<std::size_t>(window.area());
+    mask_.resize(area);
+    for (std::int32_t r = window.r0; r <= window.r1; ++r) {
+      std::uint8_t* row = mask_.data() + static_cast<std::size_t>(r - window.r0) * bw;
+      for (std::int32_t c = window.c0; c <= window.c1; ++c) {
+        row[c - window.c0] = is_seed(Cell{c, r}) ? 1 : 0;
+      }
+    }
+    dist_.resize(area);
+    SquaredDistanceTransform(bw, bh, mask_, dist_);
+    for (std::int32_t r = assign.r0; r <= assign.r1; ++r) {
+      const std::int64_t* row = dist_.data() + static_cast<std::size_t>(r - window.r0) * bw;
+      for (std::int32_t c = assign.c0; c <= assign.c1; ++c) {
+        const std::int64_t d = row[c - window.c0];
+        if (d != kEdtInfinity && static_cast<double>(d) <= thr) Add(p, grid_.Index({c, r}));
+      }
+    }
+  }
+
+  void Add(std::uint32_t p, std::int64_t index) {
+    std::uint32_t& label = labels_.cell_label[static_cast<std::size_t>(index)];
     std::uint32_t& to = remap_[label];
     if (to == kUnmapped) {
       // Propositions are folded in increasing index order, so appending keeps sets sorted, and
@@ -89,8 +132,9 @@ class LabelFolder {
 
   const SemanticGrid& grid_;
   LabelMap& labels_;
-  std::vector<std::uint32_t> remap_;
-  std::vector<std::uint8_t> seeds_;
+  std::vector<std::uint32_t> remap_;  // old label id -> new id, for the current proposition
+  std::vector<std::int64_t> tiles_;
+  std::vector<std::uint8_t> mask_;
   std::vector<std::int64_t> dist_;
 };
 
@@ -128,13 +172,13 @@ absl::StatusOr<LabelMap> ComputeLabels(const SemanticGrid& grid) {
   labels.label_sets.emplace_back();  // label 0 = {}
   labels.cell_label.assign(static_cast<std::size_t>(grid.num_cells()), 0);
 
-  // One pass over the map for the bounding box of every class (indexed like classes()).
+  // One pass over the map collects the cells of every class (indexed like classes()).
   const auto& classes = grid.classes();
-  std::vector<Box> class_box(classes.size());
-  for (std::int32_t r = 0; r < grid.height(); ++r) {
-    for (std::int32_t c = 0; c < grid.width(); ++c) {
-      const SemanticClass& cls = grid.ClassById(grid.ClassIdAt({c, r}));
-      class_box[static_cast<std::size_t>(&cls - classes.data())].Add({c, r});
+  std::vector<std::vector<std::int64_t>> class_cells(classes.size());
+  for (std::int64_t i = 0; i < grid.num_cells(); ++i) {
+    const SemanticClass& cls = grid.ClassById(grid.cells()[static_cast<std::size_t>(i)]);
+    if (cls.reserved == Reserved::kNone) {
+      class_cells[static_cast<std::size_t>(&cls - classes.data())].push_back(i);
     }
   }
 
@@ -144,27 +188,19 @@ absl::StatusOr<LabelMap> ComputeLabels(const SemanticGrid& grid) {
     const SemanticClass& cls = classes[k];
     if (cls.reserved != Reserved::kNone) continue;
     const std::int32_t id = cls.id;
-    folder.Fold(p++, class_box[k], cls.radius,
-                [&](Cell c) { return grid.ClassIdAt(c) == id; });
+    folder.Fold(p++, class_cells[k], cls.radius, [&](Cell c) { return grid.ClassIdAt(c) == id; });
+    std::vector<std::int64_t>().swap(class_cells[k]);
   }
-  std::vector<std::uint8_t> mark;
+  absl::flat_hash_set<std::int64_t> members;
+  std::vector<std::int64_t> seeds;
   for (const ObjectInstance& o : grid.objects()) {
-    Box box;
-    for (Cell c : o.cells) box.Add(c);
-    if (!box.empty()) {
-      // The object's cells as a mask over its own bounding box only.
-      const std::int32_t bw = box.col1 - box.col0 + 1;
-      mark.assign(static_cast<std::size_t>(bw) * (box.row1 - box.row0 + 1), 0);
-      for (Cell c : o.cells) {
-        mark[static_cast<std::size_t>(c.row - box.row0) * bw + (c.col - box.col0)] = 1;
-      }
-      folder.Fold(p, box, o.radius, [&](Cell c) {
-        return c.col >= box.col0 && c.col <= box.col1 && c.row >= box.row0 &&
-               c.row <= box.row1 &&
-               mark[static_cast<std::size_t>(c.row - box.row0) * bw + (c.col - box.col0)];
-      });
-    }
-    ++p;
+    seeds.clear();
+    for (Cell c : o.cells) seeds.push_back(grid.Index(c));
+    std::sort(seeds.begin(), seeds.end());
+    seeds.erase(std::unique(seeds.begin(), seeds.end()), seeds.end());
+    members.clear();
+    members.insert(seeds.begin(), seeds.end());
+    folder.Fold(p++, seeds, o.radius, [&](Cell c) { return members.contains(grid.Index(c)); });
   }
   Compact(labels);
   return labels;

@@ -4,9 +4,12 @@
 //
 // Algorithm: per proposition, an exact squared EDT (distance_transform.h) over only the
 // bounding box of its cells dilated by its radius, so the cost is linear in that area, not in
-// the map. The per-proposition results are folded into one per-cell label id through a small
-// old-id -> new-id table (label sets grow by one proposition at a time), so no per-proposition
-// full-map mask is ever materialised. Total: O(N + sum_p area(box_p)) time, O(N) memory.
+// the map; for sparse seeds the box is further cut into tiles of side >= 2 x radius, and only
+// tiles within the radius of a seed are transformed (each over itself dilated by the radius),
+// whichever plan is cheaper. The per-proposition results are folded into one per-cell label id
+// through a small old-id -> new-id table (label sets grow by one proposition at a time), so no
+// per-proposition full-map mask is ever materialised.
+// Total: O(N + sum_p min(area(box_p), tiles_p)) time, O(N) memory.
 //
 // Boundary rule: the squared distance in cells^2 (an exact integer) is compared with
 // (r_p / resolution)^2 * (1 + 1e-9). The relative epsilon only absorbs the rounding of the

@@ -24,9 +24,9 @@ struct NodeRecord {
 // (state, padded cell) -> record, paged per state.
 class NodeTable {
  public:
-  NodeTable(std::int32_t num_states, std::size_t padded_size)
-      : pages_(num_states,
-               std::vector<std::unique_ptr<NodeRecord[]>>((padded_size >> kPageBits) + 1)) {}
+  NodeTable(std::int32_t num_states, std::size_t padded_size) : pages_(num_states) {
+    for (auto& state_pages : pages_) state_pages.resize((padded_size >> kPageBits) + 1);
+  }
 
   NodeRecord& Get(StateId q, PaddedIndex p) {
     auto& page = pages_[q][p >> kPageBits];

@@ -2,6 +2,7 @@
 // prepared once (labels, safe cells) and published into the session durably.
 #include <chrono>
 
+#include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "core/map/map_json.h"
 #include "server/grpc/convert.h"
@@ -45,6 +46,17 @@ grpc::Status CheckMargin(double margin) {
   return grpc::Status::OK;
 }
 
+// core/map reports a map over --max_map_cells as INVALID_ARGUMENT ("... over the limit of N");
+// the service contract calls limits RESOURCE_EXHAUSTED.
+absl::StatusOr<map::SemanticGrid> LimitsAsResourceExhausted(
+    absl::StatusOr<map::SemanticGrid> grid) {
+  if (!grid.ok() && grid.status().code() == absl::StatusCode::kInvalidArgument &&
+      absl::StrContains(grid.status().message(), "over the limit")) {
+    return absl::ResourceExhaustedError(grid.status().message());
+  }
+  return grid;
+}
+
 // Decodes map bytes of `format` into a grid.
 absl::StatusOr<map::SemanticGrid> DecodeMap(const ServiceEnv& env, pb::MapFormat format,
                                             const std::string& data,
@@ -53,7 +65,7 @@ absl::StatusOr<map::SemanticGrid> DecodeMap(const ServiceEnv& env, pb::MapFormat
   switch (format) {
     case pb::MAP_FORMAT_UNSPECIFIED:
     case pb::MAP_FORMAT_GRID_JSON:
-      return map::ParseMapJson(data, Limits(env));
+      return LimitsAsResourceExhausted(map::ParseMapJson(data, Limits(env)));
     default:
       return absl::UnimplementedError("OctoMap upload is not available in this build");
   }

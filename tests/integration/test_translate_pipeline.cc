@@ -297,7 +297,8 @@ TEST_F(TranslatePipeline, EvalTiersAgainstTheDemoFixtures) {
   ASSERT_EQ(direct.exit_code, 0) << direct.out;
   auto d = nlohmann::json::parse(direct.out);
   EXPECT_EQ(d["mode"], "direct");
-  EXPECT_GE(d["total"]["correct"].get<int>(), 9);
+  EXPECT_EQ(d["total"]["correct"], 10);
+  EXPECT_EQ(d["total"]["syntactic_failure"], 0);
 }
 
 }  // namespace

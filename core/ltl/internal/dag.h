@@ -11,7 +11,7 @@
 namespace ltlcg::ltl::internal {
 
 struct Dag {
-  std::vector<Formula> nodes;                            // children before parents
+  std::vector<Formula> nodes;                             // children before parents
   absl::flat_hash_map<std::uint64_t, std::size_t> index;  // Formula::id() -> position in nodes
   std::size_t IndexOf(const Formula& f) const { return index.at(f.id()); }
 };

@@ -57,7 +57,9 @@ absl::Status SyntaxError(std::size_t pos, std::string_view message) {
 std::string DescribeToken(std::string_view token, bool is_name) {
   if (token.empty()) return "end of input";
   if (token.size() > 40) token = token.substr(0, 40);
-  if (is_name) return token[0] == '"' ? absl::StrCat("name ", Sv(token)) : absl::StrCat("name '", Sv(token), "'");
+  if (is_name)
+    return token[0] == '"' ? absl::StrCat("name ", Sv(token))
+                           : absl::StrCat("name '", Sv(token), "'");
   if (token.size() == 1 && (static_cast<unsigned char>(token[0]) < 0x20 ||
                             static_cast<unsigned char>(token[0]) >= 0x7f)) {
     return absl::StrFormat("character 0x%02x", static_cast<unsigned char>(token[0]));
@@ -66,8 +68,8 @@ std::string DescribeToken(std::string_view token, bool is_name) {
 }
 
 absl::Status DepthError(std::size_t pos, const ParseLimits& limits) {
-  return SyntaxError(pos, absl::StrCat("formula nested deeper than the limit of ",
-                                       limits.max_depth, " (max_depth)"));
+  return SyntaxError(pos, absl::StrCat("formula nested deeper than the limit of ", limits.max_depth,
+                                       " (max_depth)"));
 }
 
 absl::Status NodesError(std::size_t pos, const ParseLimits& limits) {

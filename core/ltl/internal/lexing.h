@@ -31,8 +31,7 @@ std::size_t IdentifierLength(std::string_view text, std::size_t pos);
 // Reads the double-quoted name starting at text[pos] == '"'. On success sets *end to the
 // index after the closing quote and *name to the unescaped name; `\"` and `\\` are the only
 // escapes, a backslash before any other character stands for itself.
-absl::Status LexQuoted(std::string_view text, std::size_t pos, std::size_t* end,
-                       std::string* name);
+absl::Status LexQuoted(std::string_view text, std::size_t pos, std::size_t* end, std::string* name);
 
 // Appends name double-quoted and escaped.
 void AppendQuoted(std::string_view name, std::string* out);

@@ -64,9 +64,9 @@ TEST(Dialects, LettersArePropositionsInPrefixDialects) {
                          Formula::Globally(Formula::Not(Formula::Ap("R")))));
   ParseOptions pick = *DatasetDialect("pick");
   EXPECT_EQ(*ParseFormula("G & U S ! R F R", pick),
-            Formula::Globally(Formula::And(
-                Formula::Until(Formula::Ap("S"), Formula::Not(Formula::Ap("R"))),
-                Formula::Finally(Formula::Ap("R")))));
+            Formula::Globally(
+                Formula::And(Formula::Until(Formula::Ap("S"), Formula::Not(Formula::Ap("R"))),
+                             Formula::Finally(Formula::Ap("R")))));
   ParseOptions drone = *DatasetDialect("drone");
   EXPECT_EQ(*ParseFormula("~ ( purple_room ) U ( third_floor )", drone),
             Formula::Until(Formula::Not(Formula::Ap("purple_room")), Formula::Ap("third_floor")));

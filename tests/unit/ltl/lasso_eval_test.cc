@@ -16,9 +16,11 @@ Formula P(std::string_view text) {
 // "a,b;;c" -> {{a,b},{},{c}} (the CLI's word syntax).
 std::vector<Letter> Word(std::string_view text) {
   std::vector<Letter> word;
-  for (absl::string_view letter : absl::StrSplit(absl::string_view(text.data(), text.size()), ';')) {
+  for (absl::string_view letter :
+       absl::StrSplit(absl::string_view(text.data(), text.size()), ';')) {
     Letter l;
-    for (absl::string_view ap : absl::StrSplit(letter, ',', absl::SkipEmpty())) l.emplace_back(ap.data(), ap.size());
+    for (absl::string_view ap : absl::StrSplit(letter, ',', absl::SkipEmpty()))
+      l.emplace_back(ap.data(), ap.size());
     word.push_back(std::move(l));
   }
   return word;

@@ -113,7 +113,8 @@ TEST(SpotParser, DroneDatasetSyntax) {
 }
 
 TEST(SpotParser, ErrorsNameColumnAndExpectation) {
-  EXPECT_EQ(Error("F (a & b"), "column 9: expected ')' to close '(' at column 3, found end of input");
+  EXPECT_EQ(Error("F (a & b"),
+            "column 9: expected ')' to close '(' at column 3, found end of input");
   EXPECT_EQ(Error("a &"), "column 4: expected a formula after '&' at column 3, found end of input");
   EXPECT_EQ(Error(""), "column 1: expected a formula, found end of input");
   EXPECT_EQ(Error("a b"), "column 3: expected a binary operator or end of input, found name 'b'");

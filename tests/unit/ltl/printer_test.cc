@@ -50,8 +50,8 @@ TEST(ToSpot, ConstantsAndToString) {
 }
 
 TEST(ToSpot, QuotesNamesThatAreNotPlainIdentifiers) {
-  for (const char* name : {"X", "F", "G", "U", "R", "W", "true", "false", "GF", "XXX", "a b",
-                           "1", "", "q\"x", "back\\slash", "-x"}) {
+  for (const char* name : {"X", "F", "G", "U", "R", "W", "true", "false", "GF", "XXX", "a b", "1",
+                           "", "q\"x", "back\\slash", "-x"}) {
     const Formula f = Formula::Finally(A(name));
     const std::string text = ToSpot(f);
     EXPECT_EQ(Spot(text), f) << name << " printed as " << text;
@@ -74,6 +74,33 @@ TEST(ToLbt, PrefixForms) {
   EXPECT_EQ(ToLbt(Formula::And(A("X"), A("t"))), "& \"X\" \"t\"");
   EXPECT_EQ(ToLbt(A("R")), "\"R\"");
   EXPECT_EQ(ToLbt(A("true")), "true");
+}
+
+// A formula exactly at the default depth limit prints to text that parses back under the
+// default limits; one level more is rejected.
+TEST(Printers, DepthLimitFormulasRoundTripWithDefaultLimits) {
+  for (int shape = 0; shape < 4; ++shape) {
+    Formula f = A("a");
+    while (f.depth() < 1000) {
+      const Formula b = A(f.depth() % 2 ? "b" : "c");
+      switch ((shape + f.depth()) % 4) {
+        case 0: f = Formula::Finally(f); break;
+        case 1: f = Formula::And(b, f); break;
+        case 2: f = Formula::Until(f, b); break;
+        default: f = Formula::Or(f, Formula::Not(b)); break;
+      }
+    }
+    ASSERT_EQ(f.depth(), 1000u);
+    absl::StatusOr<Formula> s = ParseFormula(ToSpot(f), Syntax::kSpot);
+    absl::StatusOr<Formula> l = ParseFormula(ToLbt(f), Syntax::kLbt);
+    ASSERT_TRUE(s.ok()) << s.status();
+    ASSERT_TRUE(l.ok()) << l.status();
+    EXPECT_EQ(*s, f);
+    EXPECT_EQ(*l, f);
+    const Formula deeper = Formula::Next(f);
+    EXPECT_FALSE(ParseFormula(ToSpot(deeper), Syntax::kSpot).ok());
+    EXPECT_FALSE(ParseFormula(ToLbt(deeper), Syntax::kLbt).ok());
+  }
 }
 
 TEST(Printers, DeepFormulasDoNotRecurse) {

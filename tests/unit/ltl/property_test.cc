@@ -97,8 +97,8 @@ TEST(Property, NnfAndSimplifyPreserveTruth) {
     for (int k = 0; k < 8; ++k) {
       const Lasso w = RandomLasso(rng, kAps);
       const bool expected = Eval(f, w);
-      ASSERT_EQ(Eval(nnf, w), expected) << ToSpot(f) << " vs NNF " << ToSpot(nnf) << " on "
-                                        << Show(w);
+      ASSERT_EQ(Eval(nnf, w), expected)
+          << ToSpot(f) << " vs NNF " << ToSpot(nnf) << " on " << Show(w);
       ASSERT_EQ(Eval(simple, w), expected)
           << ToSpot(f) << " vs simplified " << ToSpot(simple) << " on " << Show(w);
       ASSERT_EQ(Eval(simple_nnf, w), expected)
@@ -111,8 +111,8 @@ TEST(Property, NnfAndSimplifyPreserveTruth) {
 TEST(Property, SimplifyRulesOnTargetedFormulas) {
   std::mt19937_64 rng(7);
   RandomFormulaOptions temporal;
-  temporal.ops = {Op::kFinally, Op::kGlobally, Op::kNext, Op::kUntil, Op::kRelease,
-                  Op::kWeakUntil, Op::kAnd, Op::kOr, Op::kNot};
+  temporal.ops = {Op::kFinally,   Op::kGlobally, Op::kNext, Op::kUntil, Op::kRelease,
+                  Op::kWeakUntil, Op::kAnd,      Op::kOr,   Op::kNot};
   temporal.constant_probability = 0.2;
   for (int n = 0; n < 3000; ++n) {
     const Formula f = RandomFormula(rng, {"a", "b"}, 2 + n % 12, temporal);
@@ -154,8 +154,8 @@ TEST(Property, LassoEvaluatorSatisfiesLtlLaws) {
     for (int k = 0; k < 6; ++k) {
       const Lasso w = RandomLasso(rng, kAps);
       for (const auto& [lhs, rhs] : laws) {
-        ASSERT_EQ(Eval(lhs, w), Eval(rhs, w)) << ToSpot(lhs) << " vs " << ToSpot(rhs) << " on "
-                                              << Show(w);
+        ASSERT_EQ(Eval(lhs, w), Eval(rhs, w))
+            << ToSpot(lhs) << " vs " << ToSpot(rhs) << " on " << Show(w);
       }
     }
   }

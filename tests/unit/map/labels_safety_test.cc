@@ -203,6 +203,55 @@ TEST(LabelsTest, MatchesBruteForceDefinitionOnRandomMaps) {
   }
 }
 
+// Large sparse maps exercise the tiled plan (tiles of 64+ cells); checked against stamping a
+// disk around every seed in metric coordinates.
+TEST(LabelsTest, TiledPlanMatchesDiskStampingOnLargeSparseMaps) {
+  std::mt19937_64 rng(23);
+  for (int trial = 0; trial < 6; ++trial) {
+    const int w = 150 + static_cast<int>(rng() % 200), h = 100 + static_cast<int>(rng() % 200);
+    const double res = 0.5;
+    std::vector<SemanticClass> cls = {{0, "free", true, 0, Reserved::kNone}};
+    for (int k = 0; k < 3; ++k) {
+      cls.push_back({1 + k, "c" + std::to_string(k), false,
+                     res * static_cast<double>(1 + rng() % 40) / 2, Reserved::kNone});
+    }
+    std::vector<std::int32_t> cells(static_cast<std::size_t>(w) * h, 0);
+    for (int k = 0; k < 3; ++k) {
+      // A few small blobs per class, some at the map border.
+      for (int b = 0; b < 1 + static_cast<int>(rng() % 6); ++b) {
+        const int c0 = static_cast<int>(rng() % w), r0 = static_cast<int>(rng() % h);
+        for (int dr = 0; dr < 3; ++dr)
+          for (int dc = 0; dc < 4; ++dc)
+            if (c0 + dc < w && r0 + dr < h) cells[static_cast<std::size_t>(r0 + dr) * w + c0 + dc] = 1 + k;
+      }
+    }
+    ObjectInstance obj{"target", {{0, 0}, {w - 1, h - 1}, {w / 2, h / 2}, {w / 2, h / 2}}, 3.2};
+    auto g = SemanticGrid::Create(w, h, res, 0, 0, cls, cells, {obj});
+    ASSERT_TRUE(g.ok()) << g.status();
+    auto l = ComputeLabels(*g);
+    ASSERT_TRUE(l.ok());
+    std::vector<std::set<std::string>> want(static_cast<std::size_t>(w) * h);
+    auto stamp = [&](Cell y, double radius, const std::string& name) {
+      const int reach = static_cast<int>(radius / res) + 1;
+      for (int dr = -reach; dr <= reach; ++dr)
+        for (int dc = -reach; dc <= reach; ++dc) {
+          const Cell x{y.col + dc, y.row + dr};
+          if (!g->InBounds(x)) continue;
+          if (res * std::sqrt(dc * dc + dr * dr) <= radius + 1e-9) {
+            want[static_cast<std::size_t>(g->Index(x))].insert(name);
+          }
+        }
+    };
+    for (int i = 0; i < w * h; ++i) {
+      if (cells[i] != 0) stamp(g->CellOf(i), cls[cells[i]].radius, cls[cells[i]].name);
+    }
+    for (Cell c : obj.cells) stamp(c, obj.radius, obj.name);
+    for (int i = 0; i < w * h; ++i) {
+      ASSERT_EQ(LabelAt(*l, *g, g->CellOf(i)), want[i]) << "trial " << trial << " cell " << i;
+    }
+  }
+}
+
 std::vector<std::uint8_t> BruteForceSafe(const SemanticGrid& g, double margin) {
   std::vector<std::uint8_t> out(static_cast<std::size_t>(g.num_cells()), 0);
   const int reach = static_cast<int>(std::ceil(margin / g.resolution())) + 1;

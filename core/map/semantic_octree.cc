@@ -1,0 +1,185 @@
+// Semantic octree fusion by ray casting and per-voxel class votes; see semantic_octree.h.
+#include "core/map/semantic_octree.h"
+
+#include <cmath>
+#include <utility>
+
+#include "absl/status/status.h"
+#include "absl/strings/str_cat.h"
+#include "octomap/OcTree.h"
+
+namespace ltlcg::map {
+
+SemanticOctree::SemanticOctree(SemanticOctree&&) noexcept = default;
+SemanticOctree& SemanticOctree::operator=(SemanticOctree&&) noexcept = default;
+SemanticOctree::~SemanticOctree() = default;
+
+absl::StatusOr<SemanticOctree> SemanticOctree::Create(const SemanticOctreeOptions& options) {
+  if (!std::isfinite(options.resolution) || options.resolution < 1e-4 ||
+      options.resolution > 1e3) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "semantic octree: resolution must be in [1e-4, 1e3] metres, got ", options.resolution));
+  }
+  if (std::isnan(options.max_range)) {
+    return absl::InvalidArgumentError("semantic octree: max_range is NaN");
+  }
+  // Validate the class table the same way a grid would (unique ids and names, radii).
+  ImportClasses classes = MakeImportClasses(options.classes);
+  auto check = SemanticGrid::Create(1, 1, options.resolution, 0, 0, classes.classes,
+                                    {classes.unknown_id}, {});
+  if (!check.ok()) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("semantic octree: class table: ", check.status().message()));
+  }
+  SemanticOctree t;
+  t.options_ = options;
+  t.classes_ = std::move(classes);
+  t.tree_ = std::make_unique<octomap::OcTree>(options.resolution);
+  return t;
+}
+
+absl::Status SemanticOctree::InsertScan(const std::vector<LabelledPoint>& points,
+                                        const std::array<double, 3>& origin) {
+  if (static_cast<std::int64_t>(points.size()) > options_.max_points_per_scan) {
+    return absl::InvalidArgumentError(absl::StrCat("scan has ", points.size(),
+                                                   " points, over the limit of ",
+                                                   options_.max_points_per_scan));
+  }
+  octomap::OcTreeKey key;
+  const octomap::point3d o(static_cast<float>(origin[0]), static_cast<float>(origin[1]),
+                           static_cast<float>(origin[2]));
+  if (!std::isfinite(origin[0]) || !std::isfinite(origin[1]) || !std::isfinite(origin[2]) ||
+      !tree_->coordToKeyChecked(o, key)) {
+    return absl::InvalidArgumentError(absl::StrCat("scan: sensor origin (", origin[0], ", ",
+                                                   origin[1], ", ", origin[2],
+                                                   ") is not finite or outside the octree"));
+  }
+  absl::flat_hash_set<std::int32_t> known;
+  for (const SemanticClass& c : classes_.classes) known.insert(c.id);
+  octomap::Pointcloud cloud;
+  cloud.reserve(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const LabelledPoint& p = points[i];
+    const octomap::point3d q(static_cast<float>(p.x), static_cast<float>(p.y),
+                             static_cast<float>(p.z));
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) ||
+        !tree_->coordToKeyChecked(q, key)) {
+      return absl::InvalidArgumentError(absl::StrCat("scan: point ", i, " (", p.x, ", ", p.y,
+                                                     ", ", p.z,
+                                                     ") is not finite or outside the octree"));
+    }
+    if (!known.contains(p.class_id)) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("scan: point ", i, " has unknown class id ", p.class_id));
+    }
+    cloud.push_back(q);
+  }
+  // All checks passed: from here on the scan is applied in full.
+  tree_->insertPointCloud(cloud, o, options_.max_range, /*lazy_eval=*/false,
+                          /*discretize=*/false);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const octomap::point3d& q = cloud[i];
+    // Beyond max_range OctoMap only carves free space; such points mark nothing occupied.
+    if (options_.max_range > 0 && (q - o).norm() > options_.max_range) continue;
+    key = tree_->coordToKey(q);
+    auto& v = votes_[PackKey(key[0], key[1], key[2])];
+    bool found = false;
+    for (auto& [id, count] : v) {
+      if (id == points[i].class_id) {
+        ++count;
+        found = true;
+        break;
+      }
+    }
+    if (!found) v.emplace_back(points[i].class_id, 1);
+  }
+  return absl::OkStatus();
+}
+
+std::optional<std::int32_t> SemanticOctree::Winner(std::uint64_t key) const {
+  auto it = votes_.find(key);
+  if (it == votes_.end()) return std::nullopt;
+  std::optional<std::pair<std::int32_t, std::uint32_t>> best;
+  for (const auto& [id, count] : it->second) {
+    if (!best || count > best->second || (count == best->second && id < best->first)) {
+      best = {id, count};
+    }
+  }
+  return best->first;
+}
+
+SemanticOctree::VoxelState SemanticOctree::StateAt(double x, double y, double z) const {
+  const octomap::OcTreeNode* n = tree_->search(x, y, z);
+  if (!n) return VoxelState::kUnknown;
+  return tree_->isNodeOccupied(n) ? VoxelState::kOccupied : VoxelState::kFree;
+}
+
+std::optional<std::int32_t> SemanticOctree::ClassAt(double x, double y, double z) const {
+  octomap::OcTreeKey key;
+  if (!tree_->coordToKeyChecked(x, y, z, key)) return std::nullopt;
+  const octomap::OcTreeNode* n = tree_->search(key);
+  if (!n || !tree_->isNodeOccupied(n)) return std::nullopt;
+  return Winner(PackKey(key[0], key[1], key[2]));
+}
+
+std::vector<std::pair<std::int32_t, std::uint32_t>> SemanticOctree::VotesAt(double x, double y,
+                                                                            double z) const {
+  octomap::OcTreeKey key;
+  if (!tree_->coordToKeyChecked(x, y, z, key)) return {};
+  auto it = votes_.find(PackKey(key[0], key[1], key[2]));
+  if (it == votes_.end()) return {};
+  return it->second;
+}
+
+VoxelSource SemanticOctree::Voxels() const {
+  VoxelSource src;
+  src.resolution = tree_->getResolution();
+  double min_z = 0, max_z = 0;
+  tree_->getMetricMin(src.min_x, src.min_y, min_z);
+  tree_->getMetricMax(src.max_x, src.max_y, max_z);
+  src.classes = options_.classes;
+  src.for_each_voxel = [this](const std::function<void(const Voxel&)>& visit) {
+    // Occupancy from the leaves (pruned leaves included) ...
+    for (auto it = tree_->begin_leafs(), end = tree_->end_leafs(); it != end; ++it) {
+      Voxel v;
+      v.x = it.getX();
+      v.y = it.getY();
+      v.z = it.getZ();
+      v.size = it.getSize();
+      v.occupied = tree_->isNodeOccupied(*it);
+      visit(v);
+    }
+    // ... and the classes from the votes, at full resolution, for voxels still occupied (later
+    // rays may have carved a voxel free; its old votes then no longer count).
+    for (const auto& [packed, counts] : votes_) {
+      const std::optional<std::int32_t> id = Winner(packed);
+      if (!id || !classes_.IsSemantic(*id)) continue;
+      const octomap::OcTreeKey key(static_cast<std::uint16_t>(packed & 0xffff),
+                                   static_cast<std::uint16_t>((packed >> 16) & 0xffff),
+                                   static_cast<std::uint16_t>((packed >> 32) & 0xffff));
+      const octomap::OcTreeNode* n = tree_->search(key);
+      if (!n || !tree_->isNodeOccupied(n)) continue;
+      const octomap::point3d c = tree_->keyToCoord(key);
+      Voxel v;
+      v.x = c.x();
+      v.y = c.y();
+      v.z = c.z();
+      v.size = tree_->getResolution();
+      v.occupied = true;
+      v.labelled = true;
+      v.class_id = *id;
+      visit(v);
+    }
+  };
+  return src;
+}
+
+absl::StatusOr<SemanticGrid> SemanticOctree::Project(const ProjectionOptions& options,
+                                                     const MapLimits& limits) const {
+  if (tree_->size() == 0) {
+    return absl::FailedPreconditionError("semantic octree: no scan has been fused yet");
+  }
+  return ProjectToGrid(Voxels(), options, limits);
+}
+
+}  // namespace ltlcg::map

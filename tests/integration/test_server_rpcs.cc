@@ -1,0 +1,373 @@
+// ltlcg-server, one RPC at a time: every method of PlannerService and every status code the
+// contract names, over real gRPC on loopback with the mock LLM behind Translate.
+#include "google/rpc/status.pb.h"
+#include "tests/integration/test_server_fixture.h"
+
+namespace ltlcg::server_test {
+namespace {
+
+class ServerRpcs : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new TempDir();
+    server_ = new Server(*dir_, {.flags = {"--max_map_cells", "5000", "--max_formula_nodes", "50",
+                                           "--max_instruction_bytes", "200",
+                                           "--max_message_bytes", "1048576"}});
+  }
+  static void TearDownTestSuite() {
+    delete server_;
+    delete dir_;
+  }
+  pb::PlannerService::Stub& stub() { return server_->stub(); }
+  static TempDir* dir_;
+  static Server* server_;
+};
+TempDir* ServerRpcs::dir_ = nullptr;
+Server* ServerRpcs::server_ = nullptr;
+
+TEST_F(ServerRpcs, SessionLifecycle) {
+  pb::CreateSessionRequest create;
+  create.set_name("lab");
+  create.set_safety_margin_m(0.25);
+  pb::Session s;
+  ASSERT_TRUE(stub().CreateSession(Ctx().get(), create, &s).ok());
+  EXPECT_EQ(s.session_id().size(), 32u);
+  EXPECT_EQ(s.name(), "lab");
+  EXPECT_DOUBLE_EQ(s.safety_margin_m(), 0.25);
+  EXPECT_FALSE(s.has_map());
+
+  pb::GetSessionRequest get;
+  get.set_session_id(s.session_id());
+  pb::Session got;
+  ASSERT_TRUE(stub().GetSession(Ctx().get(), get, &got).ok());
+  EXPECT_EQ(got.session_id(), s.session_id());
+
+  pb::ListSessionsResponse list;
+  ASSERT_TRUE(stub().ListSessions(Ctx().get(), {}, &list).ok());
+  bool found = false;
+  for (const auto& x : list.sessions()) found |= x.session_id() == s.session_id();
+  EXPECT_TRUE(found);
+
+  pb::DeleteSessionRequest del;
+  del.set_session_id(s.session_id());
+  pb::DeleteSessionResponse dr;
+  ASSERT_TRUE(stub().DeleteSession(Ctx().get(), del, &dr).ok());
+  EXPECT_EQ(stub().GetSession(Ctx().get(), get, &got).error_code(), grpc::StatusCode::NOT_FOUND);
+  EXPECT_EQ(stub().DeleteSession(Ctx().get(), del, &dr).error_code(),
+            grpc::StatusCode::NOT_FOUND);
+  create.set_safety_margin_m(-1);
+  EXPECT_EQ(stub().CreateSession(Ctx().get(), create, &s).error_code(),
+            grpc::StatusCode::INVALID_ARGUMENT);
+}
+
+TEST_F(ServerRpcs, UploadMapValidatesAndReportsTheMap) {
+  const std::string id = NewRoomSession(stub(), RoomMap());
+  pb::GetSessionRequest get;
+  get.set_session_id(id);
+  pb::Session s;
+  ASSERT_TRUE(stub().GetSession(Ctx().get(), get, &s).ok());
+  ASSERT_TRUE(s.has_map());
+  EXPECT_EQ(s.map().width(), 20);
+  EXPECT_EQ(s.map().height(), 10);
+  EXPECT_EQ(std::vector<std::string>(s.map().propositions().begin(), s.map().propositions().end()),
+            (std::vector<std::string>{"hazard", "goal", "dock"}));
+  EXPECT_EQ(s.map().version(), 1);
+  EXPECT_EQ(s.map().num_safe_cells(), 18 * 8);
+  EXPECT_EQ(s.map().source(), "grid_json");
+
+  pb::UploadMapRequest up;
+  pb::UploadMapResponse resp;
+  up.set_session_id(id);
+  up.set_grid_json(R"({"resolution":1,"width":2,"height":2,"classes":[{"id":0,"name":"free"}],"cells":[0,0,0]})");
+  grpc::Status st = stub().UploadMap(Ctx().get(), up, &resp);
+  EXPECT_EQ(st.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_NE(st.error_message().find("cells"), std::string::npos) << st.error_message();
+  up.set_grid_json("{not json");
+  EXPECT_EQ(stub().UploadMap(Ctx().get(), up, &resp).error_code(),
+            grpc::StatusCode::INVALID_ARGUMENT);
+  // Over --max_map_cells (5000).
+  up.set_grid_json(R"({"resolution":1,"width":100,"height":100,"classes":[{"id":0,"name":"free"}],"cells":[]})");
+  EXPECT_EQ(stub().UploadMap(Ctx().get(), up, &resp).error_code(),
+            grpc::StatusCode::RESOURCE_EXHAUSTED);
+  // Nothing changed.
+  ASSERT_TRUE(stub().GetSession(Ctx().get(), get, &s).ok());
+  EXPECT_EQ(s.map().version(), 1);
+  up.clear_grid_json();
+  EXPECT_EQ(stub().UploadMap(Ctx().get(), up, &resp).error_code(),
+            grpc::StatusCode::INVALID_ARGUMENT);
+  up.set_session_id(std::string(32, '0'));
+  up.set_grid_json(RoomMap());
+  EXPECT_EQ(stub().UploadMap(Ctx().get(), up, &resp).error_code(), grpc::StatusCode::NOT_FOUND);
+  // Bigger than --max_message_bytes (1 MiB): refused by gRPC itself.
+  up.set_grid_json(std::string(2 << 20, ' ') + RoomMap());
+  EXPECT_EQ(stub().UploadMap(Ctx().get(), up, &resp).error_code(),
+            grpc::StatusCode::RESOURCE_EXHAUSTED);
+}
+
+TEST_F(ServerRpcs, UploadMapStreamConcatenatesChunks) {
+  pb::Session s;
+  ASSERT_TRUE(stub().CreateSession(Ctx().get(), {}, &s).ok());
+  const std::string json = RoomMap({});
+  pb::UploadMapResponse resp;
+  auto ctx = Ctx();
+  auto writer = stub().UploadMapStream(ctx.get(), &resp);
+  pb::UploadMapChunk chunk;
+  chunk.mutable_header()->set_session_id(s.session_id());
+  chunk.mutable_header()->set_format(pb::MAP_FORMAT_GRID_JSON);
+  chunk.mutable_header()->set_total_bytes(json.size());
+  for (std::size_t off = 0; off < json.size(); off += 97) {
+    chunk.set_data(json.substr(off, 97));
+    ASSERT_TRUE(writer->Write(chunk));
+    chunk.clear_header();
+  }
+  writer->WritesDone();
+  grpc::Status st = writer->Finish();
+  ASSERT_TRUE(st.ok()) << st.error_message();
+  EXPECT_EQ(resp.map().width(), 20);
+  EXPECT_EQ(resp.map().propositions_size(), 2) << "no hazard cells: only goal and dock";
+
+  // A truncated stream (announced size not reached) changes nothing.
+  auto ctx2 = Ctx();
+  auto w2 = stub().UploadMapStream(ctx2.get(), &resp);
+  chunk.mutable_header()->set_session_id(s.session_id());
+  chunk.mutable_header()->set_total_bytes(json.size());
+  chunk.set_data(json.substr(0, 100));
+  ASSERT_TRUE(w2->Write(chunk));
+  w2->WritesDone();
+  EXPECT_EQ(w2->Finish().error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  pb::GetSessionRequest get;
+  get.set_session_id(s.session_id());
+  ASSERT_TRUE(stub().GetSession(Ctx().get(), get, &s).ok());
+  EXPECT_EQ(s.map().version(), 1);
+}
+
+TEST_F(ServerRpcs, PlanAFormula) {
+  const std::string id = NewRoomSession(stub(), RoomMap());
+  pb::PlanRequest req;
+  req.set_session_id(id);
+  req.set_formula("F goal & G !hazard");
+  req.mutable_start()->mutable_position()->set_x(2.5);
+  req.mutable_start()->mutable_position()->set_y(2.5);
+  pb::PlanResponse resp;
+  grpc::Status st = stub().Plan(Ctx().get(), req, &resp);
+  ASSERT_TRUE(st.ok()) << st.error_message();
+  ASSERT_GE(resp.cells_size(), 2);
+  EXPECT_EQ(resp.cells(0).col(), 2);
+  EXPECT_EQ(resp.cells(0).row(), 2);
+  EXPECT_EQ(resp.cells(resp.cells_size() - 1).col(), 17);
+  EXPECT_EQ(resp.cells(resp.cells_size() - 1).row(), 5);
+  for (const auto& c : resp.cells()) {
+    EXPECT_FALSE(c.col() == 10 && c.row() >= 4 && c.row() <= 6) << "crossed the hazard";
+  }
+  EXPECT_GT(resp.cost(), 15.0);
+  EXPECT_GT(resp.expanded(), 0);
+  EXPECT_GE(resp.automaton_states(), 2);
+  EXPECT_EQ(resp.states_size(), resp.cells_size());
+  EXPECT_GE(resp.waypoints_size(), 2);
+  EXPECT_EQ(resp.formula(), "F goal & G !hazard");
+
+  // The same from a cell start, 4-connected: never cheaper than 8-connected.
+  req.mutable_start()->mutable_cell()->set_col(2);
+  req.mutable_start()->mutable_cell()->set_row(2);
+  req.mutable_options()->set_connectivity(pb::CONNECTIVITY_4);
+  pb::PlanResponse four;
+  ASSERT_TRUE(stub().Plan(Ctx().get(), req, &four).ok());
+  EXPECT_GE(four.cost(), resp.cost());
+}
+
+TEST_F(ServerRpcs, PlanErrors) {
+  const std::string id = NewRoomSession(stub(), RoomMap());
+  pb::PlanRequest req;
+  req.set_session_id(id);
+  req.mutable_start()->mutable_cell()->set_col(2);
+  req.mutable_start()->mutable_cell()->set_row(2);
+  pb::PlanResponse resp;
+
+  req.set_formula("F (goal");
+  grpc::Status st = stub().Plan(Ctx().get(), req, &resp);
+  EXPECT_EQ(st.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_NE(st.error_message().find("column"), std::string::npos) << st.error_message();
+
+  // Infeasible: the diagnosis is in the message and in the details.
+  req.set_formula("F tv");
+  st = stub().Plan(Ctx().get(), req, &resp);
+  ASSERT_EQ(st.error_code(), grpc::StatusCode::FAILED_PRECONDITION);
+  EXPECT_NE(st.error_message().find("tv"), std::string::npos) << st.error_message();
+  google::rpc::Status rich;
+  ASSERT_TRUE(rich.ParseFromString(st.error_details()));
+  ASSERT_EQ(rich.details_size(), 1);
+  pb::PlanDiagnosis diag;
+  ASSERT_TRUE(rich.details(0).UnpackTo(&diag));
+  EXPECT_NE(diag.diagnosis().find("tv"), std::string::npos);
+  EXPECT_EQ(diag.formula(), "F tv");
+
+  req.set_formula("F goal & G !goal");
+  EXPECT_EQ(stub().Plan(Ctx().get(), req, &resp).error_code(),
+            grpc::StatusCode::FAILED_PRECONDITION);
+
+  // Over --max_formula_nodes (50).
+  std::string big = "goal";
+  for (int i = 0; i < 40; ++i) big = "F(" + big + " & dock)";
+  req.set_formula(big);
+  EXPECT_EQ(stub().Plan(Ctx().get(), req, &resp).error_code(),
+            grpc::StatusCode::RESOURCE_EXHAUSTED);
+
+  req.set_formula("F goal");
+  req.mutable_start()->mutable_cell()->set_col(200);
+  EXPECT_EQ(stub().Plan(Ctx().get(), req, &resp).error_code(),
+            grpc::StatusCode::INVALID_ARGUMENT);
+  req.clear_start();
+  EXPECT_EQ(stub().Plan(Ctx().get(), req, &resp).error_code(),
+            grpc::StatusCode::INVALID_ARGUMENT);
+
+  pb::Session empty;
+  ASSERT_TRUE(stub().CreateSession(Ctx().get(), {}, &empty).ok());
+  req.set_session_id(empty.session_id());
+  req.mutable_start()->mutable_cell()->set_col(2);
+  EXPECT_EQ(stub().Plan(Ctx().get(), req, &resp).error_code(),
+            grpc::StatusCode::FAILED_PRECONDITION);
+  req.set_session_id("nope");
+  EXPECT_EQ(stub().Plan(Ctx().get(), req, &resp).error_code(), grpc::StatusCode::NOT_FOUND);
+}
+
+TEST_F(ServerRpcs, TranslateThroughTheMockLlm) {
+  const std::string id = NewRoomSession(stub(), RoomMap());
+  pb::TranslateRequest req;
+  req.set_session_id(id);
+  req.set_instruction("Go to the goal.");
+  pb::TranslateResponse resp;
+  grpc::Status st = stub().Translate(Ctx().get(), req, &resp);
+  ASSERT_TRUE(st.ok()) << st.error_message();
+  EXPECT_EQ(resp.status(), pb::TRANSLATION_STATUS_OK) << resp.message();
+  EXPECT_EQ(resp.formula(), "F goal");
+  EXPECT_EQ(resp.formula_lbt(), "F goal");
+  EXPECT_EQ(resp.rephrased(), "Go to object_2.");
+  EXPECT_EQ(resp.object_ids().at("goal"), "object_2");
+  EXPECT_EQ(resp.attempts_size(), 1);
+  EXPECT_NE(resp.code().find("ltl_eventually"), std::string::npos);
+  EXPECT_EQ(resp.model(), "mock");
+  EXPECT_GT(resp.prompt_tokens() + resp.completion_tokens(), 0);
+
+  // Without a session: the objects in their order.
+  pb::TranslateRequest plain;
+  plain.set_instruction("Go to the goal.");
+  for (const char* o : {"hazard", "goal", "dock"}) plain.add_objects(o);
+  ASSERT_TRUE(stub().Translate(Ctx().get(), plain, &resp).ok());
+  EXPECT_EQ(resp.formula(), "F goal");
+
+  // Plan with the instruction.
+  pb::PlanRequest p;
+  p.set_session_id(id);
+  p.set_instruction("Go to the goal.");
+  p.mutable_start()->mutable_cell()->set_col(2);
+  p.mutable_start()->mutable_cell()->set_row(2);
+  pb::PlanResponse pr;
+  st = stub().Plan(Ctx().get(), p, &pr);
+  ASSERT_TRUE(st.ok()) << st.error_message();
+  EXPECT_EQ(pr.formula(), "F goal");
+  EXPECT_EQ(pr.translation().status(), pb::TRANSLATION_STATUS_OK);
+  EXPECT_EQ(pr.cells(pr.cells_size() - 1).col(), 17);
+}
+
+TEST_F(ServerRpcs, TranslateErrors) {
+  pb::TranslateRequest req;
+  pb::TranslateResponse resp;
+  req.set_instruction("Go to the goal.");
+  EXPECT_EQ(stub().Translate(Ctx().get(), req, &resp).error_code(),
+            grpc::StatusCode::INVALID_ARGUMENT)
+      << "neither session nor objects";
+  req.add_objects("goal");
+  req.set_instruction(std::string(300, 'a'));
+  EXPECT_EQ(stub().Translate(Ctx().get(), req, &resp).error_code(),
+            grpc::StatusCode::RESOURCE_EXHAUSTED);
+  // The LLM answers 500 on every attempt: UNAVAILABLE.
+  req.set_instruction("Break the LLM.");
+  grpc::Status st = stub().Translate(Ctx().get(), req, &resp);
+  EXPECT_EQ(st.error_code(), grpc::StatusCode::UNAVAILABLE) << st.error_message();
+  // The deadline reaches the LLM call: the slow reply (3 s) is cut at 500 ms.
+  req.set_instruction("Slowly go to the goal.");
+  const auto t0 = std::chrono::steady_clock::now();
+  st = stub().Translate(Ctx(500ms).get(), req, &resp);
+  EXPECT_EQ(st.error_code(), grpc::StatusCode::DEADLINE_EXCEEDED) << st.error_message();
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, 2500ms);
+  req.set_session_id("unknown");
+  req.set_instruction("Go to the goal.");
+  EXPECT_EQ(stub().Translate(Ctx().get(), req, &resp).error_code(), grpc::StatusCode::NOT_FOUND);
+}
+
+TEST(ServerWithoutLlm, TranslateIsUnavailableButPlanWorks) {
+  TempDir dir;
+  Server server(dir, {.with_llm = false});
+  pb::TranslateRequest req;
+  req.add_objects("goal");
+  req.set_instruction("Go to the goal.");
+  pb::TranslateResponse resp;
+  grpc::Status st = server.stub().Translate(Ctx().get(), req, &resp);
+  EXPECT_EQ(st.error_code(), grpc::StatusCode::UNAVAILABLE);
+  EXPECT_NE(st.error_message().find("--llm_url"), std::string::npos) << st.error_message();
+  const std::string id = NewRoomSession(server.stub(), RoomMap());
+  pb::PlanRequest p;
+  p.set_session_id(id);
+  p.set_formula("F dock");
+  p.mutable_start()->mutable_cell()->set_col(2);
+  p.mutable_start()->mutable_cell()->set_row(2);
+  pb::PlanResponse pr;
+  EXPECT_TRUE(server.stub().Plan(Ctx().get(), p, &pr).ok());
+  EXPECT_DOUBLE_EQ(pr.cost(), 5.0);  // (2,2) -> (2,7): five straight steps
+}
+
+TEST(ServerLlmUnreachable, TranslateIsUnavailable) {
+  TempDir dir;
+  auto port = testing::PickFreePort();  // nothing listens there
+  ASSERT_TRUE(port.ok());
+  Server server(dir, {.with_llm = false,
+                      .flags = {"--llm_url", absl::StrCat("http://127.0.0.1:", *port, "/v1")}});
+  pb::TranslateRequest req;
+  req.add_objects("goal");
+  req.set_instruction("Go to the goal.");
+  pb::TranslateResponse resp;
+  EXPECT_EQ(server.stub().Translate(Ctx().get(), req, &resp).error_code(),
+            grpc::StatusCode::UNAVAILABLE);
+}
+
+TEST(ServerAuth, BearerTokenOnEveryCallButHealth) {
+  TempDir dir;
+  const std::string token_file = dir.File("token", "s3cret-token\n");
+  Server server(dir, {.with_llm = false, .flags = {"--auth_token_file", token_file}});
+  pb::ListSessionsResponse list;
+  EXPECT_EQ(server.stub().ListSessions(Ctx().get(), {}, &list).error_code(),
+            grpc::StatusCode::UNAUTHENTICATED);
+  EXPECT_EQ(server.stub().ListSessions(Ctx(5s, "wrong").get(), {}, &list).error_code(),
+            grpc::StatusCode::UNAUTHENTICATED);
+  EXPECT_TRUE(server.stub().ListSessions(Ctx(5s, "s3cret-token").get(), {}, &list).ok());
+  const std::string id = NewRoomSession(server.stub(), RoomMap(), "s3cret-token");
+  EXPECT_FALSE(id.empty());
+  // Streams too.
+  auto ctx = Ctx();
+  auto stream = server.stub().Execute(ctx.get());
+  pb::ExecuteRequest start;
+  start.mutable_start()->set_session_id(id);
+  stream->Write(start);
+  stream->WritesDone();
+  EXPECT_EQ(stream->Finish().error_code(), grpc::StatusCode::UNAUTHENTICATED);
+}
+
+TEST(ServerEnvironment, VariablesOverrideDefaultsAndFlagsWin) {
+  TempDir dir;
+  // $LTLCG_MAX_SESSIONS=1 applies; the explicit --max_map_cells flag beats its variable.
+  Server server(dir, {.with_llm = false,
+                      .flags = {"--max_map_cells", "100000"},
+                      .env = {{"LTLCG_MAX_SESSIONS", "1"}, {"LTLCG_MAX_MAP_CELLS", "10"}}});
+  pb::Session s, second;
+  ASSERT_TRUE(server.stub().CreateSession(Ctx().get(), {}, &s).ok());
+  EXPECT_EQ(server.stub().CreateSession(Ctx().get(), {}, &second).error_code(),
+            grpc::StatusCode::RESOURCE_EXHAUSTED);
+  pb::UploadMapRequest up;
+  up.set_session_id(s.session_id());
+  up.set_grid_json(RoomMap());
+  pb::UploadMapResponse resp;
+  EXPECT_TRUE(server.stub().UploadMap(Ctx().get(), up, &resp).ok());
+}
+
+}  // namespace
+}  // namespace ltlcg::server_test
