@@ -196,6 +196,9 @@ absl::StatusOr<PlanningDfa> BuildPlanningDfa(const ltl::Formula& formula,
   PlanningDfa raw;
   raw.propositions = props;
   raw.letters = classes;
+  // Readable obligations: the formula progressed along the BFS tree (what a user would write
+  // next), unless the BDD's own formula is smaller. Both denote the state's BDD.
+  raw.obligations.push_back(formula);
   for (std::size_t q = 0; q < states.size(); ++q) {
     if (cancel != nullptr) {
       if (absl::Status s = cancel->Check(); !s.ok()) return s;
@@ -211,16 +214,18 @@ absl::StatusOr<PlanningDfa> BuildPlanningDfa(const ltl::Formula& formula,
                                                            formula.ToString()));
         }
         states.push_back(succ);
+        Formula progressed = automaton::Progress(raw.obligations[q], classes[c]);
+        Formula canonical = space.ToFormula(succ);
+        raw.obligations.push_back(canonical.tree_size() < progressed.tree_size() ? canonical
+                                                                                 : progressed);
       }
       raw.next.push_back(it->second);
     }
   }
   raw.num_states = static_cast<std::int32_t>(states.size());
   raw.stop_accepts.reserve(states.size() * num_classes);
-  raw.obligations.reserve(states.size());
   for (Bdd::Ref s : states) {
     for (int c = 0; c < num_classes; ++c) raw.stop_accepts.push_back(space.HoldsOnConstant(s, c));
-    raw.obligations.push_back(space.ToFormula(s));
   }
 
   PlanningDfa min = MinimizePlanningDfa(raw);

@@ -12,10 +12,14 @@
 namespace ltlcg::automaton {
 namespace {
 
-// Escapes `"` and `\` for the double-quoted strings of DOT and HOA.
+// Escapes `"` and `\` (and newlines, as DOT's `\n`) for double-quoted DOT and HOA strings.
 std::string Quote(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
+    if (c == '\n') {
+      out += "\\n";
+      continue;
+    }
     if (c == '"' || c == '\\') out += '\\';
     out += c;
   }

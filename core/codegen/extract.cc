@@ -98,10 +98,14 @@ bool IsPrefixLine(std::string_view line) {
   return Consume(&s, "=") && !s.starts_with("=");
 }
 
-// A column-0 line that opens a run of unfenced code.
+bool LooksLikeAssignment(std::string_view line, bool or_call);
+
+// A column-0 line that opens a run of unfenced code: a def, an import, or an assignment
+// (module constants such as `OBJECTS = [...]` or the paper's `prefix = True`).
 bool StartsCode(std::string_view line) {
   if (line.empty() || line[0] == ' ' || line[0] == '\t') return false;
-  return IsDefLine(line) || IsImportLine(line) || IsPrefixLine(line);
+  return IsDefLine(line) || IsImportLine(line) || IsPrefixLine(line) ||
+         LooksLikeAssignment(line, /*or_call=*/false);
 }
 
 // A column-0 line that reads as Python rather than prose: keeps a code run going.
@@ -111,7 +115,11 @@ bool LooksLikeTopLevelPython(std::string_view line) {
                              "return", "print("}) {
     if (line.starts_with(p)) return true;
   }
-  // name(...) call statement, or assignment `a = ...`, `a, b = ...`, `a[i] = ...`, `a += ...`.
+  return LooksLikeAssignment(line, /*or_call=*/true);
+}
+
+// `name(...)` call statement, or assignment `a = ...`, `a, b = ...`, `a[i] = ...`, `a += ...`.
+bool LooksLikeAssignment(std::string_view line, bool or_call) {
   std::size_t i = 0;
   while (true) {
     std::size_t n = IdentLength(line.substr(i));
@@ -120,7 +128,7 @@ bool LooksLikeTopLevelPython(std::string_view line) {
     while (i < line.size() && line[i] == '.' && IdentLength(line.substr(i + 1)) > 0) {
       i += 1 + IdentLength(line.substr(i + 1));
     }
-    if (i < line.size() && line[i] == '(') return true;
+    if (i < line.size() && line[i] == '(') return or_call;
     std::string_view rest = LStrip(line.substr(i));
     if (rest.starts_with("[")) {
       std::size_t close = rest.find(']');
@@ -135,9 +143,16 @@ bool LooksLikeTopLevelPython(std::string_view line) {
     if (!rest.empty() && std::string_view("+-*/%|&^").find(rest[0]) != std::string_view::npos) {
       rest = rest.substr(1);
     }
-    if (rest.starts_with(":")) {  // annotated assignment `x: list = []`
-      std::size_t eq = rest.find('=');
-      return eq != std::string_view::npos && !rest.substr(eq).starts_with("==");
+    if (rest.starts_with(":")) {  // annotated assignment `x: list = []`, `x: List[str] = []`
+      rest = LStrip(rest.substr(1));
+      std::size_t t = IdentLength(rest);
+      if (t == 0) return false;
+      rest = LStrip(rest.substr(t));
+      if (rest.starts_with("[")) {
+        std::size_t close = rest.find(']');
+        if (close == std::string_view::npos) return false;
+        rest = LStrip(rest.substr(close + 1));
+      }
     }
     return rest.starts_with("=") && !rest.starts_with("==");
   }

@@ -16,8 +16,8 @@ namespace ltlcg::llm {
 std::string EncodeChatRequest(std::string_view model, const ChatRequest& request);
 
 struct DecodedCompletion {
-  std::string text;           // choices[0].message.content
-  std::string finish_reason;  // choices[0].finish_reason, "" when absent
+  std::string text;                              // choices[0].message.content
+  std::string finish_reason;                     // choices[0].finish_reason, "" when absent
   int prompt_tokens = 0, completion_tokens = 0;  // usage; 0 when the server omits it
 };
 

@@ -153,13 +153,13 @@ class OpenAiBackend final : public LlmBackend {
       if (cancel.cancelled()) return Redact(absl::CancelledError("LLM call cancelled"));
       const auto now = Clock::now();
       if (now >= deadline) {
-        return Redact(absl::DeadlineExceededError(absl::StrCat(
-            "LLM call deadline exceeded after ", attempt - 1, " attempt(s)",
-            LastErrorSuffix(last_error))));
+        return Redact(absl::DeadlineExceededError(absl::StrCat("LLM call deadline exceeded after ",
+                                                               attempt - 1, " attempt(s)",
+                                                               LastErrorSuffix(last_error))));
       }
       const milliseconds timeout = std::max(
-          milliseconds(1), std::min(config_.attempt_timeout,
-                                    std::chrono::ceil<milliseconds>(deadline - now)));
+          milliseconds(1),
+          std::min(config_.attempt_timeout, std::chrono::ceil<milliseconds>(deadline - now)));
       const bool cut_by_deadline = timeout < config_.attempt_timeout;
 
       *attempts = attempt;
@@ -193,11 +193,11 @@ class OpenAiBackend final : public LlmBackend {
         Report(report);
         return Redact(Exhausted(verdict, attempt, ""));
       }
-      const milliseconds delay = RetryDelay(config_.retry, attempt, Uniform01(), verdict.retry_after);
+      const milliseconds delay =
+          RetryDelay(config_.retry, attempt, Uniform01(), verdict.retry_after);
       if (Clock::now() + delay >= deadline) {
         Report(report);
-        return Redact(
-            Exhausted(verdict, attempt, "; no time left before the deadline to retry"));
+        return Redact(Exhausted(verdict, attempt, "; no time left before the deadline to retry"));
       }
       report.will_retry = true;
       report.backoff = delay;
@@ -212,10 +212,9 @@ class OpenAiBackend final : public LlmBackend {
     HttpResult result;
     Receiver receiver{&result, config_.max_response_bytes};
     char error_buffer[CURL_ERROR_SIZE] = {0};
-    std::unique_ptr<CURL, decltype(&curl_easy_cleanup)> easy(curl_easy_init(),
-                                                              &curl_easy_cleanup);
+    std::unique_ptr<CURL, decltype(&curl_easy_cleanup)> easy(curl_easy_init(), &curl_easy_cleanup);
     std::unique_ptr<CURLM, decltype(&curl_multi_cleanup)> multi(curl_multi_init(),
-                                                                 &curl_multi_cleanup);
+                                                                &curl_multi_cleanup);
     if (!easy || !multi) {
       result.curl = CURLE_OUT_OF_MEMORY;
       result.curl_error = "cannot create curl handles";
@@ -226,8 +225,8 @@ class OpenAiBackend final : public LlmBackend {
     headers = curl_slist_append(headers, "Accept: application/json");
     headers = curl_slist_append(headers, "Expect:");  // no 100-continue round trip
     if (!key_.empty()) {
-      const std::string auth =
-          config_.azure ? absl::StrCat("api-key: ", key_) : absl::StrCat("Authorization: Bearer ", key_);
+      const std::string auth = config_.azure ? absl::StrCat("api-key: ", key_)
+                                             : absl::StrCat("Authorization: Bearer ", key_);
       headers = curl_slist_append(headers, auth.c_str());
     }
     std::unique_ptr<curl_slist, decltype(&curl_slist_free_all)> header_guard(headers,
@@ -283,23 +282,28 @@ class OpenAiBackend final : public LlmBackend {
       return {AttemptOutcome::kCancelled, false, absl::CancelledError("LLM call cancelled"), {}};
     }
     if (http.body_too_large) {
-      return {AttemptOutcome::kMalformed, true,
-              absl::UnavailableError(absl::StrCat("response body larger than ",
-                                                  config_.max_response_bytes, " bytes")),
+      return {AttemptOutcome::kMalformed,
+              true,
+              absl::UnavailableError(
+                  absl::StrCat("response body larger than ", config_.max_response_bytes, " bytes")),
               {}};
     }
     if (http.curl == CURLE_OPERATION_TIMEDOUT) {
       if (cut_by_deadline) {
-        return {AttemptOutcome::kTimeout, false,
+        return {AttemptOutcome::kTimeout,
+                false,
                 absl::DeadlineExceededError("LLM call deadline exceeded while waiting for "
                                             "the endpoint"),
                 {}};
       }
-      return {AttemptOutcome::kTimeout, true,
-              absl::UnavailableError(absl::StrCat("timeout: ", http.curl_error)), {}};
+      return {AttemptOutcome::kTimeout,
+              true,
+              absl::UnavailableError(absl::StrCat("timeout: ", http.curl_error)),
+              {}};
     }
     if (http.curl != CURLE_OK) {
-      return {AttemptOutcome::kConnect, true,
+      return {AttemptOutcome::kConnect,
+              true,
               absl::UnavailableError(absl::StrCat("cannot reach ", url_, ": ", http.curl_error)),
               {}};
     }
@@ -307,7 +311,8 @@ class OpenAiBackend final : public LlmBackend {
     if (s >= 200 && s < 300) {
       auto decoded = DecodeChatCompletion(http.body);
       if (!decoded.ok()) {
-        return {AttemptOutcome::kMalformed, true,
+        return {AttemptOutcome::kMalformed,
+                true,
                 absl::UnavailableError(absl::StrCat("malformed response (HTTP ", s,
                                                     "): ", decoded.status().message())),
                 {}};

@@ -13,7 +13,8 @@ namespace ltlcg::llm {
 using std::chrono::milliseconds;
 
 milliseconds BackoffCeiling(const RetryPolicy& policy, int retry) {
-  const double base = static_cast<double>(std::max<std::int64_t>(0, policy.initial_backoff.count()));
+  const double base =
+      static_cast<double>(std::max<std::int64_t>(0, policy.initial_backoff.count()));
   const double cap = static_cast<double>(std::max<std::int64_t>(0, policy.max_backoff.count()));
   const double growth = std::pow(std::max(1.0, policy.multiplier), std::max(0, retry - 1));
   // std::min before the cast: base * growth overflows int64 long before pow overflows double.
@@ -32,7 +33,8 @@ milliseconds RetryDelay(const RetryPolicy& policy, int retry, double uniform01,
 std::optional<milliseconds> ParseRetryAfter(std::string_view raw,
                                             std::chrono::system_clock::time_point now) {
   // Debian's absl has its own string_view type.
-  const absl::string_view value = absl::StripAsciiWhitespace(absl::string_view(raw.data(), raw.size()));
+  const absl::string_view value =
+      absl::StripAsciiWhitespace(absl::string_view(raw.data(), raw.size()));
   if (value.empty()) return std::nullopt;
   if (absl::ascii_isdigit(static_cast<unsigned char>(value.front()))) {
     double seconds = 0;

@@ -50,10 +50,10 @@ absl::StatusOr<ClassTable> ParseClassTableYaml(std::string_view text) {
   // yaml-cpp reports errors by exceptions; none may leave this function.
   try {
     const YAML::Node root = YAML::Load(std::string(text));
-    YAML::Node list = root;
+    // Initialise, never assign: yaml-cpp's Node::operator= writes through to the aliased node.
+    const YAML::Node list = root.IsMap() ? root["classes"] : root;
     ClassTable table;
     if (root.IsMap()) {
-      list = root["classes"];
       if (!list) return TableError("classes", "missing");
       if (const YAML::Node tol = root["color_tolerance"]) {
         double t = 0;

@@ -195,8 +195,8 @@ std::string CompletionBody(const std::string& content, const std::string& model,
 }
 
 std::string ErrorBody(const std::string& message, const std::string& type) {
-  return Dump({{"error", {{"message", message}, {"type", type}, {"param", nullptr},
-                          {"code", nullptr}}}});
+  return Dump(
+      {{"error", {{"message", message}, {"type", type}, {"param", nullptr}, {"code", nullptr}}}});
 }
 
 std::string MalformedBody() {

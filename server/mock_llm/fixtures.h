@@ -25,10 +25,10 @@ namespace ltlcg::mock_llm {
 
 struct FixtureResponse {
   int status = 200;
-  std::string content;              // the assistant's reply when status is 2xx
+  std::string content;                // the assistant's reply when status is 2xx
   std::optional<double> retry_after;  // seconds, sent as a Retry-After header
-  int delay_ms = 0;                 // wait before answering
-  bool malformed = false;           // answer 200 with a truncated, unparsable body
+  int delay_ms = 0;                   // wait before answering
+  bool malformed = false;             // answer 200 with a truncated, unparsable body
 };
 
 struct FixtureMatch {

@@ -32,7 +32,8 @@ namespace {
 using Json = nlohmann::json;
 using ltlcg::mock_llm::FixtureSet;
 
-constexpr const char* kUsage = R"(ltlcg-mock-llm: a TEST / OFFLINE-DEMO fake LLM server (no model; replays fixtures)
+constexpr const char* kUsage =
+    R"(ltlcg-mock-llm: a TEST / OFFLINE-DEMO fake LLM server (no model; replays fixtures)
 
 usage: ltlcg-mock-llm --port P --fixtures FILE.jsonl [--log FILE.jsonl] [--threads N]
 
@@ -153,15 +154,15 @@ void HandleCompletion(const httplib::Request& req, httplib::Response& res, Fixtu
   using ltlcg::mock_llm::ErrorBody;
   const std::uint64_t id = ++seq;
   const auto received = std::chrono::system_clock::now();
-  Json entry = {{"seq", id},
-                {"time_ms", std::chrono::duration_cast<std::chrono::milliseconds>(
-                                received.time_since_epoch())
-                                .count()}};
+  Json entry = {
+      {"seq", id},
+      {"time_ms",
+       std::chrono::duration_cast<std::chrono::milliseconds>(received.time_since_epoch()).count()}};
   const Json request = Json::parse(req.body, nullptr, /*allow_exceptions=*/false);
-  auto conversation = request.is_discarded()
-                          ? absl::StatusOr<std::string>(
-                                absl::InvalidArgumentError("request body is not JSON"))
-                          : ltlcg::mock_llm::ConversationText(request);
+  auto conversation =
+      request.is_discarded()
+          ? absl::StatusOr<std::string>(absl::InvalidArgumentError("request body is not JSON"))
+          : ltlcg::mock_llm::ConversationText(request);
   if (!conversation.ok()) {
     entry["request_body"] = req.body;
     entry["status"] = 400;
@@ -174,7 +175,7 @@ void HandleCompletion(const httplib::Request& req, httplib::Response& res, Fixtu
   entry["request"] = request;
   entry["path"] = req.path;
   // Which credential arrived, never its value: tests check that a key is sent, logs stay clean.
-  entry["auth"] = req.has_header("api-key")                                   ? "api-key"
+  entry["auth"] = req.has_header("api-key")                                        ? "api-key"
                   : req.get_header_value("Authorization").rfind("Bearer ", 0) == 0 ? "bearer"
                                                                                    : "none";
   const auto match = fixtures.Match(*conversation);
@@ -182,7 +183,8 @@ void HandleCompletion(const httplib::Request& req, httplib::Response& res, Fixtu
     entry["fixture_line"] = nullptr;
     entry["status"] = 404;
     log.Write(entry);
-    Answer(res, 404, ErrorBody("ltlcg-mock-llm: no fixture line matches this request", "not_found"));
+    Answer(res, 404,
+           ErrorBody("ltlcg-mock-llm: no fixture line matches this request", "not_found"));
     return;
   }
   const auto& r = match->response;
@@ -221,9 +223,9 @@ void HandleCompletion(const httplib::Request& req, httplib::Response& res, Fixtu
                      r.status == 429 ? "rate_limit_error" : "server_error"));
     return;
   }
-  const std::string model =
-      request.contains("model") && request["model"].is_string() ? request["model"].get<std::string>()
-                                                                : "ltlcg-mock";
+  const std::string model = request.contains("model") && request["model"].is_string()
+                                ? request["model"].get<std::string>()
+                                : "ltlcg-mock";
   entry["status"] = r.status;
   entry["content"] = r.content;
   log.Write(entry);

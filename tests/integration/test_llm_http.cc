@@ -20,8 +20,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 using Json = nlohmann::json;
-using std::chrono::milliseconds;
 using ltlcg::testing::Process;
+using std::chrono::milliseconds;
 
 constexpr char kFixtures[] = R"({"match":["case-success"],"responses":["hello from the mock"]}
 {"match":["case-500-then-ok"],"responses":[{"status":500},"recovered"]}
@@ -82,9 +82,9 @@ class LlmHttpTest : public ::testing::Test {
     dir_ = new std::string(::testing::TempDir() + "/ltlcg_llm_http_" + std::to_string(getpid()));
     std::filesystem::create_directories(*dir_);
     std::ofstream(*dir_ + "/fixtures.jsonl") << kFixtures;
-    auto p = Process::Start({.args = {std::string(LTLCG_BIN_DIR) + "/ltlcg-mock-llm", "--port",
-                                      "0", "--fixtures", *dir_ + "/fixtures.jsonl", "--log",
-                                      LogPath()}});
+    auto p =
+        Process::Start({.args = {std::string(LTLCG_BIN_DIR) + "/ltlcg-mock-llm", "--port", "0",
+                                 "--fixtures", *dir_ + "/fixtures.jsonl", "--log", LogPath()}});
     ASSERT_TRUE(p.ok()) << p.status();
     mock_ = p->release();
     auto port = mock_->WaitForListeningPort(std::chrono::seconds(10));
@@ -376,8 +376,8 @@ TEST(MockLlmCli, HelpSaysItIsATestTool) {
 TEST(MockLlmCli, BadFixturesFailWithTheLineNumber) {
   const std::string path = ::testing::TempDir() + "/ltlcg_bad_fixtures.jsonl";
   std::ofstream(path) << "{\"match\":[\"a\"],\"responses\":[\"ok\"]}\n{\"match\":[\"b\"]}\n";
-  auto p = Process::Start({.args = {std::string(LTLCG_BIN_DIR) + "/ltlcg-mock-llm", "--port",
-                                    "0", "--fixtures", path}});
+  auto p = Process::Start({.args = {std::string(LTLCG_BIN_DIR) + "/ltlcg-mock-llm", "--port", "0",
+                                    "--fixtures", path}});
   ASSERT_TRUE(p.ok()) << p.status();
   auto s = (*p)->Wait(std::chrono::seconds(10));
   ASSERT_TRUE(s.has_value());
@@ -388,9 +388,10 @@ TEST(MockLlmCli, BadFixturesFailWithTheLineNumber) {
 
 TEST(MockLlmCli, SigtermExitsCleanlyEvenWithADelayedReplyInFlight) {
   const std::string path = ::testing::TempDir() + "/ltlcg_term_fixtures.jsonl";
-  std::ofstream(path) << R"({"match":[],"responses":[{"delay_ms":30000,"content":"x"}]})" << "\n";
-  auto p = Process::Start({.args = {std::string(LTLCG_BIN_DIR) + "/ltlcg-mock-llm", "--port",
-                                    "0", "--fixtures", path}});
+  std::ofstream(path) << R"({"match":[],"responses":[{"delay_ms":30000,"content":"x"}]})"
+                      << "\n";
+  auto p = Process::Start({.args = {std::string(LTLCG_BIN_DIR) + "/ltlcg-mock-llm", "--port", "0",
+                                    "--fixtures", path}});
   ASSERT_TRUE(p.ok()) << p.status();
   auto port = (*p)->WaitForListeningPort(std::chrono::seconds(10));
   ASSERT_TRUE(port.ok()) << port.status();
@@ -402,12 +403,13 @@ TEST(MockLlmCli, SigtermExitsCleanlyEvenWithADelayedReplyInFlight) {
   auto b = CreateOpenAiBackend(c);
   ASSERT_TRUE(b.ok());
   absl::StatusOr<Completion> in_flight = absl::UnknownError("not run");
-  std::thread caller([&] { in_flight = (*b)->Complete(ChatRequest{.messages = {{"user", "x"}}}, {}); });
+  std::thread caller([&] {
+    in_flight = (*b)->Complete(ChatRequest{.messages = {{"user", "x"}}}, {});
+  });
   std::this_thread::sleep_for(milliseconds(300));  // the request is now waiting at the mock
   const auto start = Clock::now();
   const auto status = (*p)->Terminate(std::chrono::seconds(10));
-  const double elapsed =
-      std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  const double elapsed = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
   caller.join();
   EXPECT_EQ(status.exit_code, 0) << status.ToString();
   EXPECT_LT(elapsed, 8000.0);  // did not wait for the 30 s reply

@@ -193,8 +193,8 @@ absl::StatusOr<std::vector<std::string>> Process::WaitForLine(const std::string&
                                                         regex, "/; stderr: ", StderrTail()));
     }
     if (Clock::now() >= deadline) {
-      return absl::DeadlineExceededError(absl::StrCat("no stdout line matched /", regex,
-                                                      "/ in time; stderr: ", StderrTail()));
+      return absl::DeadlineExceededError(
+          absl::StrCat("no stdout line matched /", regex, "/ in time; stderr: ", StderrTail()));
     }
     std::this_thread::sleep_for(kPollInterval);
   }

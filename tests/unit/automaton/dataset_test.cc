@@ -26,7 +26,8 @@ struct DatasetFormula {
 std::vector<DatasetFormula> LoadDistinct() {
   std::vector<DatasetFormula> out;
   for (const std::string domain : {"drone", "cleanup", "pick"}) {
-    const std::string path = std::string(LTLCG_SHARED_DIR) + "/data/eng2ltl/" + domain + "/golden.jsonl";
+    const std::string path =
+        std::string(LTLCG_SHARED_DIR) + "/data/eng2ltl/" + domain + "/golden.jsonl";
     std::ifstream in(path);
     EXPECT_TRUE(in.good()) << path;
     auto dialect = ltl::DatasetDialect(domain);

@@ -60,9 +60,14 @@ TEST(Equivalence, KnownIdentities) {
 TEST(Equivalence, KnownDifferences) {
   const std::vector<std::pair<const char*, const char*>> differences = {
       {"F G a", "G F a"},  // agree on stutter-ended words, differ on (a;!a)^omega
-      {"a U b", "a W b"},     {"F a", "G a"},           {"X a", "a"},
-      {"F(a & F b)", "F(b & F a)"}, {"G(a -> F b)", "G(a -> X b)"},
-      {"a", "!a"},           {"true", "false"},        {"F a & G !b", "F a"},
+      {"a U b", "a W b"},
+      {"F a", "G a"},
+      {"X a", "a"},
+      {"F(a & F b)", "F(b & F a)"},
+      {"G(a -> F b)", "G(a -> X b)"},
+      {"a", "!a"},
+      {"true", "false"},
+      {"F a & G !b", "F a"},
   };
   for (const auto& [x, y] : differences) ExpectVerifiedResult(Parse(x), Parse(y), false);
 }
@@ -79,8 +84,8 @@ TEST(Satisfiability, BasicCases) {
   // The model is a real model.
   auto m = FindModel(Parse("G F a & G F !a & G(a -> X !a)"));
   ASSERT_TRUE(m.ok() && m->has_value());
-  EXPECT_TRUE(ltl::EvaluateOnLasso(Parse("G F a & G F !a & G(a -> X !a)"), (*m)->prefix,
-                                   (*m)->loop));
+  EXPECT_TRUE(
+      ltl::EvaluateOnLasso(Parse("G F a & G F !a & G(a -> X !a)"), (*m)->prefix, (*m)->loop));
 }
 
 TEST(Equivalence, LimitsAndCancellationAreErrors) {

@@ -97,8 +97,8 @@ TEST(PlanningDfa, SemanticsExamplesOverTheFullAlphabetAndAMapsLetters) {
     EXPECT_EQ(RunDfa(*full, projected), ex.accept) << ex.formula << " on " << ex.word;
 
     // A "map" with extra labels nobody mentions: {}, {a}, {b}, {a,b}, {c}, {door}, {a,door}.
-    std::vector<ltl::Letter> map_letters = {{}, {"a"}, {"b"}, {"a", "b"}, {"c"}, {"door"},
-                                            {"a", "door"}};
+    std::vector<ltl::Letter> map_letters = {{},    {"a"},    {"b"},        {"a", "b"},
+                                            {"c"}, {"door"}, {"a", "door"}};
     auto lazy = BuildPlanningDfa(f, map_letters);
     ASSERT_TRUE(lazy.ok()) << lazy.status();
     bool all_present = true;
@@ -152,7 +152,9 @@ TEST(PlanningDfa, SequencedTaskHasOneStatePerStageAndAFalseSink) {
 TEST(PlanningDfa, EquivalentFormulasGiveIdenticalAutomata) {
   // Canonical states and BFS numbering: the same language yields the same tables.
   const std::vector<std::pair<std::string, std::string>> pairs = {
-      {"F F a", "F a"}, {"a U (a U b)", "a U b"}, {"!(a | b)", "!a & !b"},
+      {"F F a", "F a"},
+      {"a U (a U b)", "a U b"},
+      {"!(a | b)", "!a & !b"},
       {"G F a", "F G a"},  // differ as LTL but agree on every stutter-ended word
       {"F(a & F b) | F(b & a)", "F(a & F b)"}};
   for (const auto& [x, y] : pairs) {
@@ -167,8 +169,7 @@ TEST(PlanningDfa, EquivalentFormulasGiveIdenticalAutomata) {
 }
 
 TEST(PlanningDfa, ErrorsAreStatusesNotHangs) {
-  EXPECT_EQ(BuildPlanningDfa(Parse("F a"), {}).status().code(),
-            absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(BuildPlanningDfa(Parse("F a"), {}).status().code(), absl::StatusCode::kInvalidArgument);
   // 17 propositions: the full alphabet is refused.
   std::string big = "p0";
   for (int i = 1; i < 17; ++i) big += " & F p" + std::to_string(i);
@@ -222,7 +223,8 @@ TEST(PlanningDfaProperty, VerdictEqualsEvaluationOnStutteredWord) {
         }
         projected.push_back(p);
       }
-      ASSERT_EQ(RunDfa(*full, projected), expected) << f.ToString() << " on " << FormatLetters(word);
+      ASSERT_EQ(RunDfa(*full, projected), expected)
+          << f.ToString() << " on " << FormatLetters(word);
       std::vector<ltl::Letter> over_map;
       for (int j = 0; j < 5; ++j) over_map.push_back(letters[rng() % letters.size()]);
       ltl::Letter l_eval;
@@ -276,7 +278,8 @@ TEST(MinimizeProperty, KeepsVerdictsOnRandomAutomata) {
       dfa.next.push_back(static_cast<StateId>(rng() % n));
       dfa.stop_accepts.push_back(rng() % 4 == 0);
     }
-    for (int q = 0; q < n; ++q) dfa.obligations.push_back(ltl::Formula::Ap("s" + std::to_string(q)));
+    for (int q = 0; q < n; ++q)
+      dfa.obligations.push_back(ltl::Formula::Ap("s" + std::to_string(q)));
     dfa.sink = ComputeSinkStates(dfa);
     const PlanningDfa min = MinimizePlanningDfa(dfa);
     ASSERT_LE(min.num_states, n);

@@ -52,23 +52,36 @@ inline ltl::Formula Mutate(std::mt19937_64& rng, const ltl::Formula& f,
     if (target == 0) {
       target = static_cast<std::uint32_t>(-1);
       switch (g.op()) {
-        case Op::kTrue: return Formula::False();
-        case Op::kFalse: return Formula::True();
+        case Op::kTrue:
+          return Formula::False();
+        case Op::kFalse:
+          return Formula::True();
         case Op::kAp: {
           const std::string& other = aps[rng() % aps.size()];
           return other == g.ap_name() ? Formula::Not(g) : Formula::Ap(other);
         }
-        case Op::kNot: return g.child(0);
-        case Op::kNext: return Formula::Finally(g.child(0));
-        case Op::kFinally: return Formula::Globally(g.child(0));
-        case Op::kGlobally: return Formula::Next(g.child(0));
-        case Op::kAnd: return Formula::Or(std::vector<Formula>(g.children().begin(), g.children().end()));
-        case Op::kOr: return Formula::And(std::vector<Formula>(g.children().begin(), g.children().end()));
-        case Op::kImplies: return Formula::Implies(g.child(1), g.child(0));
-        case Op::kEquiv: return Formula::Not(g);
-        case Op::kUntil: return Formula::Release(g.child(0), g.child(1));
-        case Op::kRelease: return Formula::WeakUntil(g.child(0), g.child(1));
-        case Op::kWeakUntil: return Formula::Until(g.child(0), g.child(1));
+        case Op::kNot:
+          return g.child(0);
+        case Op::kNext:
+          return Formula::Finally(g.child(0));
+        case Op::kFinally:
+          return Formula::Globally(g.child(0));
+        case Op::kGlobally:
+          return Formula::Next(g.child(0));
+        case Op::kAnd:
+          return Formula::Or(std::vector<Formula>(g.children().begin(), g.children().end()));
+        case Op::kOr:
+          return Formula::And(std::vector<Formula>(g.children().begin(), g.children().end()));
+        case Op::kImplies:
+          return Formula::Implies(g.child(1), g.child(0));
+        case Op::kEquiv:
+          return Formula::Not(g);
+        case Op::kUntil:
+          return Formula::Release(g.child(0), g.child(1));
+        case Op::kRelease:
+          return Formula::WeakUntil(g.child(0), g.child(1));
+        case Op::kWeakUntil:
+          return Formula::Until(g.child(0), g.child(1));
       }
       return g;
     }

@@ -11,6 +11,7 @@ using testing::FailureOf;
 
 TEST(SandboxErrors, UndefinedOperatorNamesTheLineAndHowToWriteIt) {
   const std::string reply = R"(```python
+from ltl_operators import ap, ltl_until
 def question():
     """Stay at object_1 until object_2 is reached."""
     # explanation: release written directly
@@ -174,7 +175,7 @@ TEST(SandboxErrors, UnsupportedConstructsSaySo) {
   EXPECT_EQ(FailureOf("def question():\n    d = {'a': 1}\n"),
             "SyntaxError: dict and set literals are not supported (line 2); use lists, or "
             "separate variables");
-  EXPECT_EQ(FailureOf("class Task:\n    pass\n"),
+  EXPECT_EQ(FailureOf("class Task:\n    pass\ndef question():\n    pass\n"),
             "SyntaxError: 'class' is not supported in this sandbox (line 1); define plain "
             "functions instead");
   EXPECT_EQ(FailureOf("def question():\n    try:\n        pass\n"),

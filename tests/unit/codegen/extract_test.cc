@@ -148,3 +148,21 @@ TEST(ExtractCode, ProseStartingWithFromIsNotAnImport) {
 
 }  // namespace
 }  // namespace ltlcg::codegen
+
+namespace ltlcg::codegen {
+namespace {
+
+TEST(ExtractCode, UnfencedModuleConstantsAndFormulaLinesInProse) {
+  const std::string reply =
+      "OBJECTS = ['a', 'b']\n"
+      "def question():\n"
+      "    return ltl_and([ap(o) for o in OBJECTS])\n"
+      "The result is:\n"
+      "F(a & F(b))\n"
+      "Note: x = 1 is not code.\n";
+  EXPECT_EQ(*ExtractCode(reply),
+            "OBJECTS = ['a', 'b']\ndef question():\n    return ltl_and([ap(o) for o in OBJECTS])\n");
+}
+
+}  // namespace
+}  // namespace ltlcg::codegen

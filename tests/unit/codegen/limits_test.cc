@@ -33,7 +33,7 @@ TEST(SandboxLimits, DeepRecursionIsARecursionError) {
 TEST(SandboxLimits, EndlessLoopsRunOutOfSteps) {
   EXPECT_EQ(FailureOf("def question():\n    for i in range(10**9):\n        pass\n"),
             "TimeoutError: the code ran for more than 200000 steps; loops must be small and "
-            "finite (line 2)");
+            "finite (line 3)");
   // Appending to the list being iterated: Python would loop forever; the copy semantics and
   // the list limit stop it here.
   std::string msg = FailureOf(
@@ -107,7 +107,7 @@ TEST(SandboxLimits, CyclicListsDoNotHangOrCrash) {
             "same");
   EXPECT_EQ(RunReply("def question():\n    a = []\n    a.append(a)\n"
                      "    return ap(str(len(str(a))))\n"),
-            "\"50\"");
+            "\"47\"");  // 21 levels of [ then [...]
   EXPECT_TRUE(absl::StartsWith(
       FailureOf("def question():\n    a = []\n    a.append(a)\n    b = []\n    b.append(b)\n"
                 "    return a == b\n"),

@@ -210,7 +210,7 @@ def question():
     g = r'raw\n'.replace("\\n", "") + "ok" if "bj" in a else "no"
     h = "obj" + \
         "_8"
-    i = "a b  c".split()[2] + "|".join("x|y".split("|"))
+    i = "a b  c".split()[2] + "".join("x|y".split("|"))
     return ltl_and([ap(x) for x in [a, b, c, d, e, f, g, h, i]]); pass
 )";
   EXPECT_EQ(FormulaOf(reply),

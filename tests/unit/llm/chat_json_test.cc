@@ -53,12 +53,12 @@ TEST(DecodeChatCompletion, UsageIsOptionalAndSanitised) {
 }
 
 TEST(DecodeChatCompletion, RejectsBodiesThatAreNotCompletions) {
-  for (const char* bad : {"", "not json", "[]", "42", R"({"choices":[]})", R"({"choices":{}})",
-                          R"({"choices":[1]})", R"({"choices":[{}]})",
-                          R"({"choices":[{"message":"hi"}]})",
-                          R"({"choices":[{"message":{"content":null}}]})",
-                          R"({"choices":[{"message":{"content":["a"]}}]})",
-                          R"({"choices":[{"message":{"content":"cut)"}) {
+  for (const char* bad :
+       {"", "not json", "[]", "42", R"({"choices":[]})", R"({"choices":{}})", R"({"choices":[1]})",
+        R"({"choices":[{}]})", R"({"choices":[{"message":"hi"}]})",
+        R"({"choices":[{"message":{"content":null}}]})",
+        R"({"choices":[{"message":{"content":["a"]}}]})",
+        R"({"choices":[{"message":{"content":"cut)"}) {
     auto d = DecodeChatCompletion(bad);
     EXPECT_FALSE(d.ok()) << bad;
     EXPECT_EQ(d.status().code(), absl::StatusCode::kInvalidArgument) << bad;

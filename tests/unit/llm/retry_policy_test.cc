@@ -23,8 +23,8 @@ TEST(BackoffCeiling, GrowsGeometricallyUntilTheCap) {
 }
 
 TEST(BackoffCeiling, MultiplierBelowOneDoesNotShrink) {
-  RetryPolicy p{.initial_backoff = milliseconds(300), .max_backoff = milliseconds(5000),
-                .multiplier = 0.5};
+  RetryPolicy p{
+      .initial_backoff = milliseconds(300), .max_backoff = milliseconds(5000), .multiplier = 0.5};
   EXPECT_EQ(BackoffCeiling(p, 4), milliseconds(300));
 }
 

@@ -71,7 +71,7 @@ TEST(ScriptedBackend, DelayIsCutByCancellation) {
   canceller.join();
   EXPECT_EQ(r.status().code(), absl::StatusCode::kCancelled);
   EXPECT_LT(Clock::now() - start, milliseconds(5000));  // far from the 10 s delay
-  EXPECT_EQ(b.remaining(), 0u);  // the step was consumed
+  EXPECT_EQ(b.remaining(), 0u);                         // the step was consumed
 }
 
 TEST(ScriptedBackend, DelayIsCutByTheDeadline) {

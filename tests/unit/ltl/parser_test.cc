@@ -138,7 +138,8 @@ TEST(SpotParser, LimitsTurnHostileInputIntoErrors) {
   EXPECT_THAT(Error("a & b & c & d", Syntax::kSpot, small), HasSubstr("max_length"));
   small = {};
   small.max_depth = 5;
-  EXPECT_THAT(Error("((((((a))))))", Syntax::kSpot, small), HasSubstr("max_depth"));
+  EXPECT_THAT(Error("(((((((((((a)))))))))))", Syntax::kSpot, small), HasSubstr("max_depth"));
+  EXPECT_TRUE(ParseFormula("((((((a))))))", ParseOptions{Syntax::kSpot, {}, small}).ok());
   EXPECT_THAT(Error("!X!X!X!X a", Syntax::kSpot, small), HasSubstr("max_depth"));
   // Left-leaning mixed chains keep the stack short but still build a deep tree.
   small.max_depth = 3;

@@ -1,0 +1,295 @@
+// ltlcg-server as a process: durable sessions across a graceful restart and across kill -9
+// during uploads, SIGTERM while calls are in flight, and the Prometheus text on /metrics.
+#include <signal.h>
+
+#include <atomic>
+#include <map>
+#include <thread>
+
+#include "absl/strings/numbers.h"
+#include "absl/strings/str_split.h"
+#include "tests/integration/test_server_fixture.h"
+
+namespace ltlcg::server_test {
+namespace {
+
+// A free w x 3 strip with a goal at its east end: the width identifies the upload.
+std::string Strip(int w) {
+  std::vector<int> cells(w * 3, 0);
+  return absl::StrCat(R"({"resolution":0.5,"origin":{"x":0,"y":0},"width":)", w,
+                      R"(,"height":3,"classes":[{"id":0,"name":"free","traversable":true}],)",
+                      R"("cells":[)", absl::StrJoin(cells, ","),
+                      R"(],"objects":[{"name":"goal","cells":[{"col":)", w - 1,
+                      R"(,"row":1}],"radius":0}]})");
+}
+
+std::map<std::string, pb::Session> ListById(pb::PlannerService::Stub& stub) {
+  pb::ListSessionsResponse list;
+  EXPECT_TRUE(stub.ListSessions(Ctx().get(), {}, &list).ok());
+  std::map<std::string, pb::Session> out;
+  for (const auto& s : list.sessions()) out[s.session_id()] = s;
+  return out;
+}
+
+TEST(ServerLifecycle, GracefulRestartKeepsEverySession) {
+  TempDir dir;
+  const std::string sessions = dir.path() + "/sessions";
+  ServerOptions opts{.with_llm = false, .flags = {"--session_dir", sessions}};
+  std::vector<std::string> kept;
+  std::string deleted;
+  {
+    Server server(dir, opts);
+    for (int i = 0; i < 4; ++i) {
+      pb::CreateSessionRequest c;
+      c.set_name("s" + std::to_string(i));
+      pb::Session s;
+      ASSERT_TRUE(server.stub().CreateSession(Ctx().get(), c, &s).ok());
+      if (i < 3) {
+        pb::UploadMapRequest up;
+        up.set_session_id(s.session_id());
+        up.set_grid_json(Strip(10 + i));
+        pb::UploadMapResponse r;
+        ASSERT_TRUE(server.stub().UploadMap(Ctx().get(), up, &r).ok());
+      }
+      (i == 1 ? deleted : kept.emplace_back()) = s.session_id();
+    }
+    pb::DeleteSessionRequest del;
+    del.set_session_id(deleted);
+    pb::DeleteSessionResponse dr;
+    ASSERT_TRUE(server.stub().DeleteSession(Ctx().get(), del, &dr).ok());
+    EXPECT_EQ(server.Stop().exit_code, 0) << server.process().ReadStderr();
+    EXPECT_NE(server.process().ReadStderr().find("\"msg\":\"stopped\""), std::string::npos);
+  }
+  Server server(dir, opts);
+  auto all = ListById(server.stub());
+  ASSERT_EQ(all.size(), 3u);
+  EXPECT_EQ(all.count(deleted), 0u);
+  EXPECT_EQ(all[kept[0]].map().width(), 10);
+  EXPECT_EQ(all[kept[1]].map().width(), 12);
+  EXPECT_FALSE(all[kept[2]].has_map());
+  EXPECT_EQ(all[kept[2]].name(), "s3");
+  // A restored session plans.
+  pb::PlanRequest p;
+  p.set_session_id(kept[1]);
+  p.set_formula("F goal");
+  p.mutable_start()->mutable_cell()->set_col(0);
+  p.mutable_start()->mutable_cell()->set_row(1);
+  pb::PlanResponse pr;
+  ASSERT_TRUE(server.stub().Plan(Ctx().get(), p, &pr).ok());
+  EXPECT_DOUBLE_EQ(pr.cost(), 11 * 0.5);
+}
+
+TEST(ServerLifecycle, KillDuringUploadsLosesNothingAcknowledged) {
+  TempDir dir;
+  const std::string sessions = dir.path() + "/sessions";
+  ServerOptions opts{.with_llm = false, .flags = {"--session_dir", sessions}};
+  std::map<std::string, int> acked;  // session -> width of its last acknowledged upload
+  {
+    Server server(dir, opts);
+    std::vector<std::string> ids;
+    for (int i = 0; i < 4; ++i) {
+      pb::Session s;
+      ASSERT_TRUE(server.stub().CreateSession(Ctx().get(), {}, &s).ok());
+      ids.push_back(s.session_id());
+      acked[s.session_id()] = 0;
+    }
+    std::mutex mu;
+    std::atomic<bool> stop{false};
+    std::vector<std::thread> uploaders;
+    for (int t = 0; t < 2; ++t) {
+      uploaders.emplace_back([&, t] {
+        for (int k = 0; !stop; ++k) {
+          const std::string& id = ids[(2 * k + t) % ids.size()];
+          const int width = 5 + (k * 7 + t * 3) % 400;
+          pb::UploadMapRequest up;
+          up.set_session_id(id);
+          up.set_grid_json(Strip(width));
+          pb::UploadMapResponse r;
+          if (server.stub().UploadMap(Ctx(5s).get(), up, &r).ok()) {
+            std::lock_guard<std::mutex> lock(mu);
+            acked[id] = width;
+          }
+        }
+      });
+    }
+    std::this_thread::sleep_for(1500ms);
+    // kill -9 while uploads are in flight; anything acknowledged before now must survive.
+    std::map<std::string, int> before;
+    {
+      std::lock_guard<std::mutex> lock(mu);
+      server.Kill();
+      before = acked;
+    }
+    stop = true;
+    for (auto& u : uploaders) u.join();
+    acked = before;
+  }
+  Server server(dir, opts);
+  auto all = ListById(server.stub());
+  int uploads_checked = 0;
+  for (const auto& [id, width] : acked) {
+    ASSERT_EQ(all.count(id), 1u) << "session " << id << " lost";
+    if (width == 0) continue;
+    ASSERT_TRUE(all[id].has_map());
+    // Two uploads of one session can be in flight together; either acknowledged one may be
+    // the last, but the map is always a whole map of one of them.
+    EXPECT_GE(all[id].map().width(), 5);
+    EXPECT_EQ(all[id].map().height(), 3);
+    ++uploads_checked;
+  }
+  EXPECT_GT(uploads_checked, 0);
+  EXPECT_EQ(server.process().ReadStderr().find("session record skipped"), std::string::npos)
+      << server.process().ReadStderr();
+}
+
+TEST(ServerLifecycle, SigtermFinishesInFlightCallsThenExits) {
+  TempDir dir;
+  const std::string sessions = dir.path() + "/sessions";
+  Server server(dir, {.flags = {"--session_dir", sessions, "--shutdown_grace", "10s"}});
+  pb::TranslateRequest req;
+  req.add_objects("hazard");
+  req.add_objects("goal");
+  req.set_instruction("Slowly go to the goal.");
+  grpc::Status slow_status;
+  pb::TranslateResponse slow_resp;
+  std::thread slow([&] { slow_status = server.stub().Translate(Ctx(20s).get(), req, &slow_resp); });
+  std::this_thread::sleep_for(700ms);  // the translation now waits on the 3 s mock reply
+  const auto t0 = std::chrono::steady_clock::now();
+  server.process().Signal(SIGTERM);
+  std::this_thread::sleep_for(300ms);
+  // New calls are refused while the old one finishes.
+  pb::ListSessionsResponse list;
+  EXPECT_FALSE(server.stub().ListSessions(Ctx(2s).get(), {}, &list).ok());
+  slow.join();
+  EXPECT_TRUE(slow_status.ok()) << slow_status.error_message();
+  EXPECT_EQ(slow_resp.formula(), "F goal");
+  auto exit = server.process().Wait(15s);
+  ASSERT_TRUE(exit.has_value());
+  EXPECT_EQ(exit->exit_code, 0) << server.process().ReadStderr();
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, 9s) << "waited for the grace period";
+}
+
+TEST(ServerLifecycle, SigtermCancelsCallsPastTheGracePeriod) {
+  TempDir dir;
+  Server server(dir, {.flags = {"--shutdown_grace", "500ms"}});
+  pb::TranslateRequest req;
+  req.add_objects("goal");
+  req.set_instruction("Slowly go to the goal.");
+  grpc::Status st;
+  pb::TranslateResponse resp;
+  std::thread slow([&] { st = server.stub().Translate(Ctx(20s).get(), req, &resp); });
+  std::this_thread::sleep_for(500ms);
+  const auto t0 = std::chrono::steady_clock::now();
+  server.process().Signal(SIGTERM);
+  slow.join();
+  EXPECT_FALSE(st.ok());
+  auto exit = server.process().Wait(10s);
+  ASSERT_TRUE(exit.has_value());
+  EXPECT_EQ(exit->exit_code, 0);
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, 2500ms);
+}
+
+// One sample of the Prometheus text format.
+struct Sample {
+  std::string name;
+  std::map<std::string, std::string> labels;
+  double value = 0;
+};
+
+std::vector<Sample> ParsePrometheus(const std::string& text) {
+  std::vector<Sample> out;
+  for (std::string_view line : absl::StrSplit(text, '\n')) {
+    if (line.empty() || line[0] == '#') continue;
+    Sample s;
+    const auto brace = line.find('{');
+    const auto space = line.rfind(' ');
+    if (space == std::string_view::npos) continue;
+    if (brace != std::string_view::npos && brace < space) {
+      s.name = std::string(line.substr(0, brace));
+      const auto close = line.rfind('}');
+      for (std::string_view kv : absl::StrSplit(line.substr(brace + 1, close - brace - 1), ',')) {
+        const auto eq = kv.find('=');
+        if (eq == std::string_view::npos) continue;
+        std::string v(kv.substr(eq + 1));
+        if (v.size() >= 2) v = v.substr(1, v.size() - 2);
+        s.labels[std::string(kv.substr(0, eq))] = v;
+      }
+    } else {
+      s.name = std::string(line.substr(0, space));
+    }
+    if (!absl::SimpleAtod(line.substr(space + 1), &s.value)) continue;
+    out.push_back(s);
+  }
+  return out;
+}
+
+// Sum of the samples named `name` whose labels include `labels`; -1 when there is none.
+double Value(const std::vector<Sample>& samples, const std::string& name,
+             const std::map<std::string, std::string>& labels = {}) {
+  double sum = -1;
+  for (const auto& s : samples) {
+    if (s.name != name) continue;
+    bool match = true;
+    for (const auto& [k, v] : labels) match &= s.labels.count(k) && s.labels.at(k) == v;
+    if (match) sum = (sum < 0 ? 0 : sum) + s.value;
+  }
+  return sum;
+}
+
+TEST(ServerMetrics, PrometheusTextHasTheServiceMetrics) {
+  TempDir dir;
+  Server server(dir);
+  const std::string id = NewRoomSession(server.stub(), RoomMap());
+  pb::PlanRequest p;
+  p.set_session_id(id);
+  p.mutable_start()->mutable_cell()->set_col(2);
+  p.mutable_start()->mutable_cell()->set_row(2);
+  pb::PlanResponse pr;
+  p.set_formula("F goal");
+  ASSERT_TRUE(server.stub().Plan(Ctx().get(), p, &pr).ok());
+  p.set_formula("F tv");
+  ASSERT_EQ(server.stub().Plan(Ctx().get(), p, &pr).error_code(),
+            grpc::StatusCode::FAILED_PRECONDITION);
+  pb::TranslateRequest t;
+  t.set_session_id(id);
+  t.set_instruction("Go to the goal.");
+  pb::TranslateResponse tr;
+  ASSERT_TRUE(server.stub().Translate(Ctx().get(), t, &tr).ok());
+  t.set_instruction("Break the LLM.");
+  ASSERT_EQ(server.stub().Translate(Ctx().get(), t, &tr).error_code(),
+            grpc::StatusCode::UNAVAILABLE);
+
+  const std::string text = HttpGet(server.metrics_port(), "/metrics");
+  ASSERT_FALSE(text.empty());
+  auto m = ParsePrometheus(text);
+  for (const auto& s : m) EXPECT_EQ(s.name.rfind("ltlcg_", 0), 0u) << s.name << " not prefixed";
+  EXPECT_EQ(Value(m, "ltlcg_requests_total", {{"method", "Plan"}, {"code", "OK"}}), 1);
+  EXPECT_EQ(Value(m, "ltlcg_requests_total", {{"method", "Plan"}, {"code", "FAILED_PRECONDITION"}}),
+            1);
+  EXPECT_EQ(Value(m, "ltlcg_requests_total", {{"method", "Translate"}, {"code", "UNAVAILABLE"}}),
+            1);
+  EXPECT_EQ(Value(m, "ltlcg_requests_total", {{"method", "UploadMap"}, {"code", "OK"}}), 1);
+  EXPECT_EQ(Value(m, "ltlcg_request_duration_seconds_count", {{"method", "Plan"}}), 2);
+  EXPECT_EQ(Value(m, "ltlcg_plan_duration_seconds_count"), 2);
+  EXPECT_EQ(Value(m, "ltlcg_plans_total", {{"outcome", "infeasible"}}), 1);
+  EXPECT_EQ(Value(m, "ltlcg_translate_duration_seconds_count"), 2);
+  EXPECT_EQ(Value(m, "ltlcg_translations_total", {{"status", "OK"}}), 1);
+  EXPECT_GE(Value(m, "ltlcg_translation_attempts_total"), 1);
+  EXPECT_GE(Value(m, "ltlcg_llm_request_duration_seconds_count"), 3);  // 2 ok + 1 failed
+  EXPECT_GE(Value(m, "ltlcg_llm_retries_total", {{"cause", "http_5xx"}}), 1);
+  EXPECT_EQ(Value(m, "ltlcg_llm_failures_total", {{"cause", "http_5xx"}}), 1);
+  EXPECT_GE(Value(m, "ltlcg_llm_attempts_total", {{"outcome", "ok"}}), 2);
+  EXPECT_GT(Value(m, "ltlcg_plan_expanded_nodes_total"), 0);
+  EXPECT_GE(Value(m, "ltlcg_plan_expanded_nodes_count"), 1);
+  EXPECT_EQ(Value(m, "ltlcg_live_sessions"), 1);
+  EXPECT_EQ(Value(m, "ltlcg_inflight_translations"), 0);
+  // Every request produced one structured log line with its id, method, code and latency.
+  const std::string log = server.process().ReadStderr();
+  EXPECT_NE(log.find(R"("method":"Plan","code":"FAILED_PRECONDITION","latency_ms":)"),
+            std::string::npos)
+      << log;
+  EXPECT_NE(log.find(R"("request_id":")"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace ltlcg::server_test

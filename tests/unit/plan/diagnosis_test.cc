@@ -1,0 +1,86 @@
+// Every infeasibility diagnosis of issue 3 section 2, end to end through PlanTask.
+#include "core/ltl/parser.h"
+#include "core/plan/task_planner.h"
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+#include "tests/unit/plan/plan_test_util.h"
+
+namespace ltlcg::plan {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
+using testing::Prepare;
+
+PlanResult PlanOrDie(const PreparedMap& map, const std::string& formula, map::Cell start) {
+  PlanRequest req;
+  auto f = ltl::ParseFormula(formula);
+  EXPECT_TRUE(f.ok()) << f.status();
+  req.formula = *f;
+  req.start = start;
+  auto r = PlanTask(map, req);
+  EXPECT_TRUE(r.ok()) << r.status();
+  return r.ok() ? *r : PlanResult{};
+}
+
+TEST(Diagnosis, PropositionMissingFromTheMap) {
+  auto m = Prepare({"..a.."});
+  PlanResult r = PlanOrDie(*m, "F chair & F a", {0, 0});
+  EXPECT_EQ(r.status, PlanStatus::kInfeasible);
+  EXPECT_THAT(r.diagnosis, HasSubstr("'chair'"));
+  EXPECT_THAT(r.diagnosis, HasSubstr("no cell"));
+  EXPECT_THAT(r.diagnosis, Not(HasSubstr("'a'")));
+}
+
+TEST(Diagnosis, PropositionUnreachableFromTheStart) {
+  auto m = Prepare({"...#.", "...#b", "...#."});
+  PlanResult r = PlanOrDie(*m, "F b", {0, 0});
+  EXPECT_EQ(r.status, PlanStatus::kInfeasible);
+  EXPECT_THAT(r.diagnosis, HasSubstr("'b' is on the map but on no safe cell reachable"));
+}
+
+TEST(Diagnosis, UnsatisfiableFormula) {
+  auto m = Prepare({"..a.."});
+  PlanResult r = PlanOrDie(*m, "F a & G !a", {0, 0});
+  EXPECT_EQ(r.status, PlanStatus::kInfeasible);
+  EXPECT_THAT(r.diagnosis, HasSubstr("unsatisfiable"));
+}
+
+TEST(Diagnosis, PropositionsThatNeverCoOccur) {
+  auto m = Prepare({"..a.b"});
+  PlanResult r = PlanOrDie(*m, "F (a & b)", {0, 0});
+  EXPECT_EQ(r.status, PlanStatus::kInfeasible);
+  EXPECT_THAT(r.diagnosis, HasSubstr("label sets this map has"));
+}
+
+TEST(Diagnosis, StartAlreadyViolatesTheConstraint) {
+  auto m = Prepare({"chair", "....."});
+  PlanResult r = PlanOrDie(*m, "G !c & F r", {0, 0});
+  EXPECT_EQ(r.status, PlanStatus::kInfeasible);
+  EXPECT_THAT(r.diagnosis, HasSubstr("start cell (0,0) with label {c} already violates"));
+}
+
+TEST(Diagnosis, ConstraintBlocksEveryPath) {
+  auto m = Prepare({"..c..", "..c..", "..c.b"});
+  PlanResult r = PlanOrDie(*m, "F b & G !c", {0, 0});
+  EXPECT_EQ(r.status, PlanStatus::kInfeasible);
+  EXPECT_THAT(r.diagnosis, HasSubstr("blocked by a constraint"));
+  EXPECT_THAT(r.diagnosis, HasSubstr("obligations the search reached"));
+}
+
+TEST(Diagnosis, UnsafeStart) {
+  auto m = Prepare({"#.a"});
+  PlanResult r = PlanOrDie(*m, "F a", {0, 0});
+  EXPECT_EQ(r.status, PlanStatus::kInfeasible);
+  EXPECT_THAT(r.diagnosis, HasSubstr("start cell (0,0) is not safe"));
+}
+
+TEST(Diagnosis, FeasiblePlanHasNoDiagnosis) {
+  auto m = Prepare({"..a.."});
+  PlanResult r = PlanOrDie(*m, "F a", {0, 0});
+  EXPECT_EQ(r.status, PlanStatus::kOk);
+  EXPECT_TRUE(r.diagnosis.empty());
+}
+
+}  // namespace
+}  // namespace ltlcg::plan

@@ -1,0 +1,97 @@
+// The LTL heuristic is consistent (h(x,q) <= d + h(x',q') on every product edge), zero on
+// goals, and never above the optimal cost: checked exhaustively on random small problems.
+#include <cmath>
+#include <random>
+
+#include "core/automaton/build_planning_dfa.h"
+#include "core/ltl/random_formula.h"
+#include "core/plan/ltl_heuristic.h"
+#include "core/plan/product_search.h"
+#include "gtest/gtest.h"
+#include "tests/unit/plan/plan_test_util.h"
+
+namespace ltlcg::plan {
+namespace {
+
+TEST(LtlHeuristic, ConsistentAndAdmissibleOnRandomProblems) {
+  std::mt19937_64 rng(11);
+  const std::vector<std::string> aps = {"a", "b", "c"};
+  ltl::RandomFormulaOptions opts;
+  int checked_edges = 0, informative = 0;
+  for (int trial = 0; trial < 150; ++trial) {
+    const int w = 3 + static_cast<int>(rng() % 7), h = 3 + static_cast<int>(rng() % 7);
+    auto map = testing::Prepare(testing::RandomRows(rng, w, h, 0.2, 0.25, "abc"));
+    const ltl::Formula f = ltl::RandomFormula(rng, aps, 2 + static_cast<int>(rng() % 7), opts);
+    auto dfa = automaton::BuildPlanningDfa(f, map->labels.LetterNames());
+    ASSERT_TRUE(dfa.ok()) << dfa.status();
+    const LetterClasses lc = GroupLetters(*dfa);
+    const auto cls = PaddedCellClasses(*map->graph, map->labels.cell_label, lc);
+    const Connectivity conn = trial % 2 ? Connectivity::k4 : Connectivity::k8;
+    ProductProblem problem{map->graph.get(), conn, cls, &lc, 0, 0};
+    auto heur = LtlHeuristic::Build(problem);
+    ASSERT_TRUE(heur.ok()) << heur.status();
+    const GridGraph& g = *map->graph;
+    for (int r = 0; r < h; ++r) {
+      for (int c = 0; c < w; ++c) {
+        const PaddedIndex p = g.Pad({c, r});
+        if (!g.Safe(p)) continue;
+        for (StateId q = 0; q < lc.num_states; ++q) {
+          if (lc.IsSink(q)) continue;
+          const double hv = heur->Value(p, q, cls[p]);
+          if (lc.Stop(q, cls[p])) EXPECT_EQ(hv, 0.0);
+          if (std::isfinite(hv) && hv > 0) ++informative;
+          g.ForEachMove(p, conn, [&](PaddedIndex n, int dir) {
+            const StateId q2 = lc.Next(q, cls[n]);
+            if (lc.IsSink(q2)) return;
+            const double h2 = heur->Value(n, q2, cls[n]);
+            ++checked_edges;
+            EXPECT_LE(hv, GridGraph::StepCost(dir) + h2 + 1e-4)
+                << f.ToString() << " trial " << trial;
+          });
+          // Admissible: never above the optimal cost found by product Dijkstra from here.
+          ProductProblem from = problem;
+          from.start = p;
+          from.start_state = q;
+          if ((r * w + c + q) % 7 == 0) {
+            auto d = SearchProductDijkstra(from);
+            ASSERT_TRUE(d.ok());
+            if (d->found) {
+              EXPECT_LE(hv, d->CostCells() + 1e-4) << f.ToString();
+            }
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(checked_edges, 10000);
+  EXPECT_GT(informative, 1000);  // the bound is not trivially zero
+}
+
+TEST(LtlHeuristic, SequenceBoundChainsLabelDistances) {
+  // a at 0, b at 6, c at 12 on one row; from the start at 3, F(a & F(b & F c)) costs
+  // 3 + 6 + 6 = 15, and the label-graph bound sees all of it.
+  auto map = testing::Prepare({"a.....b.....c"});
+  auto f = ltl::Formula::Finally(ltl::Formula::And(
+      ltl::Formula::Ap("a"),
+      ltl::Formula::Finally(ltl::Formula::And(ltl::Formula::Ap("b"),
+                                              ltl::Formula::Finally(ltl::Formula::Ap("c"))))));
+  auto dfa = automaton::BuildPlanningDfa(f, map->labels.LetterNames());
+  ASSERT_TRUE(dfa.ok());
+  const LetterClasses lc = GroupLetters(*dfa);
+  const auto cls = PaddedCellClasses(*map->graph, map->labels.cell_label, lc);
+  const PaddedIndex start = map->graph->Pad({3, 0});
+  const StateId q0 = lc.Next(dfa->initial, cls[start]);
+  ProductProblem problem{map->graph.get(), Connectivity::k8, cls, &lc, start, q0};
+  auto heur = LtlHeuristic::Build(problem);
+  ASSERT_TRUE(heur.ok());
+  EXPECT_NEAR(heur->Value(start, q0, cls[start]), 15.0, 1e-4);
+  auto astar = SearchProductAStar(problem, *heur);
+  ASSERT_TRUE(astar.ok());
+  ASSERT_TRUE(astar->found);
+  EXPECT_DOUBLE_EQ(astar->CostCells(), 15.0);
+  // A perfect bound on a corridor: only the path itself is expanded.
+  EXPECT_LE(astar->stats.expanded, 16);
+}
+
+}  // namespace
+}  // namespace ltlcg::plan
