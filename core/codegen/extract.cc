@@ -143,17 +143,6 @@ bool LooksLikeAssignment(std::string_view line, bool or_call) {
     if (!rest.empty() && std::string_view("+-*/%|&^").find(rest[0]) != std::string_view::npos) {
       rest = rest.substr(1);
     }
-    if (rest.starts_with(":")) {  // annotated assignment `x: list = []`, `x: List[str] = []`
-      rest = LStrip(rest.substr(1));
-      std::size_t t = IdentLength(rest);
-      if (t == 0) return false;
-      rest = LStrip(rest.substr(t));
-      if (rest.starts_with("[")) {
-        std::size_t close = rest.find(']');
-        if (close == std::string_view::npos) return false;
-        rest = LStrip(rest.substr(close + 1));
-      }
-    }
     return rest.starts_with("=") && !rest.starts_with("==");
   }
 }

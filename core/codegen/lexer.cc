@@ -37,6 +37,12 @@ void AppendUtf8(std::string& out, std::uint32_t cp) {
   }
 }
 
+constexpr std::array<std::string_view, 35> kKeywords = {
+    "False", "None",  "True",   "and",    "as",       "assert", "async",  "await", "break",
+    "class", "continue", "def", "del",    "elif",     "else",   "except", "finally", "for",
+    "from",  "global", "if",    "import", "in",       "is",     "lambda", "nonlocal", "not",
+    "or",    "pass",  "raise",  "return", "try",      "while",  "with",   "yield"};
+
 // Longest match first within each length class.
 constexpr std::array<std::string_view, 4> kOps3 = {"**=", "//=", ">>=", "<<="};
 constexpr std::array<std::string_view, 19> kOps2 = {"->", "**", "//", "==", "!=", "<=", ">=",
@@ -191,7 +197,9 @@ class Lexer {
         return String(f, r);
       }
     }
-    return Push(TokenKind::kName, std::string(word));
+    if (auto s = Push(TokenKind::kName, std::string(word)); !s.ok()) return s;
+    tokens_.back().keyword = IsPythonKeyword(word);
+    return absl::OkStatus();
   }
 
   absl::Status Number() {
@@ -308,12 +316,15 @@ class Lexer {
   absl::Status Operator() {
     std::string_view rest = src_.substr(pos_);
     std::string_view op;
-    for (std::string_view o : kOps3) {
-      if (rest.starts_with(o)) op = o;
-    }
-    if (op.empty()) {
-      for (std::string_view o : kOps2) {
+    // Only these characters can continue an operator, so most operators skip the tables.
+    if (rest.size() > 1 && std::string_view("=*/<>").find(rest[1]) != std::string_view::npos) {
+      for (std::string_view o : kOps3) {
         if (rest.starts_with(o)) op = o;
+      }
+      if (op.empty()) {
+        for (std::string_view o : kOps2) {
+          if (rest.starts_with(o)) op = o;
+        }
       }
     }
     if (op.empty() && kOps1.find(rest[0]) != std::string_view::npos) op = rest.substr(0, 1);
@@ -374,6 +385,14 @@ class Lexer {
 absl::StatusOr<std::vector<Token>> Tokenize(std::string_view source, const SandboxLimits& limits,
                                             int first_line, bool expression_only) {
   return Lexer(source, limits, first_line, expression_only).Run();
+}
+
+bool IsPythonKeyword(std::string_view name) {
+  if (name.size() < 2 || name.size() > 8) return false;
+  for (std::string_view k : kKeywords) {
+    if (k == name) return true;
+  }
+  return false;
 }
 
 absl::StatusOr<std::string> DecodeEscapes(std::string_view body, int line) {

@@ -39,6 +39,7 @@ struct Token {
   // body between the quotes.
   std::string text;
   std::int64_t int_value = 0;
+  bool keyword = false;  // kName that is a Python keyword (True, def, lambda, ...)
   bool fstring = false;
   bool raw = false;  // r-prefix: backslashes are literal (f-string parts need to know)
 };
@@ -48,6 +49,8 @@ struct Token {
 // first line of `source`.
 absl::StatusOr<std::vector<Token>> Tokenize(std::string_view source, const SandboxLimits& limits,
                                             int first_line = 1, bool expression_only = false);
+
+bool IsPythonKeyword(std::string_view name);
 
 // Decodes the backslash escapes of a (non-raw) string literal body, as Python does; unknown
 // escapes stay as written. `line` is for the error on a malformed \x or \u escape.

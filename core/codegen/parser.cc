@@ -11,22 +11,21 @@
 namespace ltlcg::codegen {
 namespace {
 
-const std::set<std::string, std::less<>>& Keywords() {
-  static const auto* k = new std::set<std::string, std::less<>>{
-      "False", "None",   "True",    "and",      "as",     "assert", "async", "await",
-      "break", "class",  "continue", "def",     "del",    "elif",   "else",  "except",
-      "finally", "for",  "from",    "global",   "if",     "import", "in",    "is",
-      "lambda", "nonlocal", "not",  "or",       "pass",   "raise",  "return", "try",
-      "while", "with",   "yield"};
-  return *k;
-}
-
 // Statements outside the subset, with the advice the model needs.
 std::string UnsupportedStatementHint(std::string_view kw) {
   if (kw == "class") return "define plain functions instead";
   if (kw == "try" || kw == "raise" || kw == "assert") return "the code must not need exceptions";
   if (kw == "global" || kw == "nonlocal") return "pass values as arguments and return results";
   return "";
+}
+
+// Token text comparison; tokens are short, so a plain loop beats a memcmp call.
+bool TextIs(const std::string& text, std::string_view want) {
+  if (text.size() != want.size()) return false;
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    if (text[i] != want[i]) return false;
+  }
+  return true;
 }
 
 ExprPtr NewExpr(ExprKind kind, int line) {
@@ -77,11 +76,11 @@ class Parser {
   }
   bool IsOp(std::string_view op, std::size_t ahead = 0) const {
     const Token& t = Peek(ahead);
-    return t.kind == TokenKind::kOp && t.text == op;
+    return t.kind == TokenKind::kOp && TextIs(t.text, op);
   }
   bool IsKeyword(std::string_view kw, std::size_t ahead = 0) const {
     const Token& t = Peek(ahead);
-    return t.kind == TokenKind::kName && t.text == kw;
+    return t.kind == TokenKind::kName && TextIs(t.text, kw);
   }
   bool AcceptOp(std::string_view op) {
     if (!IsOp(op)) return false;
@@ -167,12 +166,14 @@ class Parser {
         return PyError("SyntaxError", t.line, "'while' loops are not supported",
                        "use a for loop over a list or range()");
       }
-      for (std::string_view kw : {"class", "try", "with", "async", "global", "nonlocal", "del",
-                                  "assert", "raise", "yield", "await", "except", "finally"}) {
-        if (t.text == kw) {
-          return PyError("SyntaxError", t.line,
-                         Cat("'", kw, "' is not supported in this sandbox"),
-                         UnsupportedStatementHint(kw));
+      if (t.keyword) {
+        for (std::string_view kw : {"class", "try", "with", "async", "global", "nonlocal", "del",
+                                    "assert", "raise", "yield", "await", "except", "finally"}) {
+          if (t.text == kw) {
+            return PyError("SyntaxError", t.line,
+                           Cat("'", kw, "' is not supported in this sandbox"),
+                           UnsupportedStatementHint(kw));
+          }
         }
       }
       if (t.text == "else" || t.text == "elif") {
@@ -307,7 +308,7 @@ class Parser {
 
   absl::StatusOr<std::string> ExpectName(std::string_view what) {
     const Token& t = Peek();
-    if (t.kind != TokenKind::kName || Keywords().contains(t.text)) {
+    if (t.kind != TokenKind::kName || t.keyword) {
       return PyError("SyntaxError", t.line, Cat("expected ", what), DescribeFound());
     }
     ++pos_;
@@ -468,7 +469,7 @@ class Parser {
       case TokenKind::kInt:
       case TokenKind::kString: return true;
       case TokenKind::kName:
-        return !Keywords().contains(t.text) || t.text == "True" || t.text == "False" ||
+        return !t.keyword || t.text == "True" || t.text == "False" ||
                t.text == "None" || t.text == "not" || t.text == "lambda" ||
                t.text == "yield" || t.text == "await";
       case TokenKind::kOp:
@@ -621,6 +622,7 @@ class Parser {
     if (level == Levels().size()) return ParseFactor();
     CG_ASSIGN_OR_RETURN(ExprPtr left, ParseLevel(level + 1));
     while (true) {
+      if (Peek().kind != TokenKind::kOp) return left;
       const BinaryOp* found = nullptr;
       for (const auto& [text, op] : Levels()[level].ops) {
         if (IsOp(text)) found = &op;
@@ -702,7 +704,7 @@ class Parser {
         CG_ASSIGN_OR_RETURN(star, Finish(std::move(star)));
         call->items.push_back(std::move(star));
       } else if (Peek().kind == TokenKind::kName && IsOp("=", 1) &&
-                 !Keywords().contains(Peek().text)) {
+                 !Peek().keyword) {
         Keyword k;
         k.name = Peek().text;
         pos_ += 2;
@@ -816,7 +818,7 @@ class Parser {
           return PyError("SyntaxError", line, "lambda is not supported",
                          "define a helper function with def");
         }
-        if (Keywords().contains(t.text)) return Unexpected();
+        if (t.keyword) return Unexpected();
         auto e = NewExpr(ExprKind::kName, line);
         e->text = t.text;
         ++pos_;

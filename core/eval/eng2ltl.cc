@@ -23,7 +23,7 @@ double MsSince(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 absl::StatusOr<std::vector<std::pair<std::string, std::string>>> DatasetObjectNames(
-    std::string_view domain) {
+    absl::string_view domain) {
   // The data sets' README (../shared/data/README.md) says what each letter stands for.
   if (domain == "cleanup") {
     return std::vector<std::pair<std::string, std::string>>{

@@ -17,7 +17,7 @@ absl::StatusOr<std::vector<TierCase>> LoadTierCases(const std::string& path) {
   std::string line;
   for (int n = 1; std::getline(in, line); ++n) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    auto bad = [&](std::string_view why) {
+    auto bad = [&](absl::string_view why) {
       return absl::InvalidArgumentError(absl::StrCat(path, ":", n, ": ", why));
     };
     auto j = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);

@@ -13,7 +13,7 @@
 
 namespace ltlcg::eval {
 
-std::string_view VerdictName(Verdict v) {
+absl::string_view VerdictName(Verdict v) {
   switch (v) {
     case Verdict::kCorrect:
       return "correct";

@@ -49,7 +49,7 @@ struct ParseLimits {
   // Tree depth of the formula (an AP has depth 1); the infix parser also rejects more than
   // 2 * max_depth open parentheses and pending operators at any point.
   std::size_t max_depth = 1000;
-  std::size_t max_nodes = 100000;    // operators + operands in the input
+  std::size_t max_nodes = 100000;  // operators + operands in the input
 };
 
 enum class Syntax { kAuto, kSpot, kLbt };

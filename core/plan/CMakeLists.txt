@@ -15,5 +15,6 @@ ltlcg_library(ltlcg_plan
     path_check.cc
     diagnosis.cc
     task_planner.cc
+    benchmark_suite.cc
   DEPS ltlcg_map ltlcg_automaton ltlcg_ltl absl::flat_hash_set absl::status absl::statusor
-    absl::strings)
+    absl::strings nlohmann_json::nlohmann_json)

@@ -99,10 +99,14 @@ std::string DiagnoseInfeasible(const DiagnosisInput& in, const CancelToken& canc
     findings.push_back(absl::StrCat("the formula ", in.formula->ToString(),
                                     " is unsatisfiable: no path, on any map, satisfies it"));
     formula_blamed = true;
-  } else if (in.dfa != nullptr && NothingAccepted(*in.dfa) && missing.empty()) {
-    findings.push_back(absl::StrCat(
-        "no sequence of the label sets this map has satisfies ", in.formula->ToString(),
-        " (propositions it needs together never occur together)"));
+  } else if (in.dfa != nullptr && NothingAccepted(*in.dfa)) {
+    // With propositions missing that is the explanation already; otherwise the map's label
+    // sets cannot be combined into an accepted word.
+    if (missing.empty()) {
+      findings.push_back(absl::StrCat(
+          "no sequence of the label sets this map has satisfies ", in.formula->ToString(),
+          " (propositions it needs together never occur together)"));
+    }
     formula_blamed = true;
   }
 

@@ -10,10 +10,10 @@
 namespace ltlcg::translate {
 namespace {
 
-constexpr std::string_view kExplanationHeader = "# explanation of the instruction:";
+constexpr absl::string_view kExplanationHeader = "# explanation of the instruction:";
 
 // Offset of the '#' that starts a comment on this line, outside string literals; npos if none.
-std::size_t CommentStart(std::string_view line) {
+std::size_t CommentStart(absl::string_view line) {
   char quote = 0;
   for (std::size_t i = 0; i < line.size(); ++i) {
     const char c = line[i];
@@ -29,26 +29,26 @@ std::size_t CommentStart(std::string_view line) {
       return i;
     }
   }
-  return std::string_view::npos;
+  return absl::string_view::npos;
 }
 
 }  // namespace
 
-std::string ApplyVariant(std::string_view code, PromptVariant variant) {
+std::string ApplyVariant(absl::string_view code, PromptVariant variant) {
   if (variant == PromptVariant::kFull) return std::string(code);
   std::string out;
   out.reserve(code.size());
   bool in_explanation = false;
-  std::string_view docstring;  // the open docstring's delimiter, if inside one
-  for (std::string_view line : absl::StrSplit(code, '\n')) {
-    const std::string_view trimmed = absl::StripLeadingAsciiWhitespace(line);
+  absl::string_view docstring;  // the open docstring's delimiter, if inside one
+  for (absl::string_view line : absl::StrSplit(code, '\n')) {
+    const absl::string_view trimmed = absl::StripLeadingAsciiWhitespace(line);
     // Docstring lines are kept verbatim: a '#' there is text, not a comment.
     if (!docstring.empty()) {
       if (absl::StrContains(line, docstring)) docstring = {};
       absl::StrAppend(&out, line, "\n");
       continue;
     }
-    for (std::string_view delim : {std::string_view("\"\"\""), std::string_view("\'\'\'")}) {
+    for (absl::string_view delim : {absl::string_view("\"\"\""), absl::string_view("\'\'\'")}) {
       if (absl::StartsWith(trimmed, delim) &&
           !absl::StrContains(trimmed.substr(delim.size()), delim)) {
         docstring = delim;
@@ -69,7 +69,7 @@ std::string ApplyVariant(std::string_view code, PromptVariant variant) {
       if (in_explanation) continue;
     } else if (!in_explanation) {  // kNoComment
       if (whole_comment) continue;
-      if (auto hash = CommentStart(line); hash != std::string_view::npos) {
+      if (auto hash = CommentStart(line); hash != absl::string_view::npos) {
         line = absl::StripTrailingAsciiWhitespace(line.substr(0, hash));
       }
     }

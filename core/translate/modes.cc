@@ -4,11 +4,11 @@
 
 namespace ltlcg::translate {
 
-std::string_view ModeName(TranslateMode mode) {
+absl::string_view ModeName(TranslateMode mode) {
   return mode == TranslateMode::kDirect ? "direct" : "codegen";
 }
 
-std::string_view VariantName(PromptVariant variant) {
+absl::string_view VariantName(PromptVariant variant) {
   switch (variant) {
     case PromptVariant::kFull:
       return "full";
@@ -20,7 +20,7 @@ std::string_view VariantName(PromptVariant variant) {
   return "full";
 }
 
-std::string_view StatusName(TranslationStatus status) {
+absl::string_view StatusName(TranslationStatus status) {
   switch (status) {
     case TranslationStatus::kOk:
       return "OK";
@@ -38,14 +38,14 @@ std::string_view StatusName(TranslationStatus status) {
   return "UNKNOWN";
 }
 
-absl::StatusOr<TranslateMode> ParseMode(std::string_view name) {
+absl::StatusOr<TranslateMode> ParseMode(absl::string_view name) {
   if (name == "codegen") return TranslateMode::kCodegen;
   if (name == "direct") return TranslateMode::kDirect;
   return absl::InvalidArgumentError(
       absl::StrCat("unknown mode '", name, "' (expected codegen or direct)"));
 }
 
-absl::StatusOr<PromptVariant> ParseVariant(std::string_view name) {
+absl::StatusOr<PromptVariant> ParseVariant(absl::string_view name) {
   if (name == "full") return PromptVariant::kFull;
   if (name == "no-explanation") return PromptVariant::kNoExplanation;
   if (name == "no-comment") return PromptVariant::kNoComment;

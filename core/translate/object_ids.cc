@@ -14,8 +14,8 @@ namespace {
 bool IsWordChar(char c) { return absl::ascii_isalnum(static_cast<unsigned char>(c)) || c == '_'; }
 
 // N if `s` is exactly "object_<N>" with N >= 1, else nullopt.
-std::optional<std::size_t> IdNumber(std::string_view s) {
-  constexpr std::string_view kPrefix = "object_";
+std::optional<std::size_t> IdNumber(absl::string_view s) {
+  constexpr absl::string_view kPrefix = "object_";
   if (s.substr(0, kPrefix.size()) != kPrefix || s.size() == kPrefix.size()) return std::nullopt;
   std::size_t n = 0;
   if (!absl::SimpleAtoi(s.substr(kPrefix.size()), &n) || n == 0) return std::nullopt;
@@ -26,7 +26,7 @@ std::optional<std::size_t> IdNumber(std::string_view s) {
 
 std::string ObjectId(std::size_t index) { return absl::StrCat("object_", index + 1); }
 
-std::vector<std::string> UnknownObjectIds(std::string_view text, std::size_t num_objects) {
+std::vector<std::string> UnknownObjectIds(absl::string_view text, std::size_t num_objects) {
   std::vector<std::string> unknown;
   for (std::size_t i = 0; i < text.size();) {
     if (!IsWordChar(text[i])) {
@@ -35,7 +35,7 @@ std::vector<std::string> UnknownObjectIds(std::string_view text, std::size_t num
     }
     std::size_t j = i;
     while (j < text.size() && IsWordChar(text[j])) ++j;
-    const std::string_view word = text.substr(i, j - i);
+    const absl::string_view word = text.substr(i, j - i);
     if (word.substr(0, 7) == "object_") {
       auto n = IdNumber(word);
       if ((!n || *n > num_objects) &&

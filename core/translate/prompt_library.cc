@@ -61,7 +61,7 @@ const std::array<TemplateSpec, kNumTemplates>& TemplateSpecs() {
 constexpr std::array<const char*, 3> kStyleFiles = {"style_full.txt", "style_no_explanation.txt",
                                                     "style_no_comment.txt"};
 
-std::uint64_t Fnv1a(std::uint64_t h, std::string_view s) {
+std::uint64_t Fnv1a(std::uint64_t h, absl::string_view s) {
   for (unsigned char c : s) {
     h ^= c;
     h *= 0x100000001b3ULL;
@@ -70,18 +70,18 @@ std::uint64_t Fnv1a(std::uint64_t h, std::string_view s) {
 }
 
 // Text placed inside the codegen docstring must not close it.
-std::string Indent(std::string_view text, std::string_view prefix) {
+std::string Indent(absl::string_view text, absl::string_view prefix) {
   std::string out;
-  for (std::string_view line : absl::StrSplit(absl::StripTrailingAsciiWhitespace(text), '\n')) {
+  for (absl::string_view line : absl::StrSplit(absl::StripTrailingAsciiWhitespace(text), '\n')) {
     absl::StrAppend(&out, line.empty() ? "" : prefix, line, "\n");
   }
   return absl::StrReplaceAll(out, {{"\"\"\"", "'''"}});
 }
 
-absl::StatusOr<std::vector<PromptExample>> ParseExamples(std::string_view file,
-                                                         std::string_view text) {
+absl::StatusOr<std::vector<PromptExample>> ParseExamples(absl::string_view file,
+                                                         absl::string_view text) {
   std::vector<std::string> chunks;
-  for (std::string_view line : absl::StrSplit(text, '\n')) {
+  for (absl::string_view line : absl::StrSplit(text, '\n')) {
     if (absl::StartsWith(line, "def ")) chunks.emplace_back();
     if (chunks.empty()) {
       if (!absl::StripAsciiWhitespace(line).empty() &&
@@ -100,13 +100,13 @@ absl::StatusOr<std::vector<PromptExample>> ParseExamples(std::string_view file,
     const std::size_t open = ex.code.find("\"\"\"");
     const std::size_t close =
         open == std::string::npos ? open : ex.code.find("\"\"\"", open + 3);
-    const std::string_view header = std::string_view(ex.code).substr(0, ex.code.find('\n'));
+    const absl::string_view header = absl::string_view(ex.code).substr(0, ex.code.find('\n'));
     if (close == std::string::npos) {
       return absl::InvalidArgumentError(
           absl::StrCat(file, ": example '", header, "' has no docstring instruction"));
     }
-    std::vector<std::string_view> words =
-        absl::StrSplit(std::string_view(ex.code).substr(open + 3, close - open - 3),
+    std::vector<absl::string_view> words =
+        absl::StrSplit(absl::string_view(ex.code).substr(open + 3, close - open - 3),
                        absl::ByAnyChar(" \n\t"), absl::SkipEmpty());
     ex.instruction = absl::StrJoin(words, " ");
     // Run every variant: all must work and agree, or the ablations would teach wrong code.
@@ -163,8 +163,8 @@ absl::StatusOr<std::shared_ptr<const PromptLibrary>> PromptLibrary::FromFiles(
   lib->origin_ = std::move(origin);
   std::uint64_t h = 0xcbf29ce484222325ULL;
   for (const auto& [path, content] : files) {
-    h = Fnv1a(Fnv1a(h, path), std::string_view("\0", 1));
-    h = Fnv1a(Fnv1a(h, content), std::string_view("\0", 1));
+    h = Fnv1a(Fnv1a(h, path), absl::string_view("\0", 1));
+    h = Fnv1a(Fnv1a(h, content), absl::string_view("\0", 1));
   }
   lib->version_ = absl::StrCat(absl::Hex(h, absl::kZeroPad16));
 
@@ -202,7 +202,7 @@ absl::StatusOr<std::shared_ptr<const PromptLibrary>> PromptLibrary::FromFiles(
     if (!examples.ok()) return examples.status();
     d.examples = *std::move(examples);
     if (const std::string* list = FindFile(files, base + "objects.txt")) {
-      for (std::string_view line : absl::StrSplit(*list, '\n', absl::SkipWhitespace())) {
+      for (absl::string_view line : absl::StrSplit(*list, '\n', absl::SkipWhitespace())) {
         d.objects.emplace_back(absl::StripAsciiWhitespace(line));
       }
     }
@@ -256,7 +256,7 @@ std::vector<std::string> PromptLibrary::DomainNames() const {
   return out;
 }
 
-absl::StatusOr<const PromptDomain*> PromptLibrary::Domain(std::string_view name) const {
+absl::StatusOr<const PromptDomain*> PromptLibrary::Domain(absl::string_view name) const {
   auto it = domains_.find(name);
   if (it == domains_.end()) {
     return absl::NotFoundError(absl::StrCat("no prompt examples for domain '", name,
@@ -282,8 +282,8 @@ std::map<std::string, std::string, std::less<>> PromptLibrary::RetryValues(
 }
 
 std::string PromptLibrary::ObjectIdentification(const PromptDomain& domain,
-                                                std::string_view object_ids,
-                                                std::string_view instruction,
+                                                absl::string_view object_ids,
+                                                absl::string_view instruction,
                                                 const RetryNote& retry) const {
   auto values = RetryValues(retry, false);
   values["examples"] = domain.object_examples;
@@ -293,7 +293,7 @@ std::string PromptLibrary::ObjectIdentification(const PromptDomain& domain,
 }
 
 std::string PromptLibrary::Codegen(const PromptDomain& domain, PromptVariant variant,
-                                   std::string_view instruction, const RetryNote& retry) const {
+                                   absl::string_view instruction, const RetryNote& retry) const {
   auto values = RetryValues(retry, true);
   const auto v = static_cast<std::size_t>(variant);
   values["style"] = styles_[v];
@@ -303,8 +303,8 @@ std::string PromptLibrary::Codegen(const PromptDomain& domain, PromptVariant var
   return templates_[kCodegen].Render(values);
 }
 
-std::string PromptLibrary::Direct(const PromptDomain& domain, std::string_view object_ids,
-                                  std::string_view instruction, const RetryNote& retry) const {
+std::string PromptLibrary::Direct(const PromptDomain& domain, absl::string_view object_ids,
+                                  absl::string_view instruction, const RetryNote& retry) const {
   auto values = RetryValues(retry, false);
   values["domain_notes"] = domain.notes;
   values["examples"] = domain.direct_examples;

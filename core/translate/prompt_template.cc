@@ -12,7 +12,7 @@ bool IsNameChar(char c) {
 
 }  // namespace
 
-absl::StatusOr<PromptTemplate> PromptTemplate::Parse(std::string_view name, std::string_view text,
+absl::StatusOr<PromptTemplate> PromptTemplate::Parse(absl::string_view name, absl::string_view text,
                                                      const std::set<std::string>& placeholders) {
   PromptTemplate t;
   t.name_ = std::string(name);

@@ -26,15 +26,15 @@ bool IsTransportError(const absl::Status& s) {
   return absl::IsCancelled(s) || absl::IsDeadlineExceeded(s);
 }
 
-std::string Truncate(std::string_view s, std::size_t n) {
+std::string Truncate(absl::string_view s, std::size_t n) {
   if (s.size() <= n) return std::string(s);
   return absl::StrCat(s.substr(0, n), "\n... (truncated)");
 }
 
 // The rephrased instruction: the first line with text, without an echoed "Output text:"
 // label or wrapping quotes/backticks.
-std::string CleanRephrased(std::string_view reply) {
-  for (std::string_view line : absl::StrSplit(reply, '\n')) {
+std::string CleanRephrased(absl::string_view reply) {
+  for (absl::string_view line : absl::StrSplit(reply, '\n')) {
     line = absl::StripAsciiWhitespace(line);
     if (line.empty() || absl::StartsWith(line, "```")) continue;
     absl::ConsumePrefix(&line, "Output text:");
@@ -50,9 +50,9 @@ std::string CleanRephrased(std::string_view reply) {
 
 // The formula text of a direct-mode reply: the text after an "LTL:" label if there is one,
 // else the first line with text outside code fences; backticks and a final period removed.
-std::string ExtractFormulaText(std::string_view reply) {
-  std::string_view first;
-  for (std::string_view line : absl::StrSplit(reply, '\n')) {
+std::string ExtractFormulaText(absl::string_view reply) {
+  absl::string_view first;
+  for (absl::string_view line : absl::StrSplit(reply, '\n')) {
     line = absl::StripAsciiWhitespace(line);
     if (line.empty() || absl::StartsWith(line, "```")) continue;
     if (absl::ConsumePrefix(&line, "LTL:") || absl::ConsumePrefix(&line, "Formula:")) {
@@ -175,7 +175,7 @@ class Run {
   }
 
   // The formula over object ids, or the failure reason; *code gets what is shown back.
-  absl::StatusOr<ltl::Formula> ParseAnswer(std::string_view reply, bool direct,
+  absl::StatusOr<ltl::Formula> ParseAnswer(absl::string_view reply, bool direct,
                                            std::string* code) {
     if (direct) {
       *code = ExtractFormulaText(reply);
@@ -301,7 +301,7 @@ absl::Status ValidateRequest(const TranslateRequest& r, const TranslatorOptions&
   if (r.objects.size() > o.max_objects) {
     return absl::InvalidArgumentError(absl::StrCat("more than ", o.max_objects, " objects"));
   }
-  std::set<std::string_view> seen;
+  std::set<absl::string_view> seen;
   for (const auto& name : r.objects) {
     if (name.empty()) return absl::InvalidArgumentError("an object name is empty");
     if (!seen.insert(name).second) {

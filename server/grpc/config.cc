@@ -1,3 +1,4 @@
+#include "absl/strings/string_view.h"
 #include "server/grpc/config.h"
 
 #include <cstdlib>
@@ -73,11 +74,11 @@ constexpr const char* kFlagNames[] = {
     "tls_cert",        "tls_key",             "shutdown_grace",
 };
 
-std::string EnvName(std::string_view flag) {
+std::string EnvName(absl::string_view flag) {
   return absl::StrCat("LTLCG_", absl::AsciiStrToUpper(flag));
 }
 
-absl::StatusOr<std::string> ReadFile(const std::string& path, std::string_view flag) {
+absl::StatusOr<std::string> ReadFile(const std::string& path, absl::string_view flag) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return absl::InvalidArgumentError(absl::StrCat("--", flag, ": cannot read ", path));
   std::stringstream ss;

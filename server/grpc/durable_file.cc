@@ -1,3 +1,4 @@
+#include "absl/strings/string_view.h"
 #include "server/grpc/durable_file.h"
 
 #include <fcntl.h>
@@ -18,10 +19,10 @@
 namespace ltlcg::server {
 namespace {
 
-constexpr std::string_view kMagic = "LTLCG-RECORD";
-constexpr std::string_view kVersion = "v1";
+constexpr absl::string_view kMagic = "LTLCG-RECORD";
+constexpr absl::string_view kVersion = "v1";
 
-absl::Status Errno(std::string_view what, const std::string& path) {
+absl::Status Errno(absl::string_view what, const std::string& path) {
   return absl::InternalError(absl::StrCat(what, " ", path, ": ", std::strerror(errno)));
 }
 
@@ -34,7 +35,7 @@ absl::Status FsyncDir(const std::string& dir) {
   return absl::OkStatus();
 }
 
-absl::Status WriteAll(int fd, std::string_view data, const std::string& path) {
+absl::Status WriteAll(int fd, absl::string_view data, const std::string& path) {
   while (!data.empty()) {
     ssize_t n = ::write(fd, data.data(), data.size());
     if (n < 0) {
@@ -48,7 +49,7 @@ absl::Status WriteAll(int fd, std::string_view data, const std::string& path) {
 
 }  // namespace
 
-std::uint64_t Fnv1a64(std::string_view data) {
+std::uint64_t Fnv1a64(absl::string_view data) {
   std::uint64_t h = 1469598103934665603ULL;
   for (unsigned char c : data) {
     h ^= c;
@@ -58,7 +59,7 @@ std::uint64_t Fnv1a64(std::string_view data) {
 }
 
 absl::Status WriteRecordDurably(const std::string& dir, const std::string& name,
-                                std::string_view body) {
+                                absl::string_view body) {
   static std::atomic<std::uint64_t> counter{0};
   const std::string target = absl::StrCat(dir, "/", name);
   const std::string tmp = absl::StrCat(dir, "/.", name, ".tmp.", ::getpid(), ".", counter++);
@@ -87,7 +88,7 @@ absl::StatusOr<std::string> ReadRecord(const std::string& path) {
   const std::string data = buf.str();
   const auto eol = data.find('\n');
   if (eol == std::string::npos) return absl::DataLossError(absl::StrCat(path, ": no header"));
-  std::vector<std::string_view> parts = absl::StrSplit(std::string_view(data).substr(0, eol), ' ');
+  std::vector<absl::string_view> parts = absl::StrSplit(absl::string_view(data).substr(0, eol), ' ');
   std::uint64_t size = 0, sum = 0;
   if (parts.size() != 4 || parts[0] != kMagic || parts[1] != kVersion ||
       !absl::SimpleAtoi(parts[2], &size) || !absl::SimpleHexAtoi(parts[3], &sum)) {

@@ -12,16 +12,17 @@
 #include <string>
 #include <string_view>
 
+#include "absl/strings/string_view.h"
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 
 namespace ltlcg::server {
 
-std::uint64_t Fnv1a64(std::string_view data);
+std::uint64_t Fnv1a64(absl::string_view data);
 
 // Writes `body` as dir/name durably (see above). O(body size) plus two fsyncs.
 absl::Status WriteRecordDurably(const std::string& dir, const std::string& name,
-                                std::string_view body);
+                                absl::string_view body);
 
 // Reads and verifies a record; DATA_LOSS when the header, length or checksum do not match.
 absl::StatusOr<std::string> ReadRecord(const std::string& path);

@@ -14,6 +14,7 @@
 #include <mutex>
 #include <thread>
 
+#include "absl/strings/string_view.h"
 #include "absl/strings/str_cat.h"
 #include "absl/time/clock.h"
 #include "core/llm/openai_backend.h"
@@ -33,8 +34,8 @@
 namespace ltlcg::server {
 namespace {
 
-void Info(std::string_view msg, std::string_view extra = "") { LogJson("info", msg, extra); }
-void Error(std::string_view msg) { LogJson("error", msg, ""); }
+void Info(absl::string_view msg, absl::string_view extra = "") { LogJson("info", msg, extra); }
+void Error(absl::string_view msg) { LogJson("error", msg, ""); }
 
 // "listening on" uses a host clients can dial: 0.0.0.0 / [::] become 127.0.0.1.
 std::string DialHost(const std::string& listen) {

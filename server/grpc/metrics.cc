@@ -1,3 +1,4 @@
+#include "absl/strings/string_view.h"
 #include "server/grpc/metrics.h"
 
 #include <exception>
@@ -110,18 +111,18 @@ int Metrics::Serve(const std::string& listen, std::string* error) {
   }
 }
 
-void Metrics::RecordRequest(std::string_view method, std::string_view code, double seconds) {
+void Metrics::RecordRequest(absl::string_view method, absl::string_view code, double seconds) {
   requests_.Add({{"method", std::string(method)}, {"code", std::string(code)}}).Increment();
   request_seconds_.Add({{"method", std::string(method)}}, LatencyBuckets()).Observe(seconds);
 }
 
-void Metrics::RecordTranslation(std::string_view status, int attempts, double seconds) {
+void Metrics::RecordTranslation(absl::string_view status, int attempts, double seconds) {
   translations_.Add({{"status", std::string(status)}}).Increment();
   translation_attempts_.Increment(attempts);
   translate_seconds_.Add({}, LatencyBuckets()).Observe(seconds);
 }
 
-void Metrics::RecordPlan(std::string_view outcome, std::int64_t expanded, double seconds) {
+void Metrics::RecordPlan(absl::string_view outcome, std::int64_t expanded, double seconds) {
   plans_.Add({{"outcome", std::string(outcome)}}).Increment();
   plan_seconds_.Add({}, LatencyBuckets()).Observe(seconds);
   if (expanded > 0) {
@@ -130,7 +131,7 @@ void Metrics::RecordPlan(std::string_view outcome, std::int64_t expanded, double
   }
 }
 
-void Metrics::RecordReplan(std::string_view cause) {
+void Metrics::RecordReplan(absl::string_view cause) {
   replans_.Add({{"cause", std::string(cause)}}).Increment();
 }
 void Metrics::RecordViolation() { violations_.Increment(); }

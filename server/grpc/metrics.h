@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 
+#include "absl/strings/string_view.h"
 #include "absl/synchronization/mutex.h"
 #include "core/llm/observer.h"
 #include "prometheus/counter.h"
@@ -28,12 +29,12 @@ class Metrics : public llm::LlmObserver {
   std::shared_ptr<prometheus::Registry> registry() const { return registry_; }
 
   // Every finished RPC: ltlcg_requests_total{method,code}, ltlcg_request_duration_seconds.
-  void RecordRequest(std::string_view method, std::string_view code, double seconds);
+  void RecordRequest(absl::string_view method, absl::string_view code, double seconds);
   // One translation (Translate, or an instruction inside Plan/Execute).
-  void RecordTranslation(std::string_view status, int attempts, double seconds);
+  void RecordTranslation(absl::string_view status, int attempts, double seconds);
   // One product search.
-  void RecordPlan(std::string_view outcome, std::int64_t expanded, double seconds);
-  void RecordReplan(std::string_view cause);
+  void RecordPlan(absl::string_view outcome, std::int64_t expanded, double seconds);
+  void RecordReplan(absl::string_view cause);
   void RecordViolation();
   void SetLiveSessions(double n);
   void AddInflightTranslations(double delta);

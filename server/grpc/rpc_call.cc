@@ -1,3 +1,4 @@
+#include "absl/strings/string_view.h"
 #include "server/grpc/rpc_call.h"
 
 #include <atomic>
@@ -18,7 +19,7 @@
 namespace ltlcg::server {
 namespace {
 
-std::string JsonString(std::string_view s) {
+std::string JsonString(absl::string_view s) {
   return nlohmann::json(std::string(s)).dump(-1, ' ', false,
                                              nlohmann::json::error_handler_t::replace);
 }
@@ -50,8 +51,8 @@ grpc::Status InfeasibleStatus(const std::string& diagnosis, const std::string& f
                       rich.SerializeAsString());
 }
 
-bool BearerMatches(std::string_view header, std::string_view token) {
-  constexpr std::string_view kPrefix = "Bearer ";
+bool BearerMatches(absl::string_view header, absl::string_view token) {
+  constexpr absl::string_view kPrefix = "Bearer ";
   if (header.size() != kPrefix.size() + token.size()) return false;
   // Length is not secret (the token file's length); the bytes are compared in constant time.
   unsigned char diff = 0;
@@ -60,7 +61,7 @@ bool BearerMatches(std::string_view header, std::string_view token) {
   return diff == 0;
 }
 
-void LogJson(std::string_view level, std::string_view message, std::string_view extra) {
+void LogJson(absl::string_view level, absl::string_view message, absl::string_view extra) {
   static std::mutex mu;
   std::string line =
       absl::StrCat("{\"ts\":", JsonString(absl::FormatTime(absl::RFC3339_full, absl::Now(),
@@ -72,7 +73,7 @@ void LogJson(std::string_view level, std::string_view message, std::string_view 
   std::fflush(stderr);
 }
 
-RpcCall::RpcCall(grpc::ServerContext* ctx, std::string_view method, Metrics* metrics,
+RpcCall::RpcCall(grpc::ServerContext* ctx, absl::string_view method, Metrics* metrics,
                  CancelWatcher* watcher, const std::string* auth_token)
     : ctx_(ctx),
       method_(method),
@@ -103,7 +104,7 @@ grpc::Status RpcCall::Authorize() const {
     return grpc::Status(grpc::StatusCode::UNAUTHENTICATED,
                         "missing 'authorization: Bearer <token>' metadata");
   }
-  if (!BearerMatches(std::string_view(it->second.data(), it->second.size()), *auth_token_)) {
+  if (!BearerMatches(absl::string_view(it->second.data(), it->second.size()), *auth_token_)) {
     return grpc::Status(grpc::StatusCode::UNAUTHENTICATED, "invalid bearer token");
   }
   return grpc::Status::OK;
@@ -117,7 +118,7 @@ const CancelToken& RpcCall::token() {
   return token_;
 }
 
-void RpcCall::Note(std::string_view key, std::string_view value) {
+void RpcCall::Note(absl::string_view key, absl::string_view value) {
   absl::StrAppend(&notes_, ",", JsonString(key), ":", JsonString(value));
 }
 

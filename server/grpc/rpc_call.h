@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 
+#include "absl/strings/string_view.h"
 #include "absl/status/status.h"
 #include "core/util/cancel.h"
 #include "grpcpp/server_context.h"
@@ -24,11 +25,11 @@ grpc::Status ToGrpc(const absl::Status& status);
 grpc::Status InfeasibleStatus(const std::string& diagnosis, const std::string& formula);
 
 // Constant-time comparison of the "authorization" metadata with "Bearer <token>".
-bool BearerMatches(std::string_view header, std::string_view token);
+bool BearerMatches(absl::string_view header, absl::string_view token);
 
 class RpcCall {
  public:
-  RpcCall(grpc::ServerContext* ctx, std::string_view method, Metrics* metrics,
+  RpcCall(grpc::ServerContext* ctx, absl::string_view method, Metrics* metrics,
           CancelWatcher* watcher, const std::string* auth_token);
   ~RpcCall();
   RpcCall(const RpcCall&) = delete;
@@ -44,7 +45,7 @@ class RpcCall {
   grpc::ServerContext* context() const { return ctx_; }
   const std::string& request_id() const { return request_id_; }
   // Extra key/value for the log line (e.g. the session id).
-  void Note(std::string_view key, std::string_view value);
+  void Note(absl::string_view key, absl::string_view value);
 
  private:
   grpc::ServerContext* ctx_;
@@ -61,6 +62,6 @@ class RpcCall {
 };
 
 // Writes one JSON log line to stderr (thread-safe, line-atomic).
-void LogJson(std::string_view level, std::string_view message, std::string_view extra_fields);
+void LogJson(absl::string_view level, absl::string_view message, absl::string_view extra_fields);
 
 }  // namespace ltlcg::server

@@ -37,7 +37,7 @@ grpc::Status PlannerServiceImpl::Translate(grpc::ServerContext* ctx,
     translate::TranslationResult result;
     if (grpc::Status s = RunTranslation(*env_, call, t, &result); !s.ok()) return s;
     FillTranslation(result, env_->translator->model(), resp);
-    call.Note("translation", translate::StatusName(result.status));
+    call.Note("translation", std::string(translate::StatusName(result.status)));
     return grpc::Status::OK;
   });
 }

@@ -1,3 +1,4 @@
+#include "absl/strings/string_view.h"
 #include "server/grpc/session_store.h"
 
 #include <dirent.h>
@@ -18,7 +19,7 @@
 namespace ltlcg::server {
 namespace {
 
-constexpr std::string_view kSuffix = ".session";
+constexpr absl::string_view kSuffix = ".session";
 
 std::string RecordName(const std::string& id) { return absl::StrCat(id, kSuffix); }
 

@@ -87,7 +87,7 @@ grpc::Status RunTranslation(ServiceEnv& env, RpcCall& call,
                                    MsSince(t0) / 1000);
     return ToGrpc(r.status());
   }
-  env.metrics->RecordTranslation(translate::StatusName(r->status),
+  env.metrics->RecordTranslation(std::string(translate::StatusName(r->status)),
                                  static_cast<int>(r->attempts.size()), MsSince(t0) / 1000);
   if (r->status == translate::TranslationStatus::kLlmUnavailable) {
     return grpc::Status(grpc::StatusCode::UNAVAILABLE,
@@ -126,7 +126,7 @@ grpc::Status ResolveTask(ServiceEnv& env, RpcCall& call, const SessionMap& map,
     default:
       return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
                           absl::StrCat("instruction could not be translated (",
-                                       translate::StatusName(result.status), "): ",
+                                       std::string(translate::StatusName(result.status)), "): ",
                                        result.message));
   }
 }

@@ -30,7 +30,8 @@ std::vector<std::string> DistinctRaw(const std::string& domain) {
   while (std::getline(in, line)) {
     if (!line.empty()) out.insert(nlohmann::json::parse(line).at("raw_ltl").get<std::string>());
   }
-  if (out.empty()) std::fprintf(stderr, "no formulas for %s: is ../shared there?\n", domain.c_str());
+  if (out.empty())
+    std::fprintf(stderr, "no formulas for %s: is ../shared there?\n", domain.c_str());
   return {out.begin(), out.end()};
 }
 

@@ -3,6 +3,7 @@
 // anything that parses must print back, in both syntaxes, to text that parses to the
 // identical formula; NNF and Simplify must agree with the formula on a few lasso words.
 // Any violation aborts.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -72,6 +73,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   options[2].syntax = Syntax::kLbt;
   options[2].prefix_letter_aps = {"B", "R", "Y", "C", "X", "Z"};
   options[3].syntax = Syntax::kAuto;
+  std::vector<Formula> checked;  // the syntaxes often agree; check each formula once
   for (const ParseOptions& o : options) {
     absl::StatusOr<Formula> f = ParseFormula(input, o);
     if (!f.ok()) {
@@ -83,6 +85,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       }
       continue;
     }
+    if (std::find(checked.begin(), checked.end(), *f) != checked.end()) continue;
+    checked.push_back(*f);
     CheckRoundTrip(*f, input);
     CheckRewrites(*f, input);
   }

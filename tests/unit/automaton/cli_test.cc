@@ -55,7 +55,7 @@ TEST(Cli, Parse) {
   EXPECT_EQ(Ltlcg({"ltl", "parse", "F (a & F(b))"}).out, "F(a & F b)\n");
   EXPECT_EQ(Ltlcg({"ltl", "parse", "--out", "lbt", "F(a & F b)"}).out, "F & a F b\n");
   EXPECT_EQ(Ltlcg({"ltl", "parse", "--syntax", "lbt", "U ! a b"}).out, "!a U b\n");
-  EXPECT_EQ(Ltlcg({"ltl", "parse", "--dialect", "cleanup", "G ! X"}).out, "G !X\n");
+  EXPECT_EQ(Ltlcg({"ltl", "parse", "--dialect", "cleanup", "G ! X"}).out, "G !\"X\"\n");
   const Outcome bad = Ltlcg({"ltl", "parse", "F (a"});
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_TRUE(bad.out.empty());
@@ -105,7 +105,7 @@ TEST(Cli, CheckJsonlAnswersEveryLineAndSurvivesBadInput) {
   const std::string input =
       R"j({"op":"accepts","formula":"F a","word":[["b"],["a"]]})j"
       "\n"
-      R"j({"op":"accepts","formula":"F(a & F b)","word":[["a","b"],[],["c"]]})j"
+      R"j({"op":"accepts","formula":"F(a & X b)","word":[["a","b"],[],["c"]]})j"
       "\n"
       R"j({"op":"equiv","f1":"F G a","f2":"G F a"})j"
       "\n"

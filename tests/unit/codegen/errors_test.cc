@@ -175,7 +175,7 @@ TEST(SandboxErrors, UnsupportedConstructsSaySo) {
   EXPECT_EQ(FailureOf("def question():\n    d = {'a': 1}\n"),
             "SyntaxError: dict and set literals are not supported (line 2); use lists, or "
             "separate variables");
-  EXPECT_EQ(FailureOf("class Task:\n    pass\ndef question():\n    pass\n"),
+  EXPECT_EQ(FailureOf("```python\nclass Task:\n    pass\ndef question():\n    pass\n```"),
             "SyntaxError: 'class' is not supported in this sandbox (line 1); define plain "
             "functions instead");
   EXPECT_EQ(FailureOf("def question():\n    try:\n        pass\n"),

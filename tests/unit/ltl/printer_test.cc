@@ -84,10 +84,18 @@ TEST(Printers, DepthLimitFormulasRoundTripWithDefaultLimits) {
     while (f.depth() < 1000) {
       const Formula b = A(f.depth() % 2 ? "b" : "c");
       switch ((shape + f.depth()) % 4) {
-        case 0: f = Formula::Finally(f); break;
-        case 1: f = Formula::And(b, f); break;
-        case 2: f = Formula::Until(f, b); break;
-        default: f = Formula::Or(f, Formula::Not(b)); break;
+        case 0:
+          f = Formula::Finally(f);
+          break;
+        case 1:
+          f = Formula::And(b, f);
+          break;
+        case 2:
+          f = Formula::Until(f, b);
+          break;
+        default:
+          f = Formula::Or(f, Formula::Not(b));
+          break;
       }
     }
     ASSERT_EQ(f.depth(), 1000u);

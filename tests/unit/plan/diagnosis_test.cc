@@ -29,7 +29,8 @@ TEST(Diagnosis, PropositionMissingFromTheMap) {
   EXPECT_EQ(r.status, PlanStatus::kInfeasible);
   EXPECT_THAT(r.diagnosis, HasSubstr("'chair'"));
   EXPECT_THAT(r.diagnosis, HasSubstr("no cell"));
-  EXPECT_THAT(r.diagnosis, Not(HasSubstr("'a'")));
+  EXPECT_THAT(r.diagnosis, HasSubstr("needs 'chair' but"));
+  EXPECT_THAT(r.diagnosis, Not(HasSubstr("violates")));
 }
 
 TEST(Diagnosis, PropositionUnreachableFromTheStart) {

@@ -27,7 +27,7 @@ TEST(LtlHeuristic, ConsistentAndAdmissibleOnRandomProblems) {
     const LetterClasses lc = GroupLetters(*dfa);
     const auto cls = PaddedCellClasses(*map->graph, map->labels.cell_label, lc);
     const Connectivity conn = trial % 2 ? Connectivity::k4 : Connectivity::k8;
-    ProductProblem problem{map->graph.get(), conn, cls, &lc, 0, 0};
+    ProductProblem problem{map->graph.get(), conn, cls, &lc, map->graph->Pad({0, 0}), 0};
     auto heur = LtlHeuristic::Build(problem);
     ASSERT_TRUE(heur.ok()) << heur.status();
     const GridGraph& g = *map->graph;
@@ -38,7 +38,9 @@ TEST(LtlHeuristic, ConsistentAndAdmissibleOnRandomProblems) {
         for (StateId q = 0; q < lc.num_states; ++q) {
           if (lc.IsSink(q)) continue;
           const double hv = heur->Value(p, q, cls[p]);
-          if (lc.Stop(q, cls[p])) EXPECT_EQ(hv, 0.0);
+          if (lc.Stop(q, cls[p])) {
+            EXPECT_EQ(hv, 0.0);
+          }
           if (std::isfinite(hv) && hv > 0) ++informative;
           g.ForEachMove(p, conn, [&](PaddedIndex n, int dir) {
             const StateId q2 = lc.Next(q, cls[n]);

@@ -106,13 +106,13 @@ TEST(PlannerRules, StartStateContinuesAPartlyDoneTask) {
 
 TEST(PlannerRules, SinkStatesAreNeverEntered) {
   // The short way to b crosses a; G !a forces the detour through the lower row.
-  auto m = Prepare({"..a..", ".#a#.", "....b"});
+  auto m = Prepare({"..a..b", ".####.", "......"});
   PlanResult r = Plan(*m, "F b & G !a", {0, 0});
   ExpectValid(*m, "F b & G !a", r);
   for (automaton::StateId q : r.states) EXPECT_FALSE(r.dfa->IsSink(q));
-  for (const map::Cell& c : r.cells) EXPECT_FALSE(c.col == 2 && c.row <= 1);
-  PlanResult unconstrained = Plan(*m, "F b", {0, 0});
-  EXPECT_LT(unconstrained.cost, r.cost);
+  for (const map::Cell& c : r.cells) EXPECT_NE(c, (map::Cell{2, 0}));
+  EXPECT_DOUBLE_EQ(r.cost, 9.0);
+  EXPECT_DOUBLE_EQ(Plan(*m, "F b", {0, 0}).cost, 5.0);
 }
 
 TEST(PlannerRules, OptimalNotMerelyValid) {

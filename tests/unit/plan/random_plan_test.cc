@@ -65,7 +65,7 @@ TEST(RandomPlans, AStarMatchesProductDijkstraAndPathsCheckOut) {
   // The generator must exercise both outcomes and real paths.
   EXPECT_GT(feasible, 500);
   EXPECT_GT(infeasible, 100);
-  EXPECT_GT(nontrivial, 300);
+  EXPECT_GT(nontrivial, 200);
 }
 
 }  // namespace

@@ -1,0 +1,104 @@
+// `ltlcg bench plan`: the planning benchmark report of issue 3 section 4
+// (core/plan/benchmark_suite.h).
+//
+//   ltlcg bench plan [--sizes 100,500,1000,2000] [--bench-dir ../shared/bench] [--no-shared]
+//                    [--json]
+//
+// One line per case: product A* total (map prepare + task prepare + search) and expansions,
+// product Dijkstra (time, expansions, same cost?), the chained 2D bound (time, cost), the
+// plain 8-connected Dijkstra flood, and the ratios the targets are stated in: total / flood
+// (target <= 1 on the bench maps), A* / Dijkstra expansions (target <= 0.2 on open maps) and
+// A* search / chained 2D time (target <= 3). --json prints one JSON array instead.
+#include <iomanip>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "absl/strings/numbers.h"
+#include "absl/strings/str_split.h"
+#include "client/ltlcg/args.h"
+#include "client/ltlcg/command_registry.h"
+#include "core/plan/benchmark_suite.h"
+
+namespace ltlcg::cli {
+namespace {
+
+int BadInput(const std::string& problem) {
+  std::cerr << "ltlcg bench plan: " << problem
+            << "\nusage: ltlcg bench plan [--sizes 100,500,1000,2000] [--bench-dir DIR] "
+               "[--no-shared] [--json]\n";
+  return kExitBadInput;
+}
+
+void PrintRow(const plan::BenchRow& r) {
+  std::cout << std::fixed << std::setprecision(1);
+  std::cout << std::left << std::setw(44) << r.name << std::right << " " << r.status
+            << " Q=" << r.automaton_states << "  A* " << r.total_ms() << " ms (map "
+            << r.map_prepare_ms << " + task " << r.task_prepare_ms << " + search " << r.search_ms
+            << "), " << r.expanded << " exp";
+  if (r.dijkstra_run) {
+    std::cout << " | Dijkstra " << r.dijkstra_ms << " ms, " << r.dijkstra_expanded << " exp, "
+              << (r.dijkstra_cost == r.cost ? "same cost" : "COST DIFFERS");
+  } else {
+    std::cout << " | Dijkstra skipped";
+  }
+  std::cout << " | chained2D " << r.chained_ms << " ms | flood " << r.flood_ms << " ms";
+  std::cout << std::setprecision(2) << " || total/flood " << (r.flood_ms > 0 ? r.total_ms() / r.flood_ms : 0);
+  if (r.dijkstra_run && r.dijkstra_expanded > 0) {
+    std::cout << ", exp A*/Dij " << static_cast<double>(r.expanded) / r.dijkstra_expanded;
+  }
+  if (r.chained_ms > 0) std::cout << ", search/chained " << r.search_ms / r.chained_ms;
+  std::cout << "\n" << std::flush;
+}
+
+int RunBenchPlan(const std::vector<std::string>& argv) {
+  auto args = Args::Parse(argv, {"sizes", "bench-dir"}, {"json", "no-shared"});
+  if (!args.ok()) return BadInput(std::string(args.status().message()));
+  std::vector<int> sizes;
+  for (absl::string_view s : absl::StrSplit(args->GetOr("sizes", "100,500,1000,2000"), ',')) {
+    int n = 0;
+    if (!absl::SimpleAtoi(s, &n) || n < 16 || n > 4000) {
+      return BadInput("--sizes must be integers in [16, 4000]");
+    }
+    sizes.push_back(n);
+  }
+  std::vector<plan::BenchCase> cases;
+  if (!args->Has("no-shared")) {
+    auto shared = plan::SharedBenchCases(args->GetOr("bench-dir", "../shared/bench"));
+    if (!shared.ok()) {
+      std::cerr << "ltlcg bench plan: " << shared.status().message()
+                << " (use --bench-dir or --no-shared)\n";
+      return kExitBadInput;
+    }
+    cases = *std::move(shared);
+  }
+  for (int n : sizes) {
+    auto gen = plan::GeneratedCases(n);
+    if (!gen.ok()) return BadInput(std::string(gen.status().message()));
+    for (auto& c : *gen) cases.push_back(std::move(c));
+  }
+  const bool json = args->Has("json");
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const plan::BenchCase& c : cases) {
+    auto row = plan::RunBenchCase(c);
+    if (!row.ok()) {
+      std::cerr << "ltlcg bench plan: " << c.name << ": " << row.status().message() << "\n";
+      return kExitFailure;
+    }
+    if (json) {
+      out.push_back(plan::BenchRowToJson(*row));
+    } else {
+      PrintRow(*row);
+    }
+  }
+  if (json) std::cout << out.dump(2) << "\n";
+  return kExitOk;
+}
+
+Registration reg("bench plan",
+                 "planning benchmark: product A* vs product Dijkstra, chained 2D and a plain "
+                 "Dijkstra flood ([--sizes 100,500,1000,2000] [--json])",
+                 RunBenchPlan);
+
+}  // namespace
+}  // namespace ltlcg::cli

@@ -1,0 +1,212 @@
+#include "core/plan/benchmark_suite.h"
+
+#include <fstream>
+#include <map>
+#include <random>
+#include <sstream>
+
+#include "absl/strings/str_cat.h"
+#include "core/ltl/parser.h"
+#include "core/map/map_json.h"
+#include "core/plan/grid_search.h"
+
+namespace ltlcg::plan {
+namespace {
+
+ltl::Formula Ap(int i) { return ltl::Formula::Ap(absl::StrCat("p", i)); }
+
+ltl::Formula Sequence(int from, int count) {
+  ltl::Formula f = ltl::Formula::Finally(Ap(from + count - 1));
+  for (int i = from + count - 2; i >= from; --i) {
+    f = ltl::Formula::Finally(ltl::Formula::And(Ap(i), f));
+  }
+  return f;
+}
+
+map::Cell SafeStart(const map::SemanticGrid& g, std::mt19937_64& rng) {
+  for (int tries = 0; tries < 100000; ++tries) {
+    const map::Cell c{static_cast<int>(rng() % g.width()), static_cast<int>(rng() % g.height())};
+    if (g.Traversable(c)) return c;
+  }
+  return {0, 0};
+}
+
+}  // namespace
+
+absl::StatusOr<std::shared_ptr<const map::SemanticGrid>> GenerateBenchMap(int n, int propositions,
+                                                                          std::uint64_t seed) {
+  std::mt19937_64 rng(seed * 1000003 + n * 31 + propositions);
+  std::vector<map::SemanticClass> classes = {{0, "free", true, 0, map::Reserved::kFree},
+                                             {1, "wall", false, 0.0}};
+  for (int p = 0; p < propositions; ++p) classes.push_back({2 + p, absl::StrCat("p", p), false, 1.0});
+  std::vector<std::int32_t> cells(static_cast<std::size_t>(n) * n, 0);
+  // Sparse wall segments (about 5 % of the cells), leaving the map open.
+  const int segments = std::max(1, n / 4);
+  for (int s = 0; s < segments; ++s) {
+    const int len = 5 + static_cast<int>(rng() % std::max(6, n / 5));
+    int c = static_cast<int>(rng() % n), r = static_cast<int>(rng() % n);
+    const bool horizontal = rng() % 2;
+    for (int i = 0; i < len && c < n && r < n; ++i) {
+      cells[static_cast<std::size_t>(r) * n + c] = 1;
+      (horizontal ? c : r) += 1;
+    }
+  }
+  for (int p = 0; p < propositions; ++p) {
+    for (int blob = 0; blob < 3; ++blob) {
+      const int c0 = 2 + static_cast<int>(rng() % (n - 6)), r0 = 2 + static_cast<int>(rng() % (n - 6));
+      for (int dr = 0; dr < 3; ++dr) {
+        for (int dc = 0; dc < 3; ++dc) cells[static_cast<std::size_t>(r0 + dr) * n + c0 + dc] = 2 + p;
+      }
+    }
+  }
+  auto grid = map::SemanticGrid::Create(n, n, 0.5, 0, 0, classes, std::move(cells), {});
+  if (!grid.ok()) return grid.status();
+  return std::make_shared<const map::SemanticGrid>(*std::move(grid));
+}
+
+absl::StatusOr<std::vector<BenchCase>> GeneratedCases(int n, std::uint64_t seed) {
+  if (n < 16) return absl::InvalidArgumentError("generated maps need n >= 16");
+  std::vector<BenchCase> out;
+  struct Spec {
+    int props;
+    std::string label;
+    ltl::Formula formula;
+  };
+  using ltl::Formula;
+  const std::vector<Spec> specs = {
+      {4, "seq2", Sequence(0, 2)},
+      {4, "avoid", Formula::And(Sequence(0, 3), Formula::Globally(Formula::Not(Ap(3))))},
+      {4, "until", Formula::And(Formula::Until(Formula::Not(Ap(1)), Ap(0)), Formula::Finally(Ap(1)))},
+      {4, "disj", Formula::And({Formula::Finally(Formula::Or(Ap(0), Ap(1))),
+                                Formula::Finally(Formula::Or(Ap(2), Ap(3)))})},
+      {16, "seq4", Sequence(0, 4)},
+      {64, "seq8", Sequence(0, 8)},
+  };
+  std::map<int, std::shared_ptr<const map::SemanticGrid>> maps;
+  for (const Spec& s : specs) {
+    if (!maps.count(s.props)) {
+      auto g = GenerateBenchMap(n, s.props, seed);
+      if (!g.ok()) return g.status();
+      maps[s.props] = *g;
+    }
+    std::mt19937_64 rng(seed + n);
+    BenchCase c;
+    c.name = absl::StrCat("gen", n, "/P", s.props, "/", s.label);
+    c.grid = maps[s.props];
+    c.formula = s.formula;
+    c.start = SafeStart(*c.grid, rng);
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+absl::StatusOr<std::vector<BenchCase>> SharedBenchCases(const std::string& bench_dir) {
+  struct Spec {
+    std::string file, formula;
+    map::Cell start;
+  };
+  const std::vector<Spec> specs = {
+      {"office.json", "F(a & F(b & F c))", {209, 61}},
+      {"office.json", "F(a & F b) & G !c", {209, 61}},
+      {"big.json", "F(a & F(b & F(c & F d))) & G !e", {492, 346}},
+      {"big_dense.json", "F(a & F(b & F(c & F d))) & G !e", {288, 258}},
+      {"huge.json", "F(a & F(b & F(c & F d))) & G !e", {355, 692}},
+  };
+  std::map<std::string, std::shared_ptr<const map::SemanticGrid>> grids;
+  std::vector<BenchCase> out;
+  for (const Spec& s : specs) {
+    if (!grids.count(s.file)) {
+      std::ifstream in(bench_dir + "/" + s.file, std::ios::binary);
+      if (!in) return absl::NotFoundError(absl::StrCat("cannot read ", bench_dir, "/", s.file));
+      std::stringstream buf;
+      buf << in.rdbuf();
+      auto g = map::ParseMapJson(buf.str());
+      if (!g.ok()) return g.status();
+      grids[s.file] = std::make_shared<const map::SemanticGrid>(*std::move(g));
+    }
+    auto f = ltl::ParseFormula(s.formula);
+    if (!f.ok()) return f.status();
+    BenchCase c;
+    c.name = absl::StrCat(s.file.substr(0, s.file.find('.')), "/", s.formula);
+    c.grid = grids[s.file];
+    c.formula = *f;
+    c.start = s.start;
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+absl::StatusOr<BenchRow> RunBenchCase(const BenchCase& c, std::int64_t max_dijkstra_nodes) {
+  BenchRow row;
+  row.name = c.name;
+  row.cells = c.grid->num_cells();
+  row.propositions = static_cast<std::int32_t>(c.grid->Propositions().size());
+  row.formula = c.formula.ToString();
+  auto prepared = PrepareMap(c.grid, 0.0);
+  if (!prepared.ok()) return prepared.status();
+  row.map_prepare_ms = (*prepared)->prepare_ms;
+  PlanRequest req;
+  req.formula = c.formula;
+  req.start = c.start;
+  req.connectivity = c.connectivity;
+  auto astar = PlanTask(**prepared, req);
+  if (!astar.ok()) return astar.status();
+  row.status = astar->status == PlanStatus::kOk ? "OK" : "INFEASIBLE";
+  row.automaton_states = astar->dfa->num_states;
+  row.task_prepare_ms = astar->timings.prepare_ms;
+  row.search_ms = astar->timings.search_ms;
+  row.expanded = astar->expanded;
+  row.cost = astar->cost;
+
+  if (row.cells * row.automaton_states <= max_dijkstra_nodes) {
+    req.algorithm = PlanRequest::Algorithm::kProductDijkstra;
+    auto dijkstra = PlanTask(**prepared, req);
+    if (!dijkstra.ok()) return dijkstra.status();
+    row.dijkstra_run = true;
+    row.dijkstra_ms = dijkstra->timings.prepare_ms + dijkstra->timings.search_ms;
+    row.dijkstra_cost = dijkstra->cost;
+    row.dijkstra_expanded = dijkstra->expanded;
+  }
+
+  const GridGraph& graph = *(*prepared)->graph;
+  if (astar->status == PlanStatus::kOk) {
+    ProductPath path;
+    for (const map::Cell& cell : astar->cells) path.cells.push_back(graph.Pad(cell));
+    path.states = astar->states;
+    auto chained = ChainedLowerBound(graph, c.connectivity, graph.Pad(c.start), VisitTargets(path));
+    if (!chained.ok()) return chained.status();
+    row.chained_ms = chained->ms;
+    row.chained_cost = c.grid->resolution() * chained->cost_cells;
+    row.chained_expanded = chained->expanded;
+  }
+  auto flood = DijkstraFlood(graph, Connectivity::k8, graph.Pad(c.start));
+  if (!flood.ok()) return flood.status();
+  row.flood_ms = flood->ms;
+  row.flood_settled = flood->settled;
+  return row;
+}
+
+nlohmann::ordered_json BenchRowToJson(const BenchRow& r) {
+  nlohmann::ordered_json j;
+  j["name"] = r.name;
+  j["cells"] = r.cells;
+  j["propositions"] = r.propositions;
+  j["formula"] = r.formula;
+  j["status"] = r.status;
+  j["automaton_states"] = r.automaton_states;
+  j["astar"] = {{"map_prepare_ms", r.map_prepare_ms}, {"task_prepare_ms", r.task_prepare_ms},
+                {"search_ms", r.search_ms},           {"total_ms", r.total_ms()},
+                {"expanded", r.expanded},             {"cost", r.cost}};
+  if (r.dijkstra_run) {
+    j["product_dijkstra"] = {{"ms", r.dijkstra_ms},
+                             {"expanded", r.dijkstra_expanded},
+                             {"cost", r.dijkstra_cost},
+                             {"same_cost", r.dijkstra_cost == r.cost}};
+  }
+  j["chained_2d"] = {{"ms", r.chained_ms}, {"expanded", r.chained_expanded}, {"cost", r.chained_cost}};
+  j["flood"] = {{"ms", r.flood_ms}, {"settled", r.flood_settled}};
+  j["total_over_flood"] = r.flood_ms > 0 ? r.total_ms() / r.flood_ms : 0;
+  return j;
+}
+
+}  // namespace ltlcg::plan

@@ -1,0 +1,73 @@
+// The planning benchmark of issue 3 section 4, shared by `ltlcg bench plan` and
+// tests/bench/bench_plan.cc: generated maps (n x n cells, P propositions as clustered objects,
+// sparse walls) with formulas of growing size (sequences of 2..8 objectives, avoidance,
+// until, disjunction), plus the maps of ../shared/bench with their formulas and starts.
+//
+// Each case runs, in one process and one after another on the same prepared map: product A*
+// (prepare = map preparation + automaton + heuristic, search), product Dijkstra (same graph,
+// h = 0; the cost must be identical), the chained 2D lower bound (2D A* between the A* path's
+// visit targets), and one plain 8-connected Dijkstra flood from the start (the yardstick).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "core/ltl/formula.h"
+#include "core/map/semantic_grid.h"
+#include "core/plan/task_planner.h"
+#include "nlohmann/json.hpp"
+
+namespace ltlcg::plan {
+
+struct BenchCase {
+  std::string name;
+  std::shared_ptr<const map::SemanticGrid> grid;
+  ltl::Formula formula;
+  map::Cell start;
+  Connectivity connectivity = Connectivity::k8;
+};
+
+// n x n map, resolution 0.5 m, `propositions` classes p0..p{P-1} (each 3 object blobs of
+// 3 x 3 cells, radius 1 m), sparse wall segments; deterministic in `seed`.
+absl::StatusOr<std::shared_ptr<const map::SemanticGrid>> GenerateBenchMap(int n, int propositions,
+                                                                          std::uint64_t seed);
+
+// The generated cases for one map size: 4 propositions (sequence of 2, avoidance, until,
+// disjunction), 16 (sequence of 4) and 64 (sequence of 8).
+absl::StatusOr<std::vector<BenchCase>> GeneratedCases(int n, std::uint64_t seed = 1);
+
+// The five cases of ../shared/bench/README.md; `bench_dir` is that folder.
+absl::StatusOr<std::vector<BenchCase>> SharedBenchCases(const std::string& bench_dir);
+
+struct BenchRow {
+  std::string name;
+  std::int64_t cells = 0;
+  std::int32_t propositions = 0;
+  std::string formula;
+  std::string status;  // OK | INFEASIBLE
+  std::int32_t automaton_states = 0;
+  double map_prepare_ms = 0, task_prepare_ms = 0, search_ms = 0;
+  std::int64_t expanded = 0;
+  double cost = 0;
+  bool dijkstra_run = false;
+  double dijkstra_ms = 0, dijkstra_cost = 0;
+  std::int64_t dijkstra_expanded = 0;
+  double chained_ms = 0, chained_cost = 0;
+  std::int64_t chained_expanded = 0;
+  double flood_ms = 0;
+  std::int64_t flood_settled = 0;
+
+  double total_ms() const { return map_prepare_ms + task_prepare_ms + search_ms; }
+};
+
+// Product Dijkstra is skipped (dijkstra_run = false) when cells x automaton states exceeds
+// max_dijkstra_nodes, as its memory would dominate the machine.
+absl::StatusOr<BenchRow> RunBenchCase(const BenchCase& c,
+                                      std::int64_t max_dijkstra_nodes = std::int64_t{1} << 25);
+
+nlohmann::ordered_json BenchRowToJson(const BenchRow& row);
+
+}  // namespace ltlcg::plan
