@@ -29,8 +29,8 @@ bool ReadInput(const std::string& path, std::string* out) {
 }
 
 // Parses flags and reads the one FILE argument; returns the exit code on failure.
-std::optional<int> LoadReply(const std::vector<std::string>& argv, const char* usage,
-                             Args* args, std::string* reply) {
+std::optional<int> LoadReply(const std::vector<std::string>& argv, const char* usage, Args* args,
+                             std::string* reply) {
   auto parsed = Args::Parse(argv, {"out"});
   if (!parsed.ok()) {
     std::cerr << "ltlcg codegen: " << parsed.status().message() << "\nusage: " << usage << "\n";
@@ -63,8 +63,7 @@ int RunCommand(const std::vector<std::string>& argv) {
     std::cerr << result.status().message() << "\n";
     return kExitBadInput;
   }
-  std::cout << (out == "lbt" ? ltl::ToLbt(result->formula) : ltl::ToSpot(result->formula))
-            << "\n";
+  std::cout << (out == "lbt" ? ltl::ToLbt(result->formula) : ltl::ToSpot(result->formula)) << "\n";
   return kExitOk;
 }
 

@@ -17,11 +17,11 @@ using StmtPtr = std::unique_ptr<Stmt>;
 using Block = std::vector<StmtPtr>;
 
 enum class ExprKind : std::uint8_t {
-  kName,       // name
-  kInt,        // int_value
-  kStr,        // text
-  kFString,    // parts (alternating literal text and replacement fields)
-  kBool,       // int_value 0/1
+  kName,     // name
+  kInt,      // int_value
+  kStr,      // text
+  kFString,  // parts (alternating literal text and replacement fields)
+  kBool,     // int_value 0/1
   kNone,
   kList,       // items
   kTuple,      // items
@@ -40,7 +40,18 @@ enum class ExprKind : std::uint8_t {
 
 enum class UnaryOp : std::uint8_t { kNeg, kPos, kNot, kInvert };
 enum class BinaryOp : std::uint8_t {
-  kAdd, kSub, kMul, kDiv, kFloorDiv, kMod, kPow, kBitOr, kBitAnd, kBitXor, kLShift, kRShift,
+  kAdd,
+  kSub,
+  kMul,
+  kDiv,
+  kFloorDiv,
+  kMod,
+  kPow,
+  kBitOr,
+  kBitAnd,
+  kBitXor,
+  kLShift,
+  kRShift,
 };
 enum class CompareOp : std::uint8_t { kEq, kNe, kLt, kLe, kGt, kGe, kIn, kNotIn, kIs, kIsNot };
 
@@ -79,13 +90,13 @@ struct Expr {
 };
 
 enum class StmtKind : std::uint8_t {
-  kExpr,        // value
-  kAssign,      // targets = value (a = b = value)
-  kAugAssign,   // target binary_op= value
-  kReturn,      // value (may be null)
-  kIf,          // test: body else orelse (elif is a nested kIf in orelse)
-  kFor,         // for target in value: body
-  kDef,         // def name(params): body
+  kExpr,       // value
+  kAssign,     // targets = value (a = b = value)
+  kAugAssign,  // target binary_op= value
+  kReturn,     // value (may be null)
+  kIf,         // test: body else orelse (elif is a nested kIf in orelse)
+  kFor,        // for target in value: body
+  kDef,        // def name(params): body
   kPass,
   kBreak,
   kContinue,

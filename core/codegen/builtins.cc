@@ -4,8 +4,8 @@
 #include <array>
 
 #include "absl/strings/ascii.h"
-#include "absl/strings/numbers.h"
 #include "absl/strings/match.h"
+#include "absl/strings/numbers.h"
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
 #include "core/codegen/errors.h"
@@ -17,8 +17,27 @@ namespace {
 using ltl::Formula;
 
 enum Id : int {
-  kAp, kAnd, kOr, kNot, kNext, kUntil, kEventually, kAlways, kImply, kEquiv,  // ltl_operators
-  kLen, kRange, kReversed, kZip, kEnumerate, kList, kTuple, kStr, kInt, kBool, kPrint,
+  kAp,
+  kAnd,
+  kOr,
+  kNot,
+  kNext,
+  kUntil,
+  kEventually,
+  kAlways,
+  kImply,
+  kEquiv,  // ltl_operators
+  kLen,
+  kRange,
+  kReversed,
+  kZip,
+  kEnumerate,
+  kList,
+  kTuple,
+  kStr,
+  kInt,
+  kBool,
+  kPrint,
   kNumBuiltins,
 };
 constexpr int kVariadic = -1;
@@ -26,7 +45,7 @@ constexpr int kVariadic = -1;
 struct Spec {
   std::string_view name;
   int min_args;
-  int max_args;  // kVariadic: no maximum
+  int max_args;                            // kVariadic: no maximum
   std::array<std::string_view, 3> params;  // keyword names of the first parameters
 };
 
@@ -162,8 +181,7 @@ absl::StatusOr<std::string> AsStr(const Value& v, std::string_view fn, std::stri
 absl::StatusOr<std::int64_t> AsInt(const Value& v, std::string_view what, int line) {
   if (const auto* i = std::get_if<std::int64_t>(&v)) return *i;
   if (const auto* b = std::get_if<bool>(&v)) return *b ? 1 : 0;
-  return PyError("TypeError", line,
-                 Cat(what, " must be an integer, not ", TypeName(v)));
+  return PyError("TypeError", line, Cat(what, " must be an integer, not ", TypeName(v)));
 }
 
 absl::StatusOr<Value> MakeAp(Interpreter& in, const std::vector<Value>& args, int line) {
@@ -172,10 +190,10 @@ absl::StatusOr<Value> MakeAp(Interpreter& in, const std::vector<Value>& args, in
   if (const auto* f = std::get_if<Formula>(&obj); f && f->is_ap()) return *f;
   CG_ASSIGN_OR_RETURN(std::string name, AsStr(obj, "ap", "obj", line));
   if (!LooksLikeName(name)) {
-    return PyError("ValueError", line,
-                   Cat("ap() expects one object name such as 'object_1', got ",
-                                QuoteForMessage(name)),
-                   "make one proposition per object and combine them with the ltl_* functions");
+    return PyError(
+        "ValueError", line,
+        Cat("ap() expects one object name such as 'object_1', got ", QuoteForMessage(name)),
+        "make one proposition per object and combine them with the ltl_* functions");
   }
   CG_RETURN_IF_ERROR(in.Charge(line, 1));
   return Formula::Ap(name);
@@ -199,15 +217,33 @@ absl::StatusOr<Value> MakeFormula(Interpreter& in, int id, std::vector<Value> ar
   CG_RETURN_IF_ERROR(in.Charge(line, static_cast<std::int64_t>(f.size())));
   Formula result;
   switch (id) {
-    case kAnd: result = f.size() == 1 ? f[0] : Formula::And(std::move(f)); break;
-    case kOr: result = f.size() == 1 ? f[0] : Formula::Or(std::move(f)); break;
-    case kNot: result = Formula::Not(f[0]); break;
-    case kNext: result = Formula::Next(f[0]); break;
-    case kEventually: result = Formula::Finally(f[0]); break;
-    case kAlways: result = Formula::Globally(f[0]); break;
-    case kUntil: result = Formula::Until(f[0], f[1]); break;
-    case kImply: result = Formula::Implies(f[0], f[1]); break;
-    default: result = Formula::Equiv(f[0], f[1]); break;
+    case kAnd:
+      result = f.size() == 1 ? f[0] : Formula::And(std::move(f));
+      break;
+    case kOr:
+      result = f.size() == 1 ? f[0] : Formula::Or(std::move(f));
+      break;
+    case kNot:
+      result = Formula::Not(f[0]);
+      break;
+    case kNext:
+      result = Formula::Next(f[0]);
+      break;
+    case kEventually:
+      result = Formula::Finally(f[0]);
+      break;
+    case kAlways:
+      result = Formula::Globally(f[0]);
+      break;
+    case kUntil:
+      result = Formula::Until(f[0], f[1]);
+      break;
+    case kImply:
+      result = Formula::Implies(f[0], f[1]);
+      break;
+    default:
+      result = Formula::Equiv(f[0], f[1]);
+      break;
   }
   CG_RETURN_IF_ERROR(in.CheckFormula(result, line));
   return result;
@@ -230,8 +266,7 @@ absl::StatusOr<Value> PythonBuiltin(Interpreter& in, int id, std::vector<Value> 
         return static_cast<std::int64_t>((*l)->items.size());
       }
       if (const auto* r = std::get_if<RangeValue>(&v)) return r->size();
-      return PyError("TypeError", line,
-                     Cat("object of type '", TypeName(v), "' has no len()"));
+      return PyError("TypeError", line, Cat("object of type '", TypeName(v), "' has no len()"));
     }
     case kRange: {
       std::array<std::int64_t, 3> n = {0, 0, 1};
@@ -324,15 +359,16 @@ absl::StatusOr<Value> PythonBuiltin(Interpreter& in, int id, std::vector<Value> 
         std::int64_t v;
         if (!absl::SimpleAtoi(absl::StripAsciiWhitespace(*s), &v)) {
           return PyError("ValueError", line,
-                         Cat("invalid literal for int() with base 10: ",
-                                      QuoteForMessage(*s)));
+                         Cat("invalid literal for int() with base 10: ", QuoteForMessage(*s)));
         }
         return v;
       }
       return AsInt(args[0], "int() argument", line);
     }
-    case kBool: return args.empty() ? false : Truthy(args[0]);
-    default: return NoneValue{};  // print: output is discarded
+    case kBool:
+      return args.empty() ? false : Truthy(args[0]);
+    default:
+      return NoneValue{};  // print: output is discarded
   }
 }
 
@@ -374,8 +410,7 @@ absl::Status MethodArity(MethodId id, std::size_t given, std::size_t min, std::s
   if (given >= min && given <= max) return absl::OkStatus();
   std::string takes = min == max ? Plural(static_cast<std::int64_t>(min), "argument")
                                  : Cat(min, " to ", max, " arguments");
-  return PyError("TypeError", line,
-                 Cat(MethodName(id), "() takes ", takes, " but ", Given(given)));
+  return PyError("TypeError", line, Cat(MethodName(id), "() takes ", takes, " but ", Given(given)));
 }
 
 absl::StatusOr<std::string> FormatString(Interpreter& in, const std::string& templ,
@@ -484,15 +519,15 @@ absl::StatusOr<Value> ListMethod(Interpreter& in, MethodId id, ListObj* list, Ca
       }
       if (id == MethodId::kCount) return count;
       return PyError("ValueError", line,
-                     Cat(Repr(a[0], 60), " is not in ",
-                                  list->is_tuple ? "tuple" : "list"));
+                     Cat(Repr(a[0], 60), " is not in ", list->is_tuple ? "tuple" : "list"));
     }
-    default: return absl::InternalError("not a list method");
+    default:
+      return absl::InternalError("not a list method");
   }
 }
 
-absl::StatusOr<Value> StrMethod(Interpreter& in, MethodId id, const std::string& s,
-                                CallArgs& args, int line) {
+absl::StatusOr<Value> StrMethod(Interpreter& in, MethodId id, const std::string& s, CallArgs& args,
+                                int line) {
   auto& a = args.positional;
   const std::string_view name = MethodName(id);
   CG_RETURN_IF_ERROR(in.Charge(line, static_cast<std::int64_t>(s.size() / 16)));
@@ -501,7 +536,8 @@ absl::StatusOr<Value> StrMethod(Interpreter& in, MethodId id, const std::string&
   }
   auto str_arg = [&](std::size_t i) { return AsStr(a[i], name, "argument", line); };
   switch (id) {
-    case MethodId::kFormat: return FormatString(in, s, args, line);
+    case MethodId::kFormat:
+      return FormatString(in, s, args, line);
     case MethodId::kLower:
       CG_RETURN_IF_ERROR(MethodArity(id, a.size(), 0, 0, line));
       return absl::AsciiStrToLower(s);
@@ -541,9 +577,9 @@ absl::StatusOr<Value> StrMethod(Interpreter& in, MethodId id, const std::string&
       for (std::size_t i = 0; i < items.size(); ++i) {
         const auto* part = std::get_if<std::string>(&items[i]);
         if (part == nullptr) {
-          return PyError("TypeError", line,
-                         Cat("sequence item ", i, ": expected str instance, ",
-                                      TypeName(items[i]), " found"));
+          return PyError(
+              "TypeError", line,
+              Cat("sequence item ", i, ": expected str instance, ", TypeName(items[i]), " found"));
         }
         if (i) out += s;
         out += *part;
@@ -556,8 +592,8 @@ absl::StatusOr<Value> StrMethod(Interpreter& in, MethodId id, const std::string&
       CG_RETURN_IF_ERROR(MethodArity(id, a.size(), 0, 1, line));
       std::vector<Value> parts;
       if (a.empty() || std::holds_alternative<NoneValue>(a[0])) {
-        for (absl::string_view w : absl::StrSplit(s, absl::ByAnyChar(" \t\n\r\f\v"),
-                                                 absl::SkipEmpty())) {
+        for (absl::string_view w :
+             absl::StrSplit(s, absl::ByAnyChar(" \t\n\r\f\v"), absl::SkipEmpty())) {
           parts.emplace_back(std::string(w));
         }
       } else {
@@ -587,7 +623,8 @@ absl::StatusOr<Value> StrMethod(Interpreter& in, MethodId id, const std::string&
       }
       return false;
     }
-    default: return absl::InternalError("not a str method");
+    default:
+      return absl::InternalError("not a str method");
   }
 }
 
@@ -640,12 +677,10 @@ std::optional<MethodId> FindMethod(const Value& receiver, std::string_view name)
   return std::nullopt;
 }
 
-absl::StatusOr<Value> CallMethod(Interpreter& in, const BoundMethod& m, CallArgs args,
-                                 int line) {
+absl::StatusOr<Value> CallMethod(Interpreter& in, const BoundMethod& m, CallArgs args, int line) {
   if (m.list != nullptr) {
     if (!args.keywords.empty()) {
-      return PyError("TypeError", line,
-                     Cat(MethodName(m.id), "() takes no keyword arguments"));
+      return PyError("TypeError", line, Cat(MethodName(m.id), "() takes no keyword arguments"));
     }
     return ListMethod(in, m.id, m.list, args, line);
   }
@@ -662,20 +697,20 @@ std::string MissingNameHint(std::string_view name, const std::vector<std::string
       lower == "ltl_wuntil" || lower == "weak_until") {
     return "there is no weak until; write 'a W b' as ltl_or(ltl_until(a, b), ltl_always(a))";
   }
-  static const std::vector<std::pair<std::vector<std::string_view>, std::string_view>> kSynonyms =
-      {{{"ltl_finally", "ltl_future", "ltl_f", "ltl_eventual", "eventually", "finally",
-         "ltl_sometime", "ltl_diamond"},
-        "ltl_eventually"},
-       {{"ltl_globally", "ltl_g", "ltl_forever", "ltl_box", "always", "globally", "ltl_henceforth"},
-        "ltl_always"},
-       {{"ltl_x", "ltl_nxt", "next"}, "ltl_next"},
-       {{"ltl_implies", "ltl_implication", "ltl_impl", "implies"}, "ltl_imply"},
-       {{"ltl_iff", "ltl_equivalent", "ltl_equivalence", "ltl_eq"}, "ltl_equiv"},
-       {{"ltl_u", "until"}, "ltl_until"},
-       {{"ltl_neg", "ltl_negate", "ltl_negation"}, "ltl_not"},
-       {{"ltl_conj", "ltl_conjunction", "ltl_all"}, "ltl_and"},
-       {{"ltl_disj", "ltl_disjunction", "ltl_any"}, "ltl_or"},
-       {{"ltl_ap", "atomic_proposition", "prop", "proposition", "atom"}, "ap"}};
+  static const std::vector<std::pair<std::vector<std::string_view>, std::string_view>> kSynonyms = {
+      {{"ltl_finally", "ltl_future", "ltl_f", "ltl_eventual", "eventually", "finally",
+        "ltl_sometime", "ltl_diamond"},
+       "ltl_eventually"},
+      {{"ltl_globally", "ltl_g", "ltl_forever", "ltl_box", "always", "globally", "ltl_henceforth"},
+       "ltl_always"},
+      {{"ltl_x", "ltl_nxt", "next"}, "ltl_next"},
+      {{"ltl_implies", "ltl_implication", "ltl_impl", "implies"}, "ltl_imply"},
+      {{"ltl_iff", "ltl_equivalent", "ltl_equivalence", "ltl_eq"}, "ltl_equiv"},
+      {{"ltl_u", "until"}, "ltl_until"},
+      {{"ltl_neg", "ltl_negate", "ltl_negation"}, "ltl_not"},
+      {{"ltl_conj", "ltl_conjunction", "ltl_all"}, "ltl_and"},
+      {{"ltl_disj", "ltl_disjunction", "ltl_any"}, "ltl_or"},
+      {{"ltl_ap", "atomic_proposition", "prop", "proposition", "atom"}, "ap"}};
   for (const auto& [names, target] : kSynonyms) {
     if (std::find(names.begin(), names.end(), lower) != names.end()) {
       return Cat("did you mean ", target, "?");

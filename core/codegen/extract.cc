@@ -26,8 +26,10 @@ std::vector<std::string_view> SplitLines(std::string_view text) {
 }
 
 std::string LowerTrimmed(std::string_view s) {
-  while (!s.empty() && absl::ascii_isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
-  while (!s.empty() && absl::ascii_isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
+  while (!s.empty() && absl::ascii_isspace(static_cast<unsigned char>(s.front())))
+    s.remove_prefix(1);
+  while (!s.empty() && absl::ascii_isspace(static_cast<unsigned char>(s.back())))
+    s.remove_suffix(1);
   std::string out(s);
   for (char& c : out) c = absl::ascii_tolower(static_cast<unsigned char>(c));
   return out;
@@ -87,8 +89,8 @@ bool IsImportLine(std::string_view line) {
   while (i < s.size() && (IsIdentChar(s[i]) || s[i] == '.')) ++i;
   if (i == 0) return false;
   s = LStrip(s.substr(i));
-  return Consume(&s, "import") && (s.empty() || s[0] == ' ' || s[0] == '\t' ||
-                                              s[0] == '(' || s[0] == '*');
+  return Consume(&s, "import") &&
+         (s.empty() || s[0] == ' ' || s[0] == '\t' || s[0] == '(' || s[0] == '*');
 }
 
 bool IsPrefixLine(std::string_view line) {
@@ -111,8 +113,8 @@ bool StartsCode(std::string_view line) {
 // A column-0 line that reads as Python rather than prose: keeps a code run going.
 bool LooksLikeTopLevelPython(std::string_view line) {
   if (StartsCode(line)) return true;
-  for (std::string_view p : {"#", "@", ")", "]", "}", "else:", "elif ", "if ", "for ",
-                             "return", "print("}) {
+  for (std::string_view p :
+       {"#", "@", ")", "]", "}", "else:", "elif ", "if ", "for ", "return", "print("}) {
     if (line.starts_with(p)) return true;
   }
   return LooksLikeAssignment(line, /*or_call=*/true);
@@ -216,8 +218,8 @@ bool IsClosing(std::string_view line, const Fence& open) {
 }
 
 bool PythonInfo(const std::string& info) {
-  return info.empty() || info.starts_with("python") || info == "py" ||
-         info.starts_with("py ") || info == "python3";
+  return info.empty() || info.starts_with("python") || info == "py" || info.starts_with("py ") ||
+         info == "python3";
 }
 
 std::string Dedent(const std::vector<std::string_view>& lines) {

@@ -28,18 +28,30 @@ bool AsNumber(const Value& v, std::int64_t* out) {
 
 std::string_view BinaryOpText(BinaryOp op) {
   switch (op) {
-    case BinaryOp::kAdd: return "+";
-    case BinaryOp::kSub: return "-";
-    case BinaryOp::kMul: return "*";
-    case BinaryOp::kDiv: return "/";
-    case BinaryOp::kFloorDiv: return "//";
-    case BinaryOp::kMod: return "%";
-    case BinaryOp::kPow: return "**";
-    case BinaryOp::kBitOr: return "|";
-    case BinaryOp::kBitAnd: return "&";
-    case BinaryOp::kBitXor: return "^";
-    case BinaryOp::kLShift: return "<<";
-    default: return ">>";
+    case BinaryOp::kAdd:
+      return "+";
+    case BinaryOp::kSub:
+      return "-";
+    case BinaryOp::kMul:
+      return "*";
+    case BinaryOp::kDiv:
+      return "/";
+    case BinaryOp::kFloorDiv:
+      return "//";
+    case BinaryOp::kMod:
+      return "%";
+    case BinaryOp::kPow:
+      return "**";
+    case BinaryOp::kBitOr:
+      return "|";
+    case BinaryOp::kBitAnd:
+      return "&";
+    case BinaryOp::kBitXor:
+      return "^";
+    case BinaryOp::kLShift:
+      return "<<";
+    default:
+      return ">>";
   }
 }
 
@@ -47,8 +59,7 @@ absl::Status Overflow(int line) {
   return PyError("OverflowError", line, "integer result too large");
 }
 
-absl::StatusOr<std::int64_t> IntArithmetic(BinaryOp op, std::int64_t x, std::int64_t y,
-                                           int line) {
+absl::StatusOr<std::int64_t> IntArithmetic(BinaryOp op, std::int64_t x, std::int64_t y, int line) {
   std::int64_t r = 0;
   switch (op) {
     case BinaryOp::kAdd:
@@ -86,9 +97,12 @@ absl::StatusOr<std::int64_t> IntArithmetic(BinaryOp op, std::int64_t x, std::int
       }
       return result;
     }
-    case BinaryOp::kBitOr: return x | y;
-    case BinaryOp::kBitAnd: return x & y;
-    case BinaryOp::kBitXor: return x ^ y;
+    case BinaryOp::kBitOr:
+      return x | y;
+    case BinaryOp::kBitAnd:
+      return x & y;
+    case BinaryOp::kBitXor:
+      return x ^ y;
     case BinaryOp::kLShift:
       if (y < 0) return PyError("ValueError", line, "negative shift count");
       if (y >= 63 || (x != 0 && (x > (std::numeric_limits<std::int64_t>::max() >> y) ||
@@ -157,7 +171,8 @@ absl::StatusOr<Value> ApplyBinary(Interpreter& in, BinaryOp op, const Value& a, 
     const auto* s2 = std::get_if<std::string>(&b);
     if (s1 && s2) {
       CG_RETURN_IF_ERROR(in.CheckStringSize(s1->size() + s2->size(), line));
-      CG_RETURN_IF_ERROR(in.Charge(line, static_cast<std::int64_t>((s1->size() + s2->size()) / 16)));
+      CG_RETURN_IF_ERROR(
+          in.Charge(line, static_cast<std::int64_t>((s1->size() + s2->size()) / 16)));
       return *s1 + *s2;
     }
     const auto* l1 = std::get_if<ListObj*>(&a);
@@ -176,18 +191,16 @@ absl::StatusOr<Value> ApplyBinary(Interpreter& in, BinaryOp op, const Value& a, 
     if (IsSequence(a) && AsNumber(b, &y)) return Repeat(in, a, y, line);
     if (IsSequence(b) && AsNumber(a, &x)) return Repeat(in, b, x, line);
   }
-  const std::string msg = Cat("unsupported operand type(s) for ", BinaryOpText(op),
-                                       ": '", TypeName(a), "' and '", TypeName(b), "'");
-  const bool formula =
-      std::holds_alternative<Formula>(a) || std::holds_alternative<Formula>(b);
+  const std::string msg = Cat("unsupported operand type(s) for ", BinaryOpText(op), ": '",
+                              TypeName(a), "' and '", TypeName(b), "'");
+  const bool formula = std::holds_alternative<Formula>(a) || std::holds_alternative<Formula>(b);
   if (formula) {
     return PyError("TypeError", line, msg,
                    "combine formulas with ltl_and(a, b), ltl_or(a, b), ltl_not(a) and the other "
                    "ltl_* functions");
   }
   if (op == BinaryOp::kMod && std::holds_alternative<std::string>(a)) {
-    return PyError("TypeError", line, "'%' string formatting is not supported",
-                   "use an f-string");
+    return PyError("TypeError", line, "'%' string formatting is not supported", "use an f-string");
   }
   if (op == BinaryOp::kDiv) {
     return PyError("TypeError", line, "true division '/' is not supported (no floats)",
@@ -196,8 +209,8 @@ absl::StatusOr<Value> ApplyBinary(Interpreter& in, BinaryOp op, const Value& a, 
   return PyError("TypeError", line, msg);
 }
 
-absl::StatusOr<Value> ApplyCompare(Interpreter& in, CompareOp op, const Value& a,
-                                   const Value& b, int line) {
+absl::StatusOr<Value> ApplyCompare(Interpreter& in, CompareOp op, const Value& a, const Value& b,
+                                   int line) {
   switch (op) {
     case CompareOp::kEq:
     case CompareOp::kNe: {
@@ -223,8 +236,7 @@ absl::StatusOr<Value> ApplyCompare(Interpreter& in, CompareOp op, const Value& a
         const auto* needle = std::get_if<std::string>(&a);
         if (needle == nullptr) {
           return PyError("TypeError", line,
-                         Cat("'in <string>' requires string as left operand, not ",
-                                      TypeName(a)));
+                         Cat("'in <string>' requires string as left operand, not ", TypeName(a)));
         }
         CG_RETURN_IF_ERROR(in.Charge(line, static_cast<std::int64_t>(hay->size() / 16)));
         found = hay->find(*needle) != std::string::npos;
@@ -237,8 +249,7 @@ absl::StatusOr<Value> ApplyCompare(Interpreter& in, CompareOp op, const Value& a
       } else if (const auto* r = std::get_if<RangeValue>(&b)) {
         std::int64_t x;
         if (AsNumber(a, &x)) {
-          found = r->step > 0 ? (x >= r->start && x < r->stop)
-                              : (x <= r->start && x > r->stop);
+          found = r->step > 0 ? (x >= r->start && x < r->stop) : (x <= r->start && x > r->stop);
           found = found && (x - r->start) % r->step == 0;
         }
       } else {
@@ -247,7 +258,8 @@ absl::StatusOr<Value> ApplyCompare(Interpreter& in, CompareOp op, const Value& a
       }
       return found == (op == CompareOp::kIn);
     }
-    default: break;
+    default:
+      break;
   }
   int cmp = 0;
   std::int64_t x, y;
@@ -258,15 +270,18 @@ absl::StatusOr<Value> ApplyCompare(Interpreter& in, CompareOp op, const Value& a
   } else {
     static constexpr std::string_view kText[] = {"==", "!=", "<", "<=", ">", ">="};
     return PyError("TypeError", line,
-                   Cat("'", kText[static_cast<int>(op)],
-                                "' not supported between instances of '", TypeName(a), "' and '",
-                                TypeName(b), "'"));
+                   Cat("'", kText[static_cast<int>(op)], "' not supported between instances of '",
+                       TypeName(a), "' and '", TypeName(b), "'"));
   }
   switch (op) {
-    case CompareOp::kLt: return cmp < 0;
-    case CompareOp::kLe: return cmp <= 0;
-    case CompareOp::kGt: return cmp > 0;
-    default: return cmp >= 0;
+    case CompareOp::kLt:
+      return cmp < 0;
+    case CompareOp::kLe:
+      return cmp <= 0;
+    case CompareOp::kGt:
+      return cmp > 0;
+    default:
+      return cmp >= 0;
   }
 }
 
@@ -289,8 +304,7 @@ absl::Status NotSubscriptable(const Value& v, int line) {
     return PyError("TypeError", line, "'LTL formula' object is not subscriptable",
                    "formulas are built with the ltl_* functions and cannot be taken apart");
   }
-  return PyError("TypeError", line,
-                 Cat("'", TypeName(v), "' object is not subscriptable"));
+  return PyError("TypeError", line, Cat("'", TypeName(v), "' object is not subscriptable"));
 }
 
 }  // namespace
@@ -303,9 +317,9 @@ absl::StatusOr<Value> GetItem(Interpreter& in, const Value& container, const Val
   }
   std::int64_t i;
   if (!AsNumber(index, &i)) {
-    return PyError("TypeError", line,
-                   Cat(SequenceName(container), " indices must be integers, not ",
-                                TypeName(index)));
+    return PyError(
+        "TypeError", line,
+        Cat(SequenceName(container), " indices must be integers, not ", TypeName(index)));
   }
   const std::int64_t n = Length(container);
   if (i < 0) i += n;
@@ -327,8 +341,7 @@ absl::StatusOr<Value> GetSlice(Interpreter& in, const Value& container, const Va
   auto bound = [&](const Value* v, std::int64_t* out) -> absl::StatusOr<bool> {
     if (v == nullptr || std::holds_alternative<NoneValue>(*v)) return false;
     if (!AsNumber(*v, out)) {
-      return PyError("TypeError", line,
-                     "slice indices must be integers or None");
+      return PyError("TypeError", line, "slice indices must be integers or None");
     }
     return true;
   };
@@ -387,7 +400,7 @@ absl::Status Interpreter::Charge(int line, std::int64_t units) {
   if (steps_ <= limits_.max_steps) return absl::OkStatus();
   return LimitError("TimeoutError", line,
                     Cat("the code ran for more than ", limits_.max_steps,
-                                 " steps; loops must be small and finite"));
+                        " steps; loops must be small and finite"));
 }
 
 absl::Status Interpreter::CheckStringSize(std::size_t size, int line) const {
@@ -404,14 +417,14 @@ absl::Status Interpreter::CheckListSize(std::size_t size, int line) const {
 
 absl::Status Interpreter::CheckFormula(const Formula& f, int line) const {
   if (f.tree_size() > limits_.max_formula_size) {
-    return LimitError("MemoryError", line,
-                      Cat("LTL formula too large (more than ", limits_.max_formula_size,
-                                   " nodes)"));
+    return LimitError(
+        "MemoryError", line,
+        Cat("LTL formula too large (more than ", limits_.max_formula_size, " nodes)"));
   }
   if (f.depth() > limits_.max_formula_depth) {
-    return LimitError("MemoryError", line,
-                      Cat("LTL formula nested too deeply (more than ",
-                                   limits_.max_formula_depth, " levels)"));
+    return LimitError(
+        "MemoryError", line,
+        Cat("LTL formula nested too deeply (more than ", limits_.max_formula_depth, " levels)"));
   }
   return absl::OkStatus();
 }
@@ -501,7 +514,8 @@ absl::StatusOr<Interpreter::Flow> Interpreter::Exec(const Stmt& s, Env& env) {
       CG_ASSIGN_OR_RETURN(Value test, Eval(*s.test, env));
       return ExecBlock(Truthy(test) ? s.body : s.orelse, env);
     }
-    case StmtKind::kFor: return ExecFor(s, env);
+    case StmtKind::kFor:
+      return ExecFor(s, env);
     case StmtKind::kDef: {
       auto fn = std::make_unique<FunctionObj>();
       fn->def = &s;
@@ -519,9 +533,12 @@ absl::StatusOr<Interpreter::Flow> Interpreter::Exec(const Stmt& s, Env& env) {
       functions_.push_back(std::move(fn));
       return Flow::kNormal;
     }
-    case StmtKind::kPass: return Flow::kNormal;
-    case StmtKind::kBreak: return Flow::kBreak;
-    case StmtKind::kContinue: return Flow::kContinue;
+    case StmtKind::kPass:
+      return Flow::kNormal;
+    case StmtKind::kBreak:
+      return Flow::kBreak;
+    case StmtKind::kContinue:
+      return Flow::kContinue;
     case StmtKind::kImportFrom:
     case StmtKind::kImport:
       CG_RETURN_IF_ERROR(ExecImport(s, env));
@@ -580,8 +597,7 @@ absl::Status Interpreter::ExecImport(const Stmt& s, Env& env) {
         hint = Cat("the available functions are ", absl::StrJoin(fns, ", "));
       }
       return PyError("ImportError", s.line,
-                     Cat("cannot import name '", n.name, "' from 'ltl_operators'"),
-                     hint);
+                     Cat("cannot import name '", n.name, "' from 'ltl_operators'"), hint);
     }
     // The paper's library exposes `prefix` (output format); here printing is the caller's
     // choice, so it is an ordinary flag. Functions bind under their (possibly aliased) name.
@@ -613,9 +629,9 @@ absl::Status Interpreter::Assign(const Expr& target, Value value, Env& env) {
                        Cat("too many values to unpack (expected ", want, ")"));
       }
       if (items.size() < want) {
-        return PyError("ValueError", target.line,
-                       Cat("not enough values to unpack (expected ", want, ", got ",
-                                    items.size(), ")"));
+        return PyError(
+            "ValueError", target.line,
+            Cat("not enough values to unpack (expected ", want, ", got ", items.size(), ")"));
       }
       for (std::size_t i = 0; i < want; ++i) {
         CG_RETURN_IF_ERROR(Assign(*target.items[i], std::move(items[i]), env));
@@ -628,8 +644,7 @@ absl::Status Interpreter::Assign(const Expr& target, Value value, Env& env) {
       auto* list = std::get_if<ListObj*>(&container);
       if (list == nullptr || (*list)->is_tuple) {
         return PyError("TypeError", target.line,
-                       Cat("'", TypeName(container),
-                                    "' object does not support item assignment"));
+                       Cat("'", TypeName(container), "' object does not support item assignment"));
       }
       std::int64_t i;
       if (!AsNumber(index, &i)) {
@@ -644,7 +659,8 @@ absl::Status Interpreter::Assign(const Expr& target, Value value, Env& env) {
       (*list)->items[static_cast<std::size_t>(i)] = std::move(value);
       return absl::OkStatus();
     }
-    default: return PyError("SyntaxError", target.line, "cannot assign to expression");
+    default:
+      return PyError("SyntaxError", target.line, "cannot assign to expression");
   }
 }
 
@@ -673,8 +689,7 @@ absl::Status Interpreter::AugAssign(const Stmt& s, Env& env) {
   auto* list = std::get_if<ListObj*>(&container);
   if (list == nullptr || (*list)->is_tuple) {
     return PyError("TypeError", t.line,
-                   Cat("'", TypeName(container),
-                                "' object does not support item assignment"));
+                   Cat("'", TypeName(container), "' object does not support item assignment"));
   }
   std::int64_t i = 0;
   AsNumber(index, &i);
@@ -697,11 +712,16 @@ absl::StatusOr<Value> Interpreter::Eval(const Expr& e, Env& env) {
 
 absl::StatusOr<Value> Interpreter::EvalInner(const Expr& e, Env& env) {
   switch (e.kind) {
-    case ExprKind::kName: return Lookup(e.text, env, e.line);
-    case ExprKind::kInt: return e.int_value;
-    case ExprKind::kStr: return e.text;
-    case ExprKind::kBool: return e.int_value != 0;
-    case ExprKind::kNone: return NoneValue{};
+    case ExprKind::kName:
+      return Lookup(e.text, env, e.line);
+    case ExprKind::kInt:
+      return e.int_value;
+    case ExprKind::kStr:
+      return e.text;
+    case ExprKind::kBool:
+      return e.int_value != 0;
+    case ExprKind::kNone:
+      return NoneValue{};
     case ExprKind::kFString: {
       std::string out;
       for (const auto& part : e.parts) {
@@ -729,7 +749,8 @@ absl::StatusOr<Value> Interpreter::EvalInner(const Expr& e, Env& env) {
       l->items = std::move(items);
       return l;
     }
-    case ExprKind::kListComp: return EvalListComp(e, env);
+    case ExprKind::kListComp:
+      return EvalListComp(e, env);
     case ExprKind::kUnary: {
       CG_ASSIGN_OR_RETURN(Value v, Eval(*e.a, env));
       if (e.unary_op == UnaryOp::kNot) return !Truthy(v);
@@ -739,8 +760,8 @@ absl::StatusOr<Value> Interpreter::EvalInner(const Expr& e, Env& env) {
         std::string_view hint =
             std::holds_alternative<Formula>(v) ? "negate a formula with ltl_not(f)" : "";
         return PyError("TypeError", e.line,
-                       Cat("bad operand type for unary ",
-                                    kText[static_cast<int>(e.unary_op)], ": '", TypeName(v), "'"),
+                       Cat("bad operand type for unary ", kText[static_cast<int>(e.unary_op)],
+                           ": '", TypeName(v), "'"),
                        hint);
       }
       if (e.unary_op == UnaryOp::kPos) return x;
@@ -761,12 +782,14 @@ absl::StatusOr<Value> Interpreter::EvalInner(const Expr& e, Env& env) {
       }
       return v;
     }
-    case ExprKind::kCompare: return EvalCompare(e, env);
+    case ExprKind::kCompare:
+      return EvalCompare(e, env);
     case ExprKind::kIfExp: {
       CG_ASSIGN_OR_RETURN(Value test, Eval(*e.b, env));
       return Eval(Truthy(test) ? *e.a : *e.c, env);
     }
-    case ExprKind::kCall: return EvalCall(e, env);
+    case ExprKind::kCall:
+      return EvalCall(e, env);
     case ExprKind::kSubscript: {
       CG_ASSIGN_OR_RETURN(Value c, Eval(*e.a, env));
       CG_ASSIGN_OR_RETURN(Value i, Eval(*e.b, env));
@@ -783,7 +806,8 @@ absl::StatusOr<Value> Interpreter::EvalInner(const Expr& e, Env& env) {
       }
       return GetSlice(*this, c, &bounds[0], &bounds[1], &bounds[2], e.line);
     }
-    case ExprKind::kAttribute: return EvalAttribute(e, env);
+    case ExprKind::kAttribute:
+      return EvalAttribute(e, env);
     case ExprKind::kStarred:
       return PyError("SyntaxError", e.line, "starred expressions are only allowed in calls");
   }
@@ -857,12 +881,12 @@ absl::StatusOr<Value> Interpreter::EvalAttribute(const Expr& e, Env& env) {
   } else if (const auto* l = std::get_if<ListObj*>(&receiver); l && !(*l)->is_tuple) {
     hint = "lists support append, extend, pop, insert, index and count";
   } else if (std::holds_alternative<std::string>(receiver)) {
-    hint = "strings support format, lower, upper, strip, replace, join, split, startswith and "
-           "endswith";
+    hint =
+        "strings support format, lower, upper, strip, replace, join, split, startswith and "
+        "endswith";
   }
   return PyError("AttributeError", e.line,
-                 Cat("'", TypeName(receiver), "' object has no attribute '", e.text, "'"),
-                 hint);
+                 Cat("'", TypeName(receiver), "' object has no attribute '", e.text, "'"), hint);
 }
 
 absl::StatusOr<Value> Interpreter::EvalCall(const Expr& e, Env& env) {
@@ -902,8 +926,7 @@ absl::StatusOr<Value> Interpreter::Call(const Value& callee, CallArgs args, int 
   if (std::holds_alternative<Formula>(callee)) {
     hint = "a variable holding a formula was called like a function";
   }
-  return PyError("TypeError", line, Cat("'", TypeName(callee), "' object is not callable"),
-                 hint);
+  return PyError("TypeError", line, Cat("'", TypeName(callee), "' object is not callable"), hint);
 }
 
 absl::StatusOr<Value> Interpreter::CallUser(FunctionObj* fn, CallArgs args, int line) {
@@ -911,10 +934,10 @@ absl::StatusOr<Value> Interpreter::CallUser(FunctionObj* fn, CallArgs args, int 
   const std::string& name = def.name;
   const std::size_t n = def.params.size();
   if (args.positional.size() > n) {
-    return PyError("TypeError", line,
-                   Cat(name, "() takes ", n, n == 1 ? " argument" : " arguments",
-                                " but ", args.positional.size(),
-                                args.positional.size() == 1 ? " was" : " were", " given"));
+    return PyError(
+        "TypeError", line,
+        Cat(name, "() takes ", n, n == 1 ? " argument" : " arguments", " but ",
+            args.positional.size(), args.positional.size() == 1 ? " was" : " were", " given"));
   }
   std::vector<std::optional<Value>> bound(n);
   for (std::size_t i = 0; i < args.positional.size(); ++i) {
@@ -945,8 +968,7 @@ absl::StatusOr<Value> Interpreter::CallUser(FunctionObj* fn, CallArgs args, int 
   if (!missing.empty()) {
     return PyError("TypeError", line,
                    Cat(name, "() missing ", missing.size(), " required argument",
-                                missing.size() == 1 ? "" : "s", ": ",
-                                absl::StrJoin(missing, ", ")));
+                       missing.size() == 1 ? "" : "s", ": ", absl::StrJoin(missing, ", ")));
   }
   if (call_depth_ >= limits_.max_call_depth) {
     return LimitError("RecursionError", line,
@@ -966,9 +988,9 @@ absl::StatusOr<Value> Interpreter::CallUser(FunctionObj* fn, CallArgs args, int 
     return v;
   }
   if (*flow != Flow::kNormal) {
-    return PyError("SyntaxError", def.line,
-                   Cat("'", *flow == Flow::kBreak ? "break" : "continue",
-                                "' outside loop in ", name, "()"));
+    return PyError(
+        "SyntaxError", def.line,
+        Cat("'", *flow == Flow::kBreak ? "break" : "continue", "' outside loop in ", name, "()"));
   }
   return NoneValue{};
 }

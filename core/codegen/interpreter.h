@@ -111,8 +111,8 @@ class Interpreter {
 // Python operators on values, shared by the evaluator and augmented assignment.
 absl::StatusOr<Value> ApplyBinary(Interpreter& in, BinaryOp op, const Value& a, const Value& b,
                                   int line);
-absl::StatusOr<Value> ApplyCompare(Interpreter& in, CompareOp op, const Value& a,
-                                   const Value& b, int line);
+absl::StatusOr<Value> ApplyCompare(Interpreter& in, CompareOp op, const Value& a, const Value& b,
+                                   int line);
 // Python's indexing and slicing on list, tuple, str and range.
 absl::StatusOr<Value> GetItem(Interpreter& in, const Value& container, const Value& index,
                               int line);

@@ -38,16 +38,16 @@ void AppendUtf8(std::string& out, std::uint32_t cp) {
 }
 
 constexpr std::array<std::string_view, 35> kKeywords = {
-    "False", "None",  "True",   "and",    "as",       "assert", "async",  "await", "break",
-    "class", "continue", "def", "del",    "elif",     "else",   "except", "finally", "for",
-    "from",  "global", "if",    "import", "in",       "is",     "lambda", "nonlocal", "not",
-    "or",    "pass",  "raise",  "return", "try",      "while",  "with",   "yield"};
+    "False", "None",     "True",  "and",    "as",   "assert", "async",  "await",    "break",
+    "class", "continue", "def",   "del",    "elif", "else",   "except", "finally",  "for",
+    "from",  "global",   "if",    "import", "in",   "is",     "lambda", "nonlocal", "not",
+    "or",    "pass",     "raise", "return", "try",  "while",  "with",   "yield"};
 
 // Longest match first within each length class.
 constexpr std::array<std::string_view, 4> kOps3 = {"**=", "//=", ">>=", "<<="};
-constexpr std::array<std::string_view, 19> kOps2 = {"->", "**", "//", "==", "!=", "<=", ">=",
-                                                    "+=", "-=", "*=", "/=", "%=", "&=", "|=",
-                                                    "^=", ":=", "<<", ">>", "@="};
+constexpr std::array<std::string_view, 19> kOps2 = {
+    "->", "**", "//", "==", "!=", "<=", ">=", "+=", "-=", "*=",
+    "/=", "%=", "&=", "|=", "^=", ":=", "<<", ">>", "@="};
 constexpr std::string_view kOps1 = "+-*/%&|^~<>()[]{},:.;=@";
 
 class Lexer {
@@ -101,8 +101,7 @@ class Lexer {
     }
     if (!brackets_.empty()) {
       return PyError("SyntaxError", brackets_.back().second,
-                     Cat("'", std::string(1, brackets_.back().first),
-                                  "' was never closed"));
+                     Cat("'", std::string(1, brackets_.back().first), "' was never closed"));
     }
     if (!expr_only_) {
       if (!tokens_.empty() && tokens_.back().kind != TokenKind::kNewline) {
@@ -185,11 +184,20 @@ class Lexer {
       bool f = false, r = false, b = false, u = false, other = false;
       for (char ch : word) {
         switch (ch | 0x20) {
-          case 'f': f = true; break;
-          case 'r': r = true; break;
-          case 'b': b = true; break;
-          case 'u': u = true; break;
-          default: other = true;
+          case 'f':
+            f = true;
+            break;
+          case 'r':
+            r = true;
+            break;
+          case 'b':
+            b = true;
+            break;
+          case 'u':
+            u = true;
+            break;
+          default:
+            other = true;
         }
       }
       if (!other && !(u && word.size() > 1) && !(f && b)) {
@@ -223,8 +231,8 @@ class Lexer {
       }
       int d = HexValue(c);
       if (d < 0 || d >= base) break;
-      if (value > (static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()) - d) /
-                      base) {
+      if (value >
+          (static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()) - d) / base) {
         overflow = true;
       }
       value = value * base + d;
@@ -285,15 +293,15 @@ class Lexer {
       ++pos_;
     }
     if (body_end == std::string_view::npos) {
-      return PyError("SyntaxError", start_line,
-                     triple ? "unterminated triple-quoted string literal"
-                            : "unterminated string literal");
+      return PyError(
+          "SyntaxError", start_line,
+          triple ? "unterminated triple-quoted string literal" : "unterminated string literal");
     }
     std::string_view body = src_.substr(body_start, body_end - body_start);
     if (body.size() > limits_.max_string_length) {
-      return LimitError("MemoryError", start_line,
-                        Cat("string literal longer than ", limits_.max_string_length,
-                                     " characters"));
+      return LimitError(
+          "MemoryError", start_line,
+          Cat("string literal longer than ", limits_.max_string_length, " characters"));
     }
     std::string text;
     if (fstring || raw) {
@@ -343,9 +351,8 @@ class Lexer {
       char expected = open == '(' ? ')' : open == '[' ? ']' : '}';
       if (c != expected) {
         return PyError("SyntaxError", line_,
-                       Cat("closing parenthesis '", op,
-                                    "' does not match opening parenthesis '",
-                                    std::string(1, open), "'"));
+                       Cat("closing parenthesis '", op, "' does not match opening parenthesis '",
+                           std::string(1, open), "'"));
       }
       brackets_.pop_back();
     }
@@ -364,8 +371,7 @@ class Lexer {
     }
     if (c == '!') return PyError("SyntaxError", line_, "invalid syntax '!'", "use 'not' or !=");
     if (c == '$' || c == '?' || c == '`') {
-      return PyError("SyntaxError", line_,
-                     Cat("invalid character '", std::string(1, c), "'"));
+      return PyError("SyntaxError", line_, Cat("invalid character '", std::string(1, c), "'"));
     }
     return PyError("SyntaxError", line_, "invalid character in code");
   }
@@ -406,17 +412,38 @@ absl::StatusOr<std::string> DecodeEscapes(std::string_view body, int line) {
     }
     char e = body[++i];
     switch (e) {
-      case '\n': break;
-      case '\\': out += '\\'; break;
-      case '\'': out += '\''; break;
-      case '"': out += '"'; break;
-      case 'a': out += '\a'; break;
-      case 'b': out += '\b'; break;
-      case 'f': out += '\f'; break;
-      case 'n': out += '\n'; break;
-      case 'r': out += '\r'; break;
-      case 't': out += '\t'; break;
-      case 'v': out += '\v'; break;
+      case '\n':
+        break;
+      case '\\':
+        out += '\\';
+        break;
+      case '\'':
+        out += '\'';
+        break;
+      case '"':
+        out += '"';
+        break;
+      case 'a':
+        out += '\a';
+        break;
+      case 'b':
+        out += '\b';
+        break;
+      case 'f':
+        out += '\f';
+        break;
+      case 'n':
+        out += '\n';
+        break;
+      case 'r':
+        out += '\r';
+        break;
+      case 't':
+        out += '\t';
+        break;
+      case 'v':
+        out += '\v';
+        break;
       case 'x':
       case 'u':
       case 'U': {
@@ -425,8 +452,7 @@ absl::StatusOr<std::string> DecodeEscapes(std::string_view body, int line) {
         for (std::size_t k = 0; k < len; ++k) {
           int d = i + 1 + k < body.size() ? HexValue(body[i + 1 + k]) : -1;
           if (d < 0) {
-            return PyError("SyntaxError", line,
-                           Cat("truncated \\", std::string(1, e), " escape"));
+            return PyError("SyntaxError", line, Cat("truncated \\", std::string(1, e), " escape"));
           }
           cp = cp * 16 + static_cast<std::uint32_t>(d);
         }
@@ -438,8 +464,7 @@ absl::StatusOr<std::string> DecodeEscapes(std::string_view body, int line) {
       default:
         if (e >= '0' && e <= '7') {
           int v = e - '0';
-          for (int k = 0; k < 2 && i + 1 < body.size() && body[i + 1] >= '0' &&
-                          body[i + 1] <= '7';
+          for (int k = 0; k < 2 && i + 1 < body.size() && body[i + 1] >= '0' && body[i + 1] <= '7';
                ++k) {
             v = v * 8 + (body[++i] - '0');
           }

@@ -10,11 +10,11 @@
 namespace ltlcg::codegen {
 
 struct SandboxLimits {
-  std::size_t max_reply_bytes = 1 << 20;  // raw LLM reply, prose included
+  std::size_t max_reply_bytes = 1 << 20;   // raw LLM reply, prose included
   std::size_t max_code_bytes = 256 << 10;  // extracted code
   std::size_t max_tokens = 100000;
   // Nesting of brackets, unary operators and indented blocks in the source (parser depth).
-  int max_nesting = 64;
+  int max_nesting = 100;
   // Work units: one per statement and expression evaluated, plus one per element or 16
   // characters copied, so big loops and big copies both run out.
   std::int64_t max_steps = 200000;

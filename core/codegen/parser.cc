@@ -94,18 +94,23 @@ class Parser {
   }
   absl::Status ExpectOp(std::string_view op) {
     if (AcceptOp(op)) return absl::OkStatus();
-    return PyError("SyntaxError", Peek().line, Cat("expected '", op, "'"),
-                   DescribeFound());
+    return PyError("SyntaxError", Peek().line, Cat("expected '", op, "'"), DescribeFound());
   }
   std::string DescribeFound() const {
     const Token& t = Peek();
     switch (t.kind) {
-      case TokenKind::kNewline: return "found the end of the line";
-      case TokenKind::kEnd: return "found the end of the code";
-      case TokenKind::kIndent: return "found an unexpected indent";
-      case TokenKind::kDedent: return "found the end of the block";
-      case TokenKind::kString: return "found a string";
-      default: return Cat("found '", t.text, "'");
+      case TokenKind::kNewline:
+        return "found the end of the line";
+      case TokenKind::kEnd:
+        return "found the end of the code";
+      case TokenKind::kIndent:
+        return "found an unexpected indent";
+      case TokenKind::kDedent:
+        return "found the end of the block";
+      case TokenKind::kString:
+        return "found a string";
+      default:
+        return Cat("found '", t.text, "'");
     }
   }
   absl::Status Unexpected(std::string_view where = "") const {
@@ -115,9 +120,8 @@ class Parser {
     }
     std::string what = t.kind == TokenKind::kNewline || t.kind == TokenKind::kEnd
                            ? "the line ends early"
-                           : t.kind == TokenKind::kString ? "unexpected string"
-                                                          : Cat("unexpected '", t.text,
-                                                                         "'");
+                       : t.kind == TokenKind::kString ? "unexpected string"
+                                                      : Cat("unexpected '", t.text, "'");
     if (!where.empty()) Append(&what, " ", where);
     return PyError("SyntaxError", t.line, Cat("invalid syntax: ", what));
   }
@@ -238,10 +242,10 @@ class Parser {
       return absl::OkStatus();
     }
     static const std::vector<std::pair<std::string_view, BinaryOp>> kAugmented = {
-        {"+=", BinaryOp::kAdd},      {"-=", BinaryOp::kSub},     {"*=", BinaryOp::kMul},
-        {"/=", BinaryOp::kDiv},      {"//=", BinaryOp::kFloorDiv}, {"%=", BinaryOp::kMod},
-        {"**=", BinaryOp::kPow},     {"|=", BinaryOp::kBitOr},   {"&=", BinaryOp::kBitAnd},
-        {"^=", BinaryOp::kBitXor},   {"<<=", BinaryOp::kLShift}, {">>=", BinaryOp::kRShift}};
+        {"+=", BinaryOp::kAdd},    {"-=", BinaryOp::kSub},       {"*=", BinaryOp::kMul},
+        {"/=", BinaryOp::kDiv},    {"//=", BinaryOp::kFloorDiv}, {"%=", BinaryOp::kMod},
+        {"**=", BinaryOp::kPow},   {"|=", BinaryOp::kBitOr},     {"&=", BinaryOp::kBitAnd},
+        {"^=", BinaryOp::kBitXor}, {"<<=", BinaryOp::kLShift},   {">>=", BinaryOp::kRShift}};
     for (const auto& [op, bin] : kAugmented) {
       if (!IsOp(op)) continue;
       ++pos_;
@@ -280,8 +284,10 @@ class Parser {
 
   absl::Status CheckTarget(const Expr& e) {
     switch (e.kind) {
-      case ExprKind::kName: return absl::OkStatus();
-      case ExprKind::kSubscript: return absl::OkStatus();
+      case ExprKind::kName:
+        return absl::OkStatus();
+      case ExprKind::kSubscript:
+        return absl::OkStatus();
       case ExprKind::kTuple:
       case ExprKind::kList:
         for (const auto& item : e.items) CG_RETURN_IF_ERROR(CheckTarget(*item));
@@ -369,8 +375,7 @@ class Parser {
     ++pos_;
     if (Peek().kind != TokenKind::kIndent) {
       return PyError("IndentationError", Peek().line,
-                     Cat("expected an indented block after ", owner, " on line ",
-                                  owner_line));
+                     Cat("expected an indented block after ", owner, " on line ", owner_line));
     }
     ++pos_;
     CG_RETURN_IF_ERROR(Enter());
@@ -412,8 +417,7 @@ class Parser {
         if (AcceptOp("=")) {
           CG_ASSIGN_OR_RETURN(p.default_value, ParseTest());
         } else if (!s->params.empty() && s->params.back().default_value) {
-          return PyError("SyntaxError", s->line,
-                         "non-default argument follows default argument");
+          return PyError("SyntaxError", s->line, "non-default argument follows default argument");
         }
         s->params.push_back(std::move(p));
       }
@@ -467,15 +471,16 @@ class Parser {
     const Token& t = Peek();
     switch (t.kind) {
       case TokenKind::kInt:
-      case TokenKind::kString: return true;
+      case TokenKind::kString:
+        return true;
       case TokenKind::kName:
-        return !t.keyword || t.text == "True" || t.text == "False" ||
-               t.text == "None" || t.text == "not" || t.text == "lambda" ||
-               t.text == "yield" || t.text == "await";
+        return !t.keyword || t.text == "True" || t.text == "False" || t.text == "None" ||
+               t.text == "not" || t.text == "lambda" || t.text == "yield" || t.text == "await";
       case TokenKind::kOp:
-        return t.text == "(" || t.text == "[" || t.text == "{" || t.text == "-" ||
-               t.text == "+" || t.text == "~" || t.text == "*";
-      default: return false;
+        return t.text == "(" || t.text == "[" || t.text == "{" || t.text == "-" || t.text == "+" ||
+               t.text == "~" || t.text == "*";
+      default:
+        return false;
     }
   }
 
@@ -521,14 +526,14 @@ class Parser {
     }
     CG_RETURN_IF_ERROR(Enter());
     CG_ASSIGN_OR_RETURN(ExprPtr e, ParseOr());
-    if (IsKeyword("if") ) {
+    if (IsKeyword("if")) {
       const int line = Peek().line;
       ++pos_;
       auto cond = NewExpr(ExprKind::kIfExp, line);
       CG_ASSIGN_OR_RETURN(cond->b, ParseOr());
       if (!AcceptKeyword("else")) {
-        return PyError("SyntaxError", Peek().line,
-                       "expected 'else' after 'if' expression", DescribeFound());
+        return PyError("SyntaxError", Peek().line, "expected 'else' after 'if' expression",
+                       DescribeFound());
       }
       CG_ASSIGN_OR_RETURN(cond->c, ParseTest());
       cond->a = std::move(e);
@@ -703,15 +708,13 @@ class Parser {
         CG_ASSIGN_OR_RETURN(star->a, ParseTest());
         CG_ASSIGN_OR_RETURN(star, Finish(std::move(star)));
         call->items.push_back(std::move(star));
-      } else if (Peek().kind == TokenKind::kName && IsOp("=", 1) &&
-                 !Peek().keyword) {
+      } else if (Peek().kind == TokenKind::kName && IsOp("=", 1) && !Peek().keyword) {
         Keyword k;
         k.name = Peek().text;
         pos_ += 2;
         for (const auto& other : call->keywords) {
           if (other.name == k.name) {
-            return PyError("SyntaxError", Peek().line,
-                           Cat("keyword argument repeated: ", k.name));
+            return PyError("SyntaxError", Peek().line, Cat("keyword argument repeated: ", k.name));
           }
         }
         CG_ASSIGN_OR_RETURN(k.value, ParseTest());
@@ -724,8 +727,7 @@ class Parser {
         CG_ASSIGN_OR_RETURN(ExprPtr arg, ParseTest());
         if (IsKeyword("for")) {  // f(x for x in xs): a generator, evaluated as a list
           if (!call->items.empty()) {
-            return PyError("SyntaxError", arg->line,
-                           "generator expression must be parenthesized");
+            return PyError("SyntaxError", arg->line, "generator expression must be parenthesized");
           }
           CG_ASSIGN_OR_RETURN(arg, ParseComprehension(std::move(arg)));
         }
@@ -802,7 +804,8 @@ class Parser {
         ++pos_;
         return e;
       }
-      case TokenKind::kString: return ParseStrings();
+      case TokenKind::kString:
+        return ParseStrings();
       case TokenKind::kName: {
         if (t.text == "True" || t.text == "False") {
           auto e = NewExpr(ExprKind::kBool, line);
@@ -831,7 +834,8 @@ class Parser {
                          "use lists, or separate variables");
         }
         return Unexpected();
-      default: return Unexpected();
+      default:
+        return Unexpected();
     }
   }
 
@@ -874,9 +878,9 @@ class Parser {
       ++pos_;
       total += t.text.size();
       if (total > limits_.max_string_length) {
-        return LimitError("MemoryError", line,
-                          Cat("string literal longer than ", limits_.max_string_length,
-                                       " characters"));
+        return LimitError(
+            "MemoryError", line,
+            Cat("string literal longer than ", limits_.max_string_length, " characters"));
       }
       if (!t.fstring) {
         FStringPart p;
@@ -949,9 +953,8 @@ class Parser {
           ++nesting;
         } else if (d == ')' || d == ']' || (d == '}' && nesting > 0)) {
           --nesting;
-        } else if (nesting == 0 &&
-                   (d == '}' || d == ':' ||
-                    (d == '!' && j + 1 < body.size() && body[j + 1] != '='))) {
+        } else if (nesting == 0 && (d == '}' || d == ':' ||
+                                    (d == '!' && j + 1 < body.size() && body[j + 1] != '='))) {
           break;
         }
       }

@@ -23,9 +23,8 @@ absl::Status WrongResult(const Value& v) {
   } else if (std::holds_alternative<bool>(v)) {
     hint = "return a formula built with ap() and the ltl_* functions";
   }
-  return absl::InvalidArgumentError(Cat("question() returned ", what,
-                                                 ", expected an LTL formula",
-                                                 hint.empty() ? "" : "; ", hint));
+  return absl::InvalidArgumentError(Cat("question() returned ", what, ", expected an LTL formula",
+                                        hint.empty() ? "" : "; ", hint));
 }
 
 }  // namespace

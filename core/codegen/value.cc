@@ -13,28 +13,45 @@ std::int64_t RangeValue::size() const {
 
 std::string TypeName(const Value& v) {
   switch (v.index()) {
-    case 0: return "NoneType";
-    case 1: return "bool";
-    case 2: return "int";
-    case 3: return "str";
-    case 4: return std::get<ListObj*>(v)->is_tuple ? "tuple" : "list";
-    case 5: return "LTL formula";
-    case 6: return "function";
-    case 7: return "builtin_function_or_method";
-    case 8: return "method";
-    default: return "range";
+    case 0:
+      return "NoneType";
+    case 1:
+      return "bool";
+    case 2:
+      return "int";
+    case 3:
+      return "str";
+    case 4:
+      return std::get<ListObj*>(v)->is_tuple ? "tuple" : "list";
+    case 5:
+      return "LTL formula";
+    case 6:
+      return "function";
+    case 7:
+      return "builtin_function_or_method";
+    case 8:
+      return "method";
+    default:
+      return "range";
   }
 }
 
 bool Truthy(const Value& v) {
   switch (v.index()) {
-    case 0: return false;
-    case 1: return std::get<bool>(v);
-    case 2: return std::get<std::int64_t>(v) != 0;
-    case 3: return !std::get<std::string>(v).empty();
-    case 4: return !std::get<ListObj*>(v)->items.empty();
-    case 9: return std::get<RangeValue>(v).size() > 0;
-    default: return true;
+    case 0:
+      return false;
+    case 1:
+      return std::get<bool>(v);
+    case 2:
+      return std::get<std::int64_t>(v) != 0;
+    case 3:
+      return !std::get<std::string>(v).empty();
+    case 4:
+      return !std::get<ListObj*>(v)->items.empty();
+    case 9:
+      return std::get<RangeValue>(v).size() > 0;
+    default:
+      return true;
   }
 }
 
@@ -53,13 +70,18 @@ bool AsNumber(const Value& v, std::int64_t* out) {
   return false;
 }
 
-void AppendRepr(const Value& v, std::string& out, std::size_t max_length, int depth,
-                bool as_str) {
+void AppendRepr(const Value& v, std::string& out, std::size_t max_length, int depth, bool as_str) {
   if (out.size() > max_length) return;
   switch (v.index()) {
-    case 0: out += "None"; return;
-    case 1: out += std::get<bool>(v) ? "True" : "False"; return;
-    case 2: Append(&out, std::get<std::int64_t>(v)); return;
+    case 0:
+      out += "None";
+      return;
+    case 1:
+      out += std::get<bool>(v) ? "True" : "False";
+      return;
+    case 2:
+      Append(&out, std::get<std::int64_t>(v));
+      return;
     case 3: {
       const auto& s = std::get<std::string>(v);
       if (as_str) {
@@ -84,10 +106,18 @@ void AppendRepr(const Value& v, std::string& out, std::size_t max_length, int de
       out += list->is_tuple ? ')' : ']';
       return;
     }
-    case 5: out += ltl::ToSpot(std::get<ltl::Formula>(v)); return;
-    case 6: out += "<function>"; return;
-    case 7: out += "<built-in function>"; return;
-    case 8: out += "<method>"; return;
+    case 5:
+      out += ltl::ToSpot(std::get<ltl::Formula>(v));
+      return;
+    case 6:
+      out += "<function>";
+      return;
+    case 7:
+      out += "<built-in function>";
+      return;
+    case 8:
+      out += "<method>";
+      return;
     default: {
       const auto& r = std::get<RangeValue>(v);
       Append(&out, "range(", r.start, ", ", r.stop);
@@ -104,8 +134,10 @@ absl::StatusOr<bool> ValuesEqual(const Value& a, const Value& b, int max_depth) 
   if (AsNumber(a, &x) && AsNumber(b, &y)) return x == y;
   if (a.index() != b.index()) return false;
   switch (a.index()) {
-    case 0: return true;
-    case 3: return std::get<std::string>(a) == std::get<std::string>(b);
+    case 0:
+      return true;
+    case 3:
+      return std::get<std::string>(a) == std::get<std::string>(b);
     case 4: {
       const ListObj* l = std::get<ListObj*>(a);
       const ListObj* r = std::get<ListObj*>(b);
@@ -120,15 +152,19 @@ absl::StatusOr<bool> ValuesEqual(const Value& a, const Value& b, int max_depth) 
       }
       return true;
     }
-    case 5: return std::get<ltl::Formula>(a) == std::get<ltl::Formula>(b);
-    case 6: return std::get<FunctionObj*>(a) == std::get<FunctionObj*>(b);
-    case 7: return std::get<BuiltinRef>(a).id == std::get<BuiltinRef>(b).id;
+    case 5:
+      return std::get<ltl::Formula>(a) == std::get<ltl::Formula>(b);
+    case 6:
+      return std::get<FunctionObj*>(a) == std::get<FunctionObj*>(b);
+    case 7:
+      return std::get<BuiltinRef>(a).id == std::get<BuiltinRef>(b).id;
     case 9: {
       const auto& l = std::get<RangeValue>(a);
       const auto& r = std::get<RangeValue>(b);
       return l.start == r.start && l.stop == r.stop && l.step == r.step;
     }
-    default: return false;
+    default:
+      return false;
   }
 }
 

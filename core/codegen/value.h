@@ -27,8 +27,20 @@ struct BuiltinRef {
 };
 
 enum class MethodId : std::uint8_t {
-  kAppend, kExtend, kPop, kInsert, kIndex, kCount,                       // list
-  kFormat, kLower, kUpper, kStrip, kReplace, kJoin, kSplit, kStartswith,  // str
+  kAppend,
+  kExtend,
+  kPop,
+  kInsert,
+  kIndex,
+  kCount,  // list
+  kFormat,
+  kLower,
+  kUpper,
+  kStrip,
+  kReplace,
+  kJoin,
+  kSplit,
+  kStartswith,  // str
   kEndswith,
 };
 

@@ -23,14 +23,15 @@ double MsSince(std::chrono::steady_clock::time_point t0) {
 }  // namespace
 
 absl::StatusOr<std::vector<std::pair<std::string, std::string>>> DatasetObjectNames(
-    absl::string_view domain) {
+    std::string_view domain) {
   // The data sets' README (../shared/data/README.md) says what each letter stands for.
-  if (domain == "cleanup") {
+  const absl::string_view d(domain.data(), domain.size());
+  if (d == "cleanup") {
     return std::vector<std::pair<std::string, std::string>>{
         {"B", "blue_room"},   {"R", "red_room"},   {"Y", "yellow_room"},
         {"C", "green_room"},  {"X", "blue_room_with_chair"}, {"Z", "green_room_with_chair"}};
   }
-  if (domain == "pick") {
+  if (d == "pick") {
     return std::vector<std::pair<std::string, std::string>>{
         {"S", "scan"},           {"A", "any_cubes"},        {"R", "non_red_cubes"},
         {"B", "non_blue_cubes"}, {"Y", "non_yellow_cubes"}, {"C", "non_green_cubes"}};

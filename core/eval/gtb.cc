@@ -85,6 +85,15 @@ absl::StatusOr<BuiltMap> BuildMap(const GtbMap& m) {
     objects.push_back({name, {map::Cell{o.col, o.row}}, 0.0});
     out.placed.push_back(name);
   }
+  for (std::size_t i = 0; i < out.cells.size(); ++i) {
+    for (std::size_t j = i + 1; j < out.cells.size(); ++j) {
+      if (out.cells[i].col >= 0 && out.cells[i] == out.cells[j]) {
+        out.quirks.push_back(absl::StrCat("objective_", i + 1, " and objective_", j + 1,
+                                          " share the cell (row ", out.cells[i].row, ", col ",
+                                          out.cells[i].col, ")"));
+      }
+    }
+  }
   std::vector<map::SemanticClass> classes = {{0, "free", true, 0, map::Reserved::kFree},
                                              {1, "null", false, 0, map::Reserved::kNull}};
   auto grid = map::SemanticGrid::Create(width, height, 1.0, 0, 0, classes, std::move(cells),
@@ -282,11 +291,12 @@ absl::StatusOr<GtbReport> RunGtb(const std::vector<GtbMap>& maps,
         loose.start = built->start;
         loose.connectivity = options.connectivity;
         absl::StatusOr<plan::PlanResult> lr = plan::PlanTask(*built->prepared, loose, cancel);
-        if (lr.ok() && lr->status == plan::PlanStatus::kOk && formula_text != loose.formula.ToString()) {
-          r.explanation = absl::StrCat(
+        if (lr.ok() && lr->status == plan::PlanStatus::kOk &&
+            formula_text != loose.formula.ToString()) {
+          r.explanation =
               "sequencing conflict: the objectives can all be visited, but not without passing a "
-              "later objective before an earlier one, which 'then' forbids; ",
-              r.explanation);
+              "later objective before an earlier one (or two objectives share a cell in the "
+              "wrong order), which 'then' forbids";
         }
         r.status = "INFEASIBLE";
       }

@@ -13,7 +13,7 @@
 
 namespace ltlcg::eval {
 
-absl::string_view VerdictName(Verdict v) {
+std::string_view VerdictName(Verdict v) {
   switch (v) {
     case Verdict::kCorrect:
       return "correct";

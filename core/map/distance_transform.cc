@@ -37,8 +37,7 @@ void LowerEnvelope(std::int32_t n, const std::int64_t* f, std::int64_t* out,
   k = 0;
   for (std::int32_t x = 0; x < n; ++x) {
     // Advance while the next parabola is already lower at x: s(v[k], v[k+1]) < x.
-    while (k < last &&
-           F(v[k + 1]) - F(v[k]) < static_cast<Wide>(2) * x * (v[k + 1] - v[k])) {
+    while (k < last && F(v[k + 1]) - F(v[k]) < static_cast<Wide>(2) * x * (v[k + 1] - v[k])) {
       ++k;
     }
     const std::int64_t dx = x - v[k];

@@ -42,8 +42,8 @@ class LabelFolder {
     const double thr = RadiusThresholdCells2(radius_m, grid_.resolution());
     // The largest whole number of cells within the radius, capped by the map size.
     const std::int64_t w = grid_.width(), h = grid_.height();
-    const std::int64_t m = static_cast<std::int64_t>(
-        std::min(std::floor(std::sqrt(thr)), static_cast<double>(w + h)));
+    const std::int64_t m =
+        static_cast<std::int64_t>(std::min(std::floor(std::sqrt(thr)), static_cast<double>(w + h)));
     if (m == 0) {
       // Radius below one cell: only the seeds themselves are near; no transform needed.
       for (std::int64_t i : seeds) Add(p, i);
@@ -71,7 +71,8 @@ class LabelFolder {
     }
     std::sort(tiles_.begin(), tiles_.end());
     tiles_.erase(std::unique(tiles_.begin(), tiles_.end()), tiles_.end());
-    const std::int64_t tiled_cost = static_cast<std::int64_t>(tiles_.size()) * (t + 2 * m) * (t + 2 * m);
+    const std::int64_t tiled_cost =
+        static_cast<std::int64_t>(tiles_.size()) * (t + 2 * m) * (t + 2 * m);
     if (tiled_cost >= whole.area()) {
       Window(p, whole, whole, thr, is_seed);
       return;
@@ -79,7 +80,8 @@ class LabelFolder {
     for (std::int64_t id : tiles_) {
       const auto tc0 = static_cast<std::int32_t>((id % tiles_x) * t);
       const auto tr0 = static_cast<std::int32_t>((id / tiles_x) * t);
-      const Rect tile{tc0, tr0, static_cast<std::int32_t>(std::min<std::int64_t>(w - 1, tc0 + t - 1)),
+      const Rect tile{tc0, tr0,
+                      static_cast<std::int32_t>(std::min<std::int64_t>(w - 1, tc0 + t - 1)),
                       static_cast<std::int32_t>(std::min<std::int64_t>(h - 1, tr0 + t - 1))};
       Window(p, tile, Dilate(tile, m), thr, is_seed);
     }

@@ -52,7 +52,8 @@ absl::StatusOr<SemanticGrid> LoadMapFile(const std::string& path,
         ReadFileBytes(path, std::min<std::int64_t>(options.limits.max_cells * 16 + (1 << 20),
                                                    std::int64_t{1} << 32)));
     auto grid = ParseMapJson(bytes, options.limits);
-    if (!grid.ok()) return absl::InvalidArgumentError(absl::StrCat(path, ": ", grid.status().message()));
+    if (!grid.ok())
+      return absl::InvalidArgumentError(absl::StrCat(path, ": ", grid.status().message()));
     return grid;
   }
   absl::StatusOr<SemanticGrid> grid = absl::InvalidArgumentError("");

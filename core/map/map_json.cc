@@ -40,8 +40,8 @@ absl::StatusOr<double> GetNumber(const Json& obj, const char* key, const std::st
 absl::StatusOr<std::int64_t> AsInt(const Json& v, const std::string& field, std::int64_t lo,
                                    std::int64_t hi) {
   if (!v.is_number_integer()) {
-    return FieldError(field, absl::StrCat("expected an integer, got ",
-                                          v.is_number() ? v.dump() : TypeName(v)));
+    return FieldError(
+        field, absl::StrCat("expected an integer, got ", v.is_number() ? v.dump() : TypeName(v)));
   }
   if (v.is_number_unsigned()) {
     const std::uint64_t u = v.get<std::uint64_t>();
@@ -220,19 +220,18 @@ absl::StatusOr<SemanticGrid> ParseMapJson(std::string_view text, const MapLimits
         continue;
       }
     }
-    LTLCG_MAP_ASSIGN_OR_RETURN(auto x, AsInt(v, absl::StrCat("cells[", i, "]"), kInt32Min, kInt32Max));
+    LTLCG_MAP_ASSIGN_OR_RETURN(auto x,
+                               AsInt(v, absl::StrCat("cells[", i, "]"), kInt32Min, kInt32Max));
     cells.push_back(static_cast<std::int32_t>(x));
   }
 
   std::vector<ObjectInstance> objects;
   if (auto objects_it = doc.find("objects"); objects_it != doc.end()) {
     if (!objects_it->is_array()) {
-      return FieldError("objects",
-                        absl::StrCat("expected an array, got ", TypeName(*objects_it)));
+      return FieldError("objects", absl::StrCat("expected an array, got ", TypeName(*objects_it)));
     }
     if (static_cast<std::int64_t>(objects_it->size()) > limits.max_objects) {
-      return FieldError("objects", absl::StrCat(objects_it->size(),
-                                                " objects, over the limit of ",
+      return FieldError("objects", absl::StrCat(objects_it->size(), " objects, over the limit of ",
                                                 limits.max_objects));
     }
     for (std::size_t i = 0; i < objects_it->size(); ++i) {
@@ -257,8 +256,8 @@ absl::StatusOr<SemanticGrid> ParseMapJson(std::string_view text, const MapLimits
         const Json& cell = (*oc)[k];
         const std::string cw = absl::StrCat(where, "cells[", k, "]");
         if (!cell.is_object()) {
-          return FieldError(cw, absl::StrCat("expected {\"col\":..,\"row\":..}, got ",
-                                             TypeName(cell)));
+          return FieldError(cw,
+                            absl::StrCat("expected {\"col\":..,\"row\":..}, got ", TypeName(cell)));
         }
         LTLCG_MAP_ASSIGN_OR_RETURN(auto col, GetInt(cell, "col", cw + ".", kInt32Min, kInt32Max));
         LTLCG_MAP_ASSIGN_OR_RETURN(auto row, GetInt(cell, "row", cw + ".", kInt32Min, kInt32Max));
@@ -268,10 +267,9 @@ absl::StatusOr<SemanticGrid> ParseMapJson(std::string_view text, const MapLimits
     }
   }
 
-  auto grid = SemanticGrid::Create(static_cast<std::int32_t>(width),
-                                   static_cast<std::int32_t>(height), resolution, origin_x,
-                                   origin_y, std::move(classes), std::move(cells),
-                                   std::move(objects), limits);
+  auto grid = SemanticGrid::Create(
+      static_cast<std::int32_t>(width), static_cast<std::int32_t>(height), resolution, origin_x,
+      origin_y, std::move(classes), std::move(cells), std::move(objects), limits);
   if (!grid.ok()) {
     return absl::InvalidArgumentError(absl::StrCat("map JSON: ", grid.status().message()));
   }

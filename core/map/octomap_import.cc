@@ -103,8 +103,8 @@ absl::StatusOr<Header> ParseHeader(std::string_view raw) {
       return OctreeError(absl::StrCat("unsupported tree type '", h.id, "' in a .bt file"));
     }
   } else if (h.id != "OcTree" && h.id != "ColorOcTree") {
-    return OctreeError(absl::StrCat("unsupported tree type '", h.id,
-                                    "' (supported: OcTree, ColorOcTree)"));
+    return OctreeError(
+        absl::StrCat("unsupported tree type '", h.id, "' (supported: OcTree, ColorOcTree)"));
   }
   return h;
 }
@@ -129,8 +129,10 @@ absl::StatusOr<std::int64_t> ValidateBinaryStream(std::string_view data, std::in
     for (int i = 0; i < 8; ++i) {
       const unsigned b = i < 4 ? b0 : b1;
       const unsigned code = (b >> (2 * (i % 4))) & 3u;
-      if (code == 3) ++inner;
-      else if (code != 0) ++leaves;
+      if (code == 3)
+        ++inner;
+      else if (code != 0)
+        ++leaves;
     }
     if (inner > 0 && depth + 1 >= kTreeDepth) {
       return OctreeError(absl::StrCat("node data nests deeper than ", kTreeDepth, " levels"));
@@ -245,8 +247,8 @@ absl::StatusOr<std::unique_ptr<octomap::AbstractOccupancyOcTree>> ReadOctree(
     LTLCG_MAP_ASSIGN_OR_RETURN(nodes, ValidateFullStream(data, value_bytes, max_nodes));
   }
   if (nodes != h.size) {
-    return OctreeError(absl::StrCat("the header announces ", h.size, " nodes, the data holds ",
-                                    nodes));
+    return OctreeError(
+        absl::StrCat("the header announces ", h.size, " nodes, the data holds ", nodes));
   }
   try {
     ViewBuf buf(data);
@@ -286,13 +288,13 @@ VoxelSource OctreeVoxels(const octomap::AbstractOccupancyOcTree& tree,
   src.classes = options.classes.Resolve(out_res);
   const auto* color = dynamic_cast<const octomap::ColorOcTree*>(&tree);
   const auto* plain = dynamic_cast<const octomap::OcTree*>(&tree);
-  src.for_each_voxel = [color, plain, palette = options.classes.Palette(),
-                        tolerance = options.classes.color_tolerance,
-                        classes = MakeImportClasses(src.classes)](
-                           const std::function<void(const Voxel&)>& visit) {
-    if (color) VisitLeaves(*color, palette, tolerance, classes, visit);
-    if (plain) VisitLeaves(*plain, palette, tolerance, classes, visit);
-  };
+  src.for_each_voxel =
+      [color, plain, palette = options.classes.Palette(),
+       tolerance = options.classes.color_tolerance,
+       classes = MakeImportClasses(src.classes)](const std::function<void(const Voxel&)>& visit) {
+        if (color) VisitLeaves(*color, palette, tolerance, classes, visit);
+        if (plain) VisitLeaves(*plain, palette, tolerance, classes, visit);
+      };
   return src;
 }
 

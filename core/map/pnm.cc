@@ -34,16 +34,14 @@ class Reader {
       return absl::InvalidArgumentError(absl::StrCat("image: truncated, expected ", what));
     }
     if (!std::isdigit(static_cast<unsigned char>(s_[pos_]))) {
-      return absl::InvalidArgumentError(
-          absl::StrCat("image: expected ", what, " at byte ", pos_, ", found '",
-                       std::string(1, s_[pos_]), "'"));
+      return absl::InvalidArgumentError(absl::StrCat("image: expected ", what, " at byte ", pos_,
+                                                     ", found '", std::string(1, s_[pos_]), "'"));
     }
     std::int64_t v = 0;
     while (pos_ < s_.size() && std::isdigit(static_cast<unsigned char>(s_[pos_]))) {
       v = v * 10 + (s_[pos_] - '0');
       if (v > max) {
-        return absl::InvalidArgumentError(
-            absl::StrCat("image: ", what, " is larger than ", max));
+        return absl::InvalidArgumentError(absl::StrCat("image: ", what, " is larger than ", max));
       }
       ++pos_;
     }
@@ -86,8 +84,8 @@ absl::StatusOr<PnmImage> ParsePnm(std::string_view bytes, std::int64_t max_pixel
   if (*w == 0 || *h == 0) return absl::InvalidArgumentError("image: width and height must be > 0");
   if (*maxval == 0) return absl::InvalidArgumentError("image: maxval must be in 1..65535");
   if (*w * *h > max_pixels) {
-    return absl::InvalidArgumentError(absl::StrCat("image: ", *w, " x ", *h,
-                                                   " pixels, over the limit of ", max_pixels));
+    return absl::InvalidArgumentError(
+        absl::StrCat("image: ", *w, " x ", *h, " pixels, over the limit of ", max_pixels));
   }
   img.width = static_cast<std::int32_t>(*w);
   img.height = static_cast<std::int32_t>(*h);
@@ -96,8 +94,8 @@ absl::StatusOr<PnmImage> ParsePnm(std::string_view bytes, std::int64_t max_pixel
   if (ascii) {
     // Each ASCII sample takes at least two bytes (digit + separator), except the last one.
     if ((bytes.size() - in.pos()) / 2 + 1 < count) {
-      return absl::InvalidArgumentError(absl::StrCat("image: truncated, the header announces ",
-                                                     count, " samples"));
+      return absl::InvalidArgumentError(
+          absl::StrCat("image: truncated, the header announces ", count, " samples"));
     }
     img.samples.resize(count);
     for (std::size_t i = 0; i < count; ++i) {
@@ -114,9 +112,8 @@ absl::StatusOr<PnmImage> ParsePnm(std::string_view bytes, std::int64_t max_pixel
   std::size_t p = in.pos() + 1;
   const std::size_t bps = img.maxval > 255 ? 2 : 1;
   if (bytes.size() - p < count * bps) {
-    return absl::InvalidArgumentError(absl::StrCat("image: truncated, ", bytes.size() - p,
-                                                   " raster bytes for ", count * bps,
-                                                   " announced"));
+    return absl::InvalidArgumentError(absl::StrCat(
+        "image: truncated, ", bytes.size() - p, " raster bytes for ", count * bps, " announced"));
   }
   img.samples.resize(count);
   for (std::size_t i = 0; i < count; ++i) {

@@ -64,8 +64,7 @@ absl::StatusOr<SemanticGrid> ProjectToGrid(const VoxelSource& src, const Project
   const double hf = std::max(1.0, std::ceil((src.max_y - src.min_y) / res - kEdgeEps));
   if (wf * hf > static_cast<double>(limits.max_cells)) {
     return absl::InvalidArgumentError(absl::StrCat("projection: ", wf, " x ", hf,
-                                                   " cells, over the limit of ",
-                                                   limits.max_cells));
+                                                   " cells, over the limit of ", limits.max_cells));
   }
   const auto w = static_cast<std::int32_t>(wf), h = static_cast<std::int32_t>(hf);
   const double ox = src.min_x, oy = src.min_y;
@@ -119,12 +118,12 @@ absl::StatusOr<SemanticGrid> ProjectToGrid(const VoxelSource& src, const Project
   for (std::size_t i = 0; i < cells.size(); ++i) {
     if (cols[i].top_z != -std::numeric_limits<double>::infinity() &&
         !classes.IsSemantic(cells[i])) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          "projection: voxel class id ", cells[i], " is not a semantic class of the table"));
+      return absl::InvalidArgumentError(absl::StrCat("projection: voxel class id ", cells[i],
+                                                     " is not a semantic class of the table"));
     }
   }
-  auto grid = SemanticGrid::Create(w, h, res, ox, oy, std::move(classes.classes),
-                                   std::move(cells), {}, limits);
+  auto grid = SemanticGrid::Create(w, h, res, ox, oy, std::move(classes.classes), std::move(cells),
+                                   {}, limits);
   if (!grid.ok()) {
     return absl::InvalidArgumentError(absl::StrCat("projection: ", grid.status().message()));
   }

@@ -37,12 +37,12 @@ struct Voxel {
   double x = 0, y = 0, z = 0;  // centre (m)
   double size = 0;             // edge (m); a multiple of the source resolution
   bool occupied = false;
-  bool labelled = false;       // occupied with a semantic (non-reserved) class
-  std::int32_t class_id = 0;   // meaningful iff labelled
+  bool labelled = false;      // occupied with a semantic (non-reserved) class
+  std::int32_t class_id = 0;  // meaningful iff labelled
 };
 
 struct VoxelSource {
-  double resolution = 0;  // native voxel edge (m)
+  double resolution = 0;                              // native voxel edge (m)
   double min_x = 0, min_y = 0, max_x = 0, max_y = 0;  // metric bounds of all voxels
   std::vector<SemanticClass> classes;  // semantic class table (reserved names allowed)
   // Calls the visitor once per observed voxel (in any order; a voxel may be visited twice, e.g.

@@ -72,8 +72,8 @@ absl::StatusOr<RosParams> ParseParams(std::string_view text) {
       }
     }
     if (std::abs(o[2]) > 1e-9) {
-      return YamlError("origin", absl::StrCat("yaw ", o[2],
-                                              " is not 0: rotated maps are not supported"));
+      return YamlError("origin",
+                       absl::StrCat("yaw ", o[2], " is not 0: rotated maps are not supported"));
     }
     p.origin_x = o[0];
     p.origin_y = o[1];
@@ -106,7 +106,8 @@ absl::StatusOr<RosParams> ParseParams(std::string_view text) {
       }
     }
     if (const YAML::Node si = root["semantic_image"]) {
-      if (!si.IsScalar() || si.Scalar().empty()) return YamlError("semantic_image", "expected a file name");
+      if (!si.IsScalar() || si.Scalar().empty())
+        return YamlError("semantic_image", "expected a file name");
       p.semantic_image = si.Scalar();
     }
     if (const YAML::Node sc = root["semantic_classes"]) {
@@ -155,7 +156,8 @@ absl::StatusOr<SemanticGrid> ParseRosMap(std::string_view yaml, const FileReader
   LTLCG_MAP_ASSIGN_OR_RETURN(std::string image_bytes, read(p.image));
   auto image = ParsePnm(image_bytes, limits.max_cells);
   if (!image.ok()) {
-    return absl::InvalidArgumentError(absl::StrCat("ROS map ", p.image, ": ", image.status().message()));
+    return absl::InvalidArgumentError(
+        absl::StrCat("ROS map ", p.image, ": ", image.status().message()));
   }
   if (!p.classes_file.empty()) {
     LTLCG_MAP_ASSIGN_OR_RETURN(std::string text, read(p.classes_file));
@@ -175,9 +177,9 @@ absl::StatusOr<SemanticGrid> ParseRosMap(std::string_view yaml, const FileReader
           absl::StrCat("ROS map ", p.semantic_image, ": ", s.status().message()));
     }
     if (s->width != image->width || s->height != image->height) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          "ROS map: semantic image is ", s->width, " x ", s->height, ", occupancy image is ",
-          image->width, " x ", image->height));
+      return absl::InvalidArgumentError(absl::StrCat("ROS map: semantic image is ", s->width, " x ",
+                                                     s->height, ", occupancy image is ",
+                                                     image->width, " x ", image->height));
     }
     if (s->channels == 3 && s->maxval > 255) {
       return absl::InvalidArgumentError("ROS map: 16-bit PPM semantic images are not supported");
@@ -235,8 +237,8 @@ absl::StatusOr<SemanticGrid> ParseRosMap(std::string_view yaml, const FileReader
       cells[static_cast<std::size_t>(grid_row) * w + col] = id;
     }
   }
-  auto grid = SemanticGrid::Create(w, h, p.resolution, p.origin_x, p.origin_y, std::move(classes.classes),
-                                   std::move(cells), {}, limits);
+  auto grid = SemanticGrid::Create(w, h, p.resolution, p.origin_x, p.origin_y,
+                                   std::move(classes.classes), std::move(cells), {}, limits);
   if (!grid.ok()) {
     return absl::InvalidArgumentError(absl::StrCat("ROS map: ", grid.status().message()));
   }
@@ -247,8 +249,8 @@ absl::StatusOr<SemanticGrid> LoadRosMap(const std::string& yaml_path, const MapL
   LTLCG_MAP_ASSIGN_OR_RETURN(std::string yaml, ReadFileBytes(yaml_path, 1 << 20));
   const std::filesystem::path dir = std::filesystem::path(yaml_path).parent_path();
   // Images can be large; the pixel limit is enforced again when the header is read.
-  const std::int64_t max_bytes = std::min<std::int64_t>(limits.max_cells * 20 + 4096,
-                                                        std::int64_t{1} << 32);
+  const std::int64_t max_bytes =
+      std::min<std::int64_t>(limits.max_cells * 20 + 4096, std::int64_t{1} << 32);
   return ParseRosMap(
       yaml,
       [&](const std::string& name) {

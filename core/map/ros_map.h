@@ -47,7 +47,6 @@ absl::StatusOr<SemanticGrid> ParseRosMap(std::string_view yaml, const FileReader
                                          const MapLimits& limits = {});
 
 // Reads yaml_path and the files it names from disk.
-absl::StatusOr<SemanticGrid> LoadRosMap(const std::string& yaml_path,
-                                        const MapLimits& limits = {});
+absl::StatusOr<SemanticGrid> LoadRosMap(const std::string& yaml_path, const MapLimits& limits = {});
 
 }  // namespace ltlcg::map

@@ -30,13 +30,10 @@ Reserved ReservedByName(const std::string& name) {
 
 }  // namespace
 
-absl::StatusOr<SemanticGrid> SemanticGrid::Create(std::int32_t width, std::int32_t height,
-                                                  double resolution, double origin_x,
-                                                  double origin_y,
-                                                  std::vector<SemanticClass> classes,
-                                                  std::vector<std::int32_t> cells,
-                                                  std::vector<ObjectInstance> objects,
-                                                  const MapLimits& limits) {
+absl::StatusOr<SemanticGrid> SemanticGrid::Create(
+    std::int32_t width, std::int32_t height, double resolution, double origin_x, double origin_y,
+    std::vector<SemanticClass> classes, std::vector<std::int32_t> cells,
+    std::vector<ObjectInstance> objects, const MapLimits& limits) {
   if (width <= 0 || height <= 0) {
     return absl::InvalidArgumentError(
         absl::StrCat("map dimensions must be positive, got width ", width, " height ", height));
@@ -56,14 +53,13 @@ absl::StatusOr<SemanticGrid> SemanticGrid::Create(std::int32_t width, std::int32
         absl::StrCat("origin must be finite, got (", origin_x, ", ", origin_y, ")"));
   }
   if (static_cast<std::int64_t>(cells.size()) != n) {
-    return absl::InvalidArgumentError(absl::StrCat("cells has ", cells.size(),
-                                                   " entries, expected width x height = ", n));
+    return absl::InvalidArgumentError(
+        absl::StrCat("cells has ", cells.size(), " entries, expected width x height = ", n));
   }
   if (classes.empty()) return absl::InvalidArgumentError("class table is empty");
   if (static_cast<std::int64_t>(classes.size()) > limits.max_classes) {
-    return absl::InvalidArgumentError(absl::StrCat("class table has ", classes.size(),
-                                                   " classes, over the limit of ",
-                                                   limits.max_classes));
+    return absl::InvalidArgumentError(absl::StrCat(
+        "class table has ", classes.size(), " classes, over the limit of ", limits.max_classes));
   }
   if (static_cast<std::int64_t>(objects.size()) > limits.max_objects) {
     return absl::InvalidArgumentError(absl::StrCat(
@@ -87,9 +83,8 @@ absl::StatusOr<SemanticGrid> SemanticGrid::Create(std::int32_t width, std::int32
           absl::StrCat(where, ": duplicate class name '", c.name, "'"));
     }
     if (!std::isfinite(c.radius) || c.radius < 0) {
-      return absl::InvalidArgumentError(absl::StrCat(where, " ('", c.name,
-                                                     "'): radius must be finite and >= 0, got ",
-                                                     c.radius));
+      return absl::InvalidArgumentError(
+          absl::StrCat(where, " ('", c.name, "'): radius must be finite and >= 0, got ", c.radius));
     }
     // Reserved classes are recognised by name only, so the JSON form round-trips.
     c.reserved = ReservedByName(c.name);
@@ -100,8 +95,7 @@ absl::StatusOr<SemanticGrid> SemanticGrid::Create(std::int32_t width, std::int32
   const std::int64_t span = static_cast<std::int64_t>(max_id) - min_id + 1;
   if (span > kMaxClassIdSpan) {
     return absl::InvalidArgumentError(absl::StrCat("class ids span ", min_id, "..", max_id,
-                                                   ": the span must be at most ",
-                                                   kMaxClassIdSpan));
+                                                   ": the span must be at most ", kMaxClassIdSpan));
   }
   std::vector<std::int32_t> slot(static_cast<std::size_t>(span), -1);
   for (std::size_t i = 0; i < classes.size(); ++i) {
@@ -123,20 +117,19 @@ absl::StatusOr<SemanticGrid> SemanticGrid::Create(std::int32_t width, std::int32
           absl::StrCat(where, ": '", o.name, "' is a reserved class name"));
     }
     if (!propositions.insert(o.name).second) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          where, ": proposition name '", o.name, "' is already used by a class or object"));
+      return absl::InvalidArgumentError(absl::StrCat(where, ": proposition name '", o.name,
+                                                     "' is already used by a class or object"));
     }
     if (!std::isfinite(o.radius) || o.radius < 0) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          where, " ('", o.name, "'): radius must be finite and >= 0, got ", o.radius));
+      return absl::InvalidArgumentError(
+          absl::StrCat(where, " ('", o.name, "'): radius must be finite and >= 0, got ", o.radius));
     }
     for (std::size_t k = 0; k < o.cells.size(); ++k) {
       const Cell c = o.cells[k];
       if (c.col < 0 || c.row < 0 || c.col >= width || c.row >= height) {
-        return absl::InvalidArgumentError(absl::StrCat(where, " ('", o.name, "').cells[", k,
-                                                       "]: (col ", c.col, ", row ", c.row,
-                                                       ") is outside the ", width, " x ", height,
-                                                       " map"));
+        return absl::InvalidArgumentError(
+            absl::StrCat(where, " ('", o.name, "').cells[", k, "]: (col ", c.col, ", row ", c.row,
+                         ") is outside the ", width, " x ", height, " map"));
       }
     }
   }
@@ -164,8 +157,8 @@ std::optional<Cell> SemanticGrid::CellAt(double x, double y) const {
 }
 
 const SemanticClass& SemanticGrid::ClassById(std::int32_t id) const {
-  return classes_[static_cast<std::size_t>(class_slot_[static_cast<std::size_t>(
-      static_cast<std::int64_t>(id) - min_class_id_)])];
+  return classes_[static_cast<std::size_t>(
+      class_slot_[static_cast<std::size_t>(static_cast<std::int64_t>(id) - min_class_id_)])];
 }
 
 std::vector<std::string> SemanticGrid::Propositions() const {

@@ -65,7 +65,9 @@ class SemanticGrid {
   double origin_x() const { return origin_x_; }
   double origin_y() const { return origin_y_; }
 
-  bool InBounds(Cell c) const { return c.col >= 0 && c.row >= 0 && c.col < width_ && c.row < height_; }
+  bool InBounds(Cell c) const {
+    return c.col >= 0 && c.row >= 0 && c.col < width_ && c.row < height_;
+  }
   std::int64_t Index(Cell c) const { return static_cast<std::int64_t>(c.row) * width_ + c.col; }
   Cell CellOf(std::int64_t index) const {
     return {static_cast<std::int32_t>(index % width_), static_cast<std::int32_t>(index / width_)};

@@ -15,8 +15,7 @@ SemanticOctree& SemanticOctree::operator=(SemanticOctree&&) noexcept = default;
 SemanticOctree::~SemanticOctree() = default;
 
 absl::StatusOr<SemanticOctree> SemanticOctree::Create(const SemanticOctreeOptions& options) {
-  if (!std::isfinite(options.resolution) || options.resolution < 1e-4 ||
-      options.resolution > 1e3) {
+  if (!std::isfinite(options.resolution) || options.resolution < 1e-4 || options.resolution > 1e3) {
     return absl::InvalidArgumentError(absl::StrCat(
         "semantic octree: resolution must be in [1e-4, 1e3] metres, got ", options.resolution));
   }
@@ -41,9 +40,8 @@ absl::StatusOr<SemanticOctree> SemanticOctree::Create(const SemanticOctreeOption
 absl::Status SemanticOctree::InsertScan(const std::vector<LabelledPoint>& points,
                                         const std::array<double, 3>& origin) {
   if (static_cast<std::int64_t>(points.size()) > options_.max_points_per_scan) {
-    return absl::InvalidArgumentError(absl::StrCat("scan has ", points.size(),
-                                                   " points, over the limit of ",
-                                                   options_.max_points_per_scan));
+    return absl::InvalidArgumentError(absl::StrCat(
+        "scan has ", points.size(), " points, over the limit of ", options_.max_points_per_scan));
   }
   octomap::OcTreeKey key;
   const octomap::point3d o(static_cast<float>(origin[0]), static_cast<float>(origin[1]),
@@ -64,9 +62,8 @@ absl::Status SemanticOctree::InsertScan(const std::vector<LabelledPoint>& points
                              static_cast<float>(p.z));
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) ||
         !tree_->coordToKeyChecked(q, key)) {
-      return absl::InvalidArgumentError(absl::StrCat("scan: point ", i, " (", p.x, ", ", p.y,
-                                                     ", ", p.z,
-                                                     ") is not finite or outside the octree"));
+      return absl::InvalidArgumentError(absl::StrCat("scan: point ", i, " (", p.x, ", ", p.y, ", ",
+                                                     p.z, ") is not finite or outside the octree"));
     }
     if (!known.contains(p.class_id)) {
       return absl::InvalidArgumentError(

@@ -34,9 +34,9 @@ struct LabelledPoint {
 };
 
 struct SemanticOctreeOptions {
-  double resolution = 0.1;        // voxel edge (m)
+  double resolution = 0.1;             // voxel edge (m)
   std::vector<SemanticClass> classes;  // class table (radii for the projected grid)
-  double max_range = -1;          // metres; < 0: unlimited (OctoMap's convention)
+  double max_range = -1;               // metres; < 0: unlimited (OctoMap's convention)
   std::int64_t max_points_per_scan = 5'000'000;
 };
 

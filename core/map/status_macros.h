@@ -15,8 +15,8 @@
   if (!tmp.ok()) return tmp.status();                   \
   lhs = *std::move(tmp)
 
-#define LTLCG_MAP_RETURN_IF_ERROR(expr)      \
-  do {                                       \
-    const absl::Status status_ = (expr);     \
-    if (!status_.ok()) return status_;       \
+#define LTLCG_MAP_RETURN_IF_ERROR(expr)  \
+  do {                                   \
+    const absl::Status status_ = (expr); \
+    if (!status_.ok()) return status_;   \
   } while (0)

@@ -6,6 +6,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_split.h"
 #include "absl/strings/strip.h"
+#include "core/translate/absl_view.h"
 
 namespace ltlcg::translate {
 namespace {
@@ -34,7 +35,8 @@ std::size_t CommentStart(absl::string_view line) {
 
 }  // namespace
 
-std::string ApplyVariant(absl::string_view code, PromptVariant variant) {
+std::string ApplyVariant(std::string_view code_in, PromptVariant variant) {
+  const absl::string_view code = AbslView(code_in);
   if (variant == PromptVariant::kFull) return std::string(code);
   std::string out;
   out.reserve(code.size());

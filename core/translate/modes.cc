@@ -1,14 +1,15 @@
 #include "core/translate/modes.h"
 
 #include "absl/strings/str_cat.h"
+#include "core/translate/absl_view.h"
 
 namespace ltlcg::translate {
 
-absl::string_view ModeName(TranslateMode mode) {
+std::string_view ModeName(TranslateMode mode) {
   return mode == TranslateMode::kDirect ? "direct" : "codegen";
 }
 
-absl::string_view VariantName(PromptVariant variant) {
+std::string_view VariantName(PromptVariant variant) {
   switch (variant) {
     case PromptVariant::kFull:
       return "full";
@@ -20,7 +21,7 @@ absl::string_view VariantName(PromptVariant variant) {
   return "full";
 }
 
-absl::string_view StatusName(TranslationStatus status) {
+std::string_view StatusName(TranslationStatus status) {
   switch (status) {
     case TranslationStatus::kOk:
       return "OK";
@@ -38,14 +39,16 @@ absl::string_view StatusName(TranslationStatus status) {
   return "UNKNOWN";
 }
 
-absl::StatusOr<TranslateMode> ParseMode(absl::string_view name) {
+absl::StatusOr<TranslateMode> ParseMode(std::string_view name_in) {
+  const absl::string_view name = AbslView(name_in);
   if (name == "codegen") return TranslateMode::kCodegen;
   if (name == "direct") return TranslateMode::kDirect;
   return absl::InvalidArgumentError(
       absl::StrCat("unknown mode '", name, "' (expected codegen or direct)"));
 }
 
-absl::StatusOr<PromptVariant> ParseVariant(absl::string_view name) {
+absl::StatusOr<PromptVariant> ParseVariant(std::string_view name_in) {
+  const absl::string_view name = AbslView(name_in);
   if (name == "full") return PromptVariant::kFull;
   if (name == "no-explanation") return PromptVariant::kNoExplanation;
   if (name == "no-comment") return PromptVariant::kNoComment;

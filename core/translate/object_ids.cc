@@ -7,6 +7,7 @@
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
+#include "core/translate/absl_view.h"
 
 namespace ltlcg::translate {
 namespace {
@@ -26,7 +27,8 @@ std::optional<std::size_t> IdNumber(absl::string_view s) {
 
 std::string ObjectId(std::size_t index) { return absl::StrCat("object_", index + 1); }
 
-std::vector<std::string> UnknownObjectIds(absl::string_view text, std::size_t num_objects) {
+std::vector<std::string> UnknownObjectIds(std::string_view text_in, std::size_t num_objects) {
+  const absl::string_view text = AbslView(text_in);
   std::vector<std::string> unknown;
   for (std::size_t i = 0; i < text.size();) {
     if (!IsWordChar(text[i])) {

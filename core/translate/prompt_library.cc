@@ -18,6 +18,7 @@
 #include "absl/strings/strip.h"
 #include "core/codegen/sandbox.h"
 #include "core/ltl/printer.h"
+#include "core/translate/absl_view.h"
 #include "core/translate/example_variant.h"
 
 #ifndef LTLCG_SOURCE_PROMPT_DIR
@@ -117,14 +118,14 @@ absl::StatusOr<std::vector<PromptExample>> ParseExamples(absl::string_view file,
       auto out = codegen::RunGeneratedCode(ApplyVariant(as_question, v));
       if (!out.ok()) {
         return absl::InvalidArgumentError(absl::StrCat(file, ": example '", header, "' (variant ",
-                                                       VariantName(v), ") does not run: ",
+                                                       AbslView(VariantName(v)), ") does not run: ",
                                                        out.status().message()));
       }
       if (v == PromptVariant::kFull) {
         ex.formula = out->formula;
       } else if (out->formula != ex.formula) {
         return absl::InvalidArgumentError(absl::StrCat(file, ": example '", header, "' variant ",
-                                                       VariantName(v),
+                                                       AbslView(VariantName(v)),
                                                        " gives a different formula"));
       }
     }
@@ -221,7 +222,7 @@ absl::StatusOr<std::shared_ptr<const PromptLibrary>> PromptLibrary::FromFiles(
   }
   if (!lib->domains_.count(kDefaultDomain)) {
     return absl::NotFoundError(
-        absl::StrCat("prompt set has no examples/", kDefaultDomain, "/ (the default domain)"));
+        absl::StrCat("prompt set has no examples/", AbslView(kDefaultDomain), "/ (the default domain)"));
   }
   return std::shared_ptr<const PromptLibrary>(std::move(lib));
 }
@@ -256,8 +257,9 @@ std::vector<std::string> PromptLibrary::DomainNames() const {
   return out;
 }
 
-absl::StatusOr<const PromptDomain*> PromptLibrary::Domain(absl::string_view name) const {
-  auto it = domains_.find(name);
+absl::StatusOr<const PromptDomain*> PromptLibrary::Domain(std::string_view name_in) const {
+  const absl::string_view name = AbslView(name_in);
+  auto it = domains_.find(name_in);
   if (it == domains_.end()) {
     return absl::NotFoundError(absl::StrCat("no prompt examples for domain '", name,
                                             "' (have: ", absl::StrJoin(DomainNames(), ", "),
@@ -282,8 +284,8 @@ std::map<std::string, std::string, std::less<>> PromptLibrary::RetryValues(
 }
 
 std::string PromptLibrary::ObjectIdentification(const PromptDomain& domain,
-                                                absl::string_view object_ids,
-                                                absl::string_view instruction,
+                                                std::string_view object_ids,
+                                                std::string_view instruction,
                                                 const RetryNote& retry) const {
   auto values = RetryValues(retry, false);
   values["examples"] = domain.object_examples;
@@ -293,7 +295,7 @@ std::string PromptLibrary::ObjectIdentification(const PromptDomain& domain,
 }
 
 std::string PromptLibrary::Codegen(const PromptDomain& domain, PromptVariant variant,
-                                   absl::string_view instruction, const RetryNote& retry) const {
+                                   std::string_view instruction, const RetryNote& retry) const {
   auto values = RetryValues(retry, true);
   const auto v = static_cast<std::size_t>(variant);
   values["style"] = styles_[v];
@@ -303,8 +305,8 @@ std::string PromptLibrary::Codegen(const PromptDomain& domain, PromptVariant var
   return templates_[kCodegen].Render(values);
 }
 
-std::string PromptLibrary::Direct(const PromptDomain& domain, absl::string_view object_ids,
-                                  absl::string_view instruction, const RetryNote& retry) const {
+std::string PromptLibrary::Direct(const PromptDomain& domain, std::string_view object_ids,
+                                  std::string_view instruction, const RetryNote& retry) const {
   auto values = RetryValues(retry, false);
   values["domain_notes"] = domain.notes;
   values["examples"] = domain.direct_examples;

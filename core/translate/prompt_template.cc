@@ -2,6 +2,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
+#include "core/translate/absl_view.h"
 
 namespace ltlcg::translate {
 namespace {
@@ -12,8 +13,9 @@ bool IsNameChar(char c) {
 
 }  // namespace
 
-absl::StatusOr<PromptTemplate> PromptTemplate::Parse(absl::string_view name, absl::string_view text,
+absl::StatusOr<PromptTemplate> PromptTemplate::Parse(std::string_view name_in, std::string_view text_in,
                                                      const std::set<std::string>& placeholders) {
+  const absl::string_view name = AbslView(name_in), text = AbslView(text_in);
   PromptTemplate t;
   t.name_ = std::string(name);
   std::string literal;

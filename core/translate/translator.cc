@@ -13,6 +13,7 @@
 #include "core/codegen/sandbox.h"
 #include "core/ltl/parser.h"
 #include "core/ltl/printer.h"
+#include "core/translate/absl_view.h"
 #include "core/translate/object_ids.h"
 
 namespace ltlcg::translate {
@@ -189,12 +190,12 @@ class Run {
       }
       return f;
     }
-    auto run = codegen::RunGeneratedCode(reply, options_.sandbox);
+    auto run = codegen::RunGeneratedCode(StdView(reply), options_.sandbox);
     if (run.ok()) {
       *code = run->code;
       return run->formula;
     }
-    auto extracted = codegen::ExtractCode(reply);
+    auto extracted = codegen::ExtractCode(StdView(reply));
     *code = extracted.ok() ? *extracted : std::string(absl::StripAsciiWhitespace(reply));
     return run.status();
   }
@@ -282,8 +283,8 @@ std::pair<std::size_t, int> Vote(const std::vector<ltl::Formula>& formulas,
 
 std::string CacheKey(const std::string& model, const std::string& version,
                      const std::string& domain, const TranslateRequest& r) {
-  std::string key = absl::StrCat(model, "\x1f", version, "\x1f", domain, "\x1f", ModeName(r.mode),
-                                 "\x1f", VariantName(r.variant), "\x1f", r.samples, "\x1f");
+  std::string key = absl::StrCat(model, "\x1f", version, "\x1f", domain, "\x1f", AbslView(ModeName(r.mode)),
+                                 "\x1f", AbslView(VariantName(r.variant)), "\x1f", r.samples, "\x1f");
   for (const auto& o : r.objects) absl::StrAppend(&key, o.size(), ":", o, "\x1e");
   absl::StrAppend(&key, "\x1f", r.instruction);
   return key;

@@ -11,7 +11,8 @@
 namespace {
 
 const std::string& TypicalReply() {
-  static const std::string* reply = new std::string(R"(Here is the implementation of question() for the instruction.
+  static const std::string* reply =
+      new std::string(R"(Here is the implementation of question() for the instruction.
 
 ```python
 from ltl_operators import ap # ap(obj)

@@ -1,8 +1,9 @@
 // libFuzzer target for the LLM-reply extractor. For every input: ExtractCode returns code or
 // the "no function 'question'" error, never crashes; extracted code contains a def line and
 // every one of its lines comes from the reply (possibly dedented), so the extractor never
-// invents text (replies with <think> sections, which are cut out, excepted); then the whole reply runs through RunGeneratedCode, which must answer with
-// a formula or a well-formed error. Any violation aborts.
+// invents text (replies with <think> sections, which are cut out, excepted); then the whole reply
+// runs through RunGeneratedCode, which must answer with a formula or a well-formed error. Any
+// violation aborts.
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>

@@ -13,7 +13,12 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+// GCC 12 with sanitizers reports a false -Wmaybe-uninitialized inside <regex> (libstdc++'s
+// _StateT); the pragma covers only that header.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <regex>
+#pragma GCC diagnostic pop
 #include <sstream>
 #include <thread>
 

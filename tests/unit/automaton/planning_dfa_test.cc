@@ -1,6 +1,7 @@
 // The planning automaton against the worked examples of ../shared/docs/semantics.md and
 // against direct evaluation of the formula on the stutter-extended word.
 #include <random>
+#include <thread>
 
 #include "core/automaton/build_planning_dfa.h"
 #include "core/automaton/lasso_word.h"
@@ -297,6 +298,39 @@ TEST(MinimizeProperty, KeepsVerdictsOnRandomAutomata) {
       }
     }
   }
+}
+
+}  // namespace
+}  // namespace ltlcg::automaton
+
+namespace ltlcg::automaton {
+namespace {
+
+// The server builds automata from many threads: each build owns its BDD, so concurrent builds
+// must give exactly the sequential tables.
+TEST(PlanningDfa, ConcurrentBuildsAgreeWithSequentialOnes) {
+  std::mt19937_64 rng(8);
+  const std::vector<std::string> aps = {"a", "b", "c"};
+  std::vector<ltl::Formula> formulas;
+  std::vector<PlanningDfa> expected;
+  for (int i = 0; i < 64; ++i) {
+    formulas.push_back(ltl::RandomFormula(rng, aps, 10));
+    expected.push_back(*BuildPlanningDfaFullAlphabet(formulas.back()));
+  }
+  std::vector<std::uint8_t> same(formulas.size(), 0);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t) {
+    threads.emplace_back([&, t] {
+      for (std::size_t i = t; i < formulas.size(); i += 4) {
+        auto dfa = BuildPlanningDfaFullAlphabet(formulas[i]);
+        same[i] = dfa.ok() && dfa->next == expected[i].next &&
+                  dfa->stop_accepts == expected[i].stop_accepts &&
+                  dfa->obligations == expected[i].obligations;
+      }
+    });
+  }
+  for (auto& th : threads) th.join();
+  for (std::size_t i = 0; i < formulas.size(); ++i) EXPECT_TRUE(same[i]) << i;
 }
 
 }  // namespace

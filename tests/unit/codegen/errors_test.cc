@@ -53,8 +53,7 @@ TEST(SandboxErrors, WrongArgumentCounts) {
       "    # until with three operands\n"
       "    f = ltl_eventually(c)\n"
       "    return ltl_until(a, b, f)\n";
-  EXPECT_EQ(FailureOf(reply),
-            "TypeError: ltl_until() takes 2 arguments but 3 were given (line 9)");
+  EXPECT_EQ(FailureOf(reply), "TypeError: ltl_until() takes 2 arguments but 3 were given (line 9)");
   EXPECT_EQ(FailureOf("def question():\n    return ltl_not(ap('a'), ap('b'))\n"),
             "TypeError: ltl_not() takes 1 argument but 2 were given (line 2)");
   EXPECT_EQ(FailureOf("def question():\n    return ltl_and(ap('a'))\n"),

@@ -160,8 +160,9 @@ TEST(ExtractCode, UnfencedModuleConstantsAndFormulaLinesInProse) {
       "The result is:\n"
       "F(a & F(b))\n"
       "Note: x = 1 is not code.\n";
-  EXPECT_EQ(*ExtractCode(reply),
-            "OBJECTS = ['a', 'b']\ndef question():\n    return ltl_and([ap(o) for o in OBJECTS])\n");
+  EXPECT_EQ(
+      *ExtractCode(reply),
+      "OBJECTS = ['a', 'b']\ndef question():\n    return ltl_and([ap(o) for o in OBJECTS])\n");
 }
 
 }  // namespace

@@ -36,8 +36,8 @@ TEST(SandboxLimits, EndlessLoopsRunOutOfSteps) {
             "finite (line 3)");
   // Appending to the list being iterated: Python would loop forever; the copy semantics and
   // the list limit stop it here.
-  std::string msg = FailureOf(
-      "def question():\n    xs = [1]\n    for _ in range(100):\n        xs = xs + xs\n");
+  std::string msg =
+      FailureOf("def question():\n    xs = [1]\n    for _ in range(100):\n        xs = xs + xs\n");
   EXPECT_TRUE(absl::StartsWith(msg, "MemoryError: list longer than 100000 elements (line 4)"))
       << msg;
   SandboxLimits small;
@@ -52,8 +52,9 @@ TEST(SandboxLimits, HugeStringsAndListsAreMemoryErrors) {
             "MemoryError: string longer than 100000 characters (line 2)");
   EXPECT_EQ(FailureOf("def question():\n    s = [0] * 10**9\n"),
             "MemoryError: list longer than 100000 elements (line 2)");
-  EXPECT_EQ(FailureOf("def question():\n    s = 'ab'\n    for _ in range(40):\n        s = s + s\n"),
-            "MemoryError: string longer than 100000 characters (line 4)");
+  EXPECT_EQ(
+      FailureOf("def question():\n    s = 'ab'\n    for _ in range(40):\n        s = s + s\n"),
+      "MemoryError: string longer than 100000 characters (line 4)");
   EXPECT_EQ(FailureOf("def question():\n    return list(range(10**9))\n"),
             "MemoryError: list longer than 100000 elements (line 2)");
   EXPECT_EQ(FailureOf("def question():\n    x = 2 ** 64\n"),
@@ -68,15 +69,16 @@ TEST(SandboxLimits, ExponentialFormulaIsTooLarge) {
       "    for i in range(64):\n"
       "        f = ltl_or(ltl_next(f), ltl_and(f, ap(f'p{i}')))\n"
       "    return f\n";
-  EXPECT_EQ(FailureOf(reply), "MemoryError: LTL formula too large (more than 10000 nodes) (line 4)");
+  EXPECT_EQ(FailureOf(reply),
+            "MemoryError: LTL formula too large (more than 10000 nodes) (line 4)");
   EXPECT_EQ(FailureOf("def question():\n    f = ap('a')\n    for i in range(500):\n"
                       "        f = ltl_next(f)\n    return f\n"),
             "MemoryError: LTL formula nested too deeply (more than 200 levels) (line 4)");
 }
 
 TEST(SandboxLimits, DeepSourceNestingIsRejectedByTheParser) {
-  const std::string parens = "def question():\n    return " + Repeat("(", 5000) + "1" +
-                             Repeat(")", 5000) + "\n";
+  const std::string parens =
+      "def question():\n    return " + Repeat("(", 5000) + "1" + Repeat(")", 5000) + "\n";
   EXPECT_EQ(FailureOf(parens), "RecursionError: too many nested parentheses (line 2)");
   const std::string nots = "def question():\n    return " + Repeat("not ", 5000) + "1\n";
   EXPECT_EQ(FailureOf(nots), "RecursionError: expression too deeply nested (line 2)");
@@ -116,10 +118,11 @@ TEST(SandboxLimits, CyclicListsDoNotHangOrCrash) {
 
 // The sandbox has no names for the host: no open, no eval, no __import__, no object graph.
 TEST(SandboxLimits, NoWayToReachTheFileSystemOrTheHost) {
-  for (const char* name : {"open", "exec", "eval", "compile", "__import__", "globals", "locals",
-                           "vars", "getattr", "setattr", "input", "breakpoint", "exit", "quit",
-                           "help", "dir", "type", "object", "os", "sys", "subprocess", "file",
-                           "__builtins__", "__loader__", "__spec__", "memoryview"}) {
+  for (const char* name :
+       {"open", "exec",         "eval",       "compile",  "__import__", "globals", "locals",
+        "vars", "getattr",      "setattr",    "input",    "breakpoint", "exit",    "quit",
+        "help", "dir",          "type",       "object",   "os",         "sys",     "subprocess",
+        "file", "__builtins__", "__loader__", "__spec__", "memoryview"}) {
     const std::string code = std::string("def question():\n    x = ") + name + "\n";
     std::string msg = FailureOf(code);
     EXPECT_TRUE(absl::StartsWith(msg, std::string("NameError: name '") + name + "'")) << msg;
@@ -129,9 +132,9 @@ TEST(SandboxLimits, NoWayToReachTheFileSystemOrTheHost) {
     std::string msg = FailureOf(std::string("def question():\n    x = ") + expr + "\n");
     EXPECT_TRUE(absl::StartsWith(msg, "AttributeError: ")) << expr << ": " << msg;
   }
-  for (const char* imp : {"import os", "import sys", "from os import system",
-                          "from subprocess import run", "import ltl_operators",
-                          "from builtins import open", "from . import x"}) {
+  for (const char* imp :
+       {"import os", "import sys", "from os import system", "from subprocess import run",
+        "import ltl_operators", "from builtins import open", "from . import x"}) {
     std::string msg = FailureOf(std::string(imp) + "\ndef question():\n    return ap('a')\n");
     EXPECT_TRUE(absl::StartsWith(msg, "ImportError: ") || absl::StartsWith(msg, "SyntaxError: "))
         << imp << ": " << msg;
@@ -167,9 +170,15 @@ def question():
     for (int e = 0; e < edits; ++e) {
       std::size_t pos = rng() % reply.size();
       switch (rng() % 3) {
-        case 0: reply[pos] = alphabet[rng() % alphabet.size()]; break;
-        case 1: reply.insert(pos, 1, alphabet[rng() % alphabet.size()]); break;
-        default: reply.erase(pos, 1 + rng() % 8); break;
+        case 0:
+          reply[pos] = alphabet[rng() % alphabet.size()];
+          break;
+        case 1:
+          reply.insert(pos, 1, alphabet[rng() % alphabet.size()]);
+          break;
+        default:
+          reply.erase(pos, 1 + rng() % 8);
+          break;
       }
     }
     auto out = RunGeneratedCode(reply);

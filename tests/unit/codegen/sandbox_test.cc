@@ -1,6 +1,9 @@
 // RunGeneratedCode on realistic LLM replies and on each supported Python feature.
 #include "core/codegen/sandbox.h"
 
+#include <thread>
+#include <vector>
+
 #include "codegen_test_util.h"
 #include "gtest/gtest.h"
 
@@ -49,8 +52,7 @@ The formula requires object_1 before object_2 while avoiding object_3.)";
   ASSERT_TRUE(out.ok()) << out.status();
   EXPECT_EQ(out->formula, Spot("(!object_2 U object_1) & F object_2 & G !object_3"));
   EXPECT_EQ(out->code.rfind("from ltl_operators import ap # ap(obj)\n", 0), 0u);
-  EXPECT_EQ(ltl::ToLbt(out->formula),
-            "& & U ! object_2 object_1 F object_2 G ! object_3");
+  EXPECT_EQ(ltl::ToLbt(out->formula), "& & U ! object_2 object_1 F object_2 G ! object_3");
 }
 
 TEST(Sandbox, ReversedLoopBuildsNestedSequence) {
@@ -85,9 +87,8 @@ def question():
     props = [ap(f"object_{i}") for i in range(1, 4)]
     return sequence(props, strict=True)
 )";
-  EXPECT_EQ(FormulaOf(reply),
-            Spot("(!object_2 U object_1) & F(object_1 & (!object_3 U object_2) & "
-                 "F(object_2 & F object_3))"));
+  EXPECT_EQ(FormulaOf(reply), Spot("(!object_2 U object_1) & F(object_1 & (!object_3 U object_2) & "
+                                   "F(object_2 & F object_3))"));
 }
 
 TEST(Sandbox, ComprehensionsAndStarArguments) {
@@ -121,8 +122,7 @@ def question():
     return ltl_and(ltl_next(a), ltl_imply(a, b), ltl_equiv(b, a), ltl_or(a, b, ltl_not(a)),
                    ltl_until(a=a, b=b), ltl_always(ltl_eventually(b)))
 )";
-  EXPECT_EQ(FormulaOf(reply),
-            Spot("X a & (a -> b) & (b <-> a) & (a | b | !a) & (a U b) & G F b"));
+  EXPECT_EQ(FormulaOf(reply), Spot("X a & (a -> b) & (b <-> a) & (a | b | !a) & (a U b) & G F b"));
   EXPECT_EQ(FormulaOf("def question():\n    return ap('pick', 'object_2')\n"), Spot("object_2"));
   EXPECT_EQ(FormulaOf("def question():\n    return ap(obj='object_2')\n"), Spot("object_2"));
 }
@@ -288,6 +288,37 @@ TEST(Sandbox, RunsAreIndependent) {
   EXPECT_EQ(RunReply("shared = [ap('a')]\ndef question():\n    return shared[0]\n"), "a");
   EXPECT_EQ(RunReply("def question():\n    return shared[0]\n"),
             "ERROR: NameError: name 'shared' is not defined (line 2)");
+}
+
+TEST(Sandbox, DeepInlineNestingOfRealisticSize) {
+  // Twelve objects in sequence written as one nested expression, as some models do.
+  std::string expr = "ap('o12')";
+  std::string expected = "o12";
+  for (int i = 11; i >= 1; --i) {
+    expr = "ltl_and(ap('o" + std::to_string(i) + "'), ltl_eventually(" + expr + "))";
+    expected = "o" + std::to_string(i) + " & F(" + expected + ")";
+  }
+  EXPECT_EQ(FormulaOf("def question():\n    return ltl_eventually(" + expr + ")\n"),
+            Spot("F(" + expected + ")"));
+}
+
+TEST(Sandbox, ConcurrentRunsAgree) {
+  const std::string reply =
+      "def question():\n"
+      "    return ltl_and([ltl_eventually(ap(f'o{i}')) for i in range(20)])\n";
+  const ltl::Formula expected = FormulaOf(reply);
+  std::vector<std::thread> threads;
+  std::vector<int> good(4, 0);
+  for (int t = 0; t < 4; ++t) {
+    threads.emplace_back([&, t] {
+      for (int k = 0; k < 50; ++k) {
+        auto out = RunGeneratedCode(reply);
+        good[t] += out.ok() && out->formula == expected;
+      }
+    });
+  }
+  for (auto& th : threads) th.join();
+  EXPECT_EQ(good, std::vector<int>(4, 50));
 }
 
 }  // namespace

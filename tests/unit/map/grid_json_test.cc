@@ -45,8 +45,7 @@ TEST(SemanticGridTest, CreateRejectsEachInvariant) {
   EXPECT_THAT(CreateStatus(1, 1, 0, Classes(), {0}).message(), HasSubstr("resolution"));
   EXPECT_THAT(CreateStatus(1, 1, -1, Classes(), {0}).message(), HasSubstr("resolution"));
   EXPECT_THAT(CreateStatus(1, 1, inf, Classes(), {0}).message(), HasSubstr("resolution"));
-  EXPECT_THAT(CreateStatus(1, 1, 1, Classes(), {0}, {}, {}, nan, 0).message(),
-              HasSubstr("origin"));
+  EXPECT_THAT(CreateStatus(1, 1, 1, Classes(), {0}, {}, {}, nan, 0).message(), HasSubstr("origin"));
   EXPECT_THAT(CreateStatus(2, 2, 1, Classes(), {0, 0, 0}).message(),
               HasSubstr("cells has 3 entries, expected width x height = 4"));
   EXPECT_THAT(CreateStatus(2, 1, 1, Classes(), {0, 7}).message(),
@@ -86,9 +85,9 @@ TEST(SemanticGridTest, CreateRejectsEachInvariant) {
               HasSubstr("reserved"));
   MapLimits few;
   few.max_objects = 1;
-  EXPECT_THAT(CreateStatus(2, 2, 1, Classes(), {0, 0, 0, 0}, {{"o", {}, 0}, {"p", {}, 0}}, few)
-                  .message(),
-              HasSubstr("over the limit of 1"));
+  EXPECT_THAT(
+      CreateStatus(2, 2, 1, Classes(), {0, 0, 0, 0}, {{"o", {}, 0}, {"p", {}, 0}}, few).message(),
+      HasSubstr("over the limit of 1"));
 }
 
 TEST(SemanticGridTest, AccessorsAndPropositionOrder) {
@@ -171,9 +170,9 @@ TEST(MapJsonTest, EveryErrorNamesItsField) {
               HasSubstr("resolution: expected a number, got string"));
   EXPECT_THAT(ErrorOf(R"({"resolution":0,"width":1,"height":1,)" + cls + R"(,"cells":[0]})"),
               HasSubstr("resolution: must be finite and positive"));
-  EXPECT_THAT(ErrorOf(R"({"resolution":1,"origin":[0,0],"width":1,"height":1,)" + cls +
-                      R"(,"cells":[0]})"),
-              HasSubstr("origin: expected an object"));
+  EXPECT_THAT(
+      ErrorOf(R"({"resolution":1,"origin":[0,0],"width":1,"height":1,)" + cls + R"(,"cells":[0]})"),
+      HasSubstr("origin: expected an object"));
   EXPECT_THAT(ErrorOf(R"({"resolution":1,"origin":{"x":0},"width":1,"height":1,)" + cls +
                       R"(,"cells":[0]})"),
               HasSubstr("origin.y: missing"));
@@ -181,14 +180,14 @@ TEST(MapJsonTest, EveryErrorNamesItsField) {
               HasSubstr("width: expected an integer, got 1.5"));
   EXPECT_THAT(ErrorOf(R"({"resolution":1,"width":0,"height":1,)" + cls + R"(,"cells":[]})"),
               HasSubstr("width: 0 is out of range"));
-  EXPECT_THAT(ErrorOf(R"({"resolution":1,"width":1,"height":99999999999,)" + cls +
-                      R"(,"cells":[0]})"),
-              HasSubstr("height: 99999999999 is out of range"));
+  EXPECT_THAT(
+      ErrorOf(R"({"resolution":1,"width":1,"height":99999999999,)" + cls + R"(,"cells":[0]})"),
+      HasSubstr("height: 99999999999 is out of range"));
   MapLimits small;
   small.max_cells = 100;
-  EXPECT_THAT(ErrorOf(R"({"resolution":1,"width":100,"height":100,)" + cls + R"(,"cells":[0]})",
-                      small),
-              HasSubstr("10000 cells, over the limit of 100"));
+  EXPECT_THAT(
+      ErrorOf(R"({"resolution":1,"width":100,"height":100,)" + cls + R"(,"cells":[0]})", small),
+      HasSubstr("10000 cells, over the limit of 100"));
   EXPECT_THAT(ErrorOf(R"({"resolution":1,"width":1,"height":1,"cells":[0]})"),
               HasSubstr("classes: missing"));
   EXPECT_THAT(ErrorOf(R"({"resolution":1,"width":1,"height":1,"classes":{},"cells":[0]})"),
@@ -215,9 +214,9 @@ TEST(MapJsonTest, EveryErrorNamesItsField) {
               HasSubstr("cells[1]: expected an integer"));
   EXPECT_THAT(ErrorOf(R"({"resolution":1,"width":2,"height":1,)" + cls + R"(,"cells":[0,5]})"),
               HasSubstr("cells[1] (col 1, row 0): unknown class id 5"));
-  EXPECT_THAT(ErrorOf(R"({"resolution":1,"width":1,"height":1,)" + cls +
-                      R"(,"cells":[0],"objects":{}})"),
-              HasSubstr("objects: expected an array"));
+  EXPECT_THAT(
+      ErrorOf(R"({"resolution":1,"width":1,"height":1,)" + cls + R"(,"cells":[0],"objects":{}})"),
+      HasSubstr("objects: expected an array"));
   EXPECT_THAT(ErrorOf(R"({"resolution":1,"width":1,"height":1,)" + cls +
                       R"(,"cells":[0],"objects":[{"name":"o"}]})"),
               HasSubstr("objects[0].cells: missing"));
@@ -240,24 +239,24 @@ TEST(MapJsonTest, CanonicalRoundTripOnRandomGrids) {
     const std::int32_t w = 1 + static_cast<std::int32_t>(rng() % 12);
     const std::int32_t h = 1 + static_cast<std::int32_t>(rng() % 12);
     std::uniform_real_distribution<double> real(-100, 100);
-    std::vector<SemanticClass> cls = {{-1, "free", true, 0, Reserved::kNone},
-                                      {4, "unknown", false, 0.1, Reserved::kNone},
-                                      {9, "a \"quoted\" name", rng() % 2 == 0, 0.3,
-                                       Reserved::kNone},
-                                      {2, "b", false, std::abs(real(rng)), Reserved::kNone}};
+    std::vector<SemanticClass> cls = {
+        {-1, "free", true, 0, Reserved::kNone},
+        {4, "unknown", false, 0.1, Reserved::kNone},
+        {9, "a \"quoted\" name", rng() % 2 == 0, 0.3, Reserved::kNone},
+        {2, "b", false, std::abs(real(rng)), Reserved::kNone}};
     std::vector<std::int32_t> cells(static_cast<std::size_t>(w) * h);
     for (auto& c : cells) c = cls[rng() % cls.size()].id;
     std::vector<ObjectInstance> objects;
     for (int k = 0; k < static_cast<int>(rng() % 3); ++k) {
       ObjectInstance o{"obj_" + std::to_string(k), {}, std::abs(real(rng)) / 7};
       for (int j = 0; j < static_cast<int>(rng() % 4); ++j) {
-        o.cells.push_back({static_cast<std::int32_t>(rng() % w),
-                           static_cast<std::int32_t>(rng() % h)});
+        o.cells.push_back(
+            {static_cast<std::int32_t>(rng() % w), static_cast<std::int32_t>(rng() % h)});
       }
       objects.push_back(o);
     }
-    auto g = SemanticGrid::Create(w, h, 0.05 + std::abs(real(rng)) / 3, real(rng), real(rng),
-                                  cls, cells, objects);
+    auto g = SemanticGrid::Create(w, h, 0.05 + std::abs(real(rng)) / 3, real(rng), real(rng), cls,
+                                  cells, objects);
     ASSERT_TRUE(g.ok()) << g.status();
     const std::string json = MapToJson(*g);
     auto back = ParseMapJson(json);

@@ -25,7 +25,8 @@ std::vector<std::int64_t> BruteForceEdt(int w, int h, const std::vector<std::uin
       for (int sy = 0; sy < h; ++sy)
         for (int sx = 0; sx < w; ++sx)
           if (seeds[static_cast<std::size_t>(sy) * w + sx]) {
-            const std::int64_t d = std::int64_t{x - sx} * (x - sx) + std::int64_t{y - sy} * (y - sy);
+            const std::int64_t d =
+                std::int64_t{x - sx} * (x - sx) + std::int64_t{y - sy} * (y - sy);
             auto& o = out[static_cast<std::size_t>(y) * w + x];
             o = std::min(o, d);
           }
@@ -37,7 +38,8 @@ TEST(DistanceTransformTest, MatchesBruteForceOnRandomGrids) {
   for (int trial = 0; trial < 400; ++trial) {
     const int w = 1 + static_cast<int>(rng() % 24), h = 1 + static_cast<int>(rng() % 24);
     // Densities from empty to full, including single seeds.
-    const double density = trial % 10 == 0 ? 0.0 : std::pow(static_cast<double>(rng() % 100) / 100, 3);
+    const double density =
+        trial % 10 == 0 ? 0.0 : std::pow(static_cast<double>(rng() % 100) / 100, 3);
     std::bernoulli_distribution seed(density);
     std::vector<std::uint8_t> seeds(static_cast<std::size_t>(w) * h);
     for (auto& s : seeds) s = seed(rng);
@@ -71,14 +73,8 @@ std::set<std::string> LabelAt(const LabelMap& l, const SemanticGrid& g, Cell c) 
 TEST(LabelsTest, RadiusExactlyOnTheBoundaryCounts) {
   // One 'a' cell; radius 2 cells exactly (1.0 m at 0.5 m). Cells at distance 2 are in, cells
   // at sqrt(5) > 2 are out; (1,1) offsets at sqrt(2) are in.
-  auto g = GridFromArt({".......",
-                        ".......",
-                        ".......",
-                        "...a...",
-                        ".......",
-                        ".......",
-                        "......."},
-                       0.5, 1.0);
+  auto g = GridFromArt(
+      {".......", ".......", ".......", "...a...", ".......", ".......", "......."}, 0.5, 1.0);
   auto l = ComputeLabels(g);
   ASSERT_TRUE(l.ok()) << l.status();
   const std::set<std::string> a = {"a"}, none = {};
@@ -90,8 +86,8 @@ TEST(LabelsTest, RadiusExactlyOnTheBoundaryCounts) {
   EXPECT_EQ(LabelAt(*l, g, {6, 3}), none);
   EXPECT_EQ(LabelAt(*l, g, {0, 0}), none);
   // Label 0 is the empty set; {a} is the only other set.
-  EXPECT_THAT(l->label_sets, ElementsAre(std::vector<std::uint32_t>{},
-                                         std::vector<std::uint32_t>{1}));
+  EXPECT_THAT(l->label_sets,
+              ElementsAre(std::vector<std::uint32_t>{}, std::vector<std::uint32_t>{1}));
   EXPECT_THAT(l->propositions, ElementsAre("wall", "a", "b", "c", "d", "e"));
 }
 
@@ -165,8 +161,8 @@ TEST(LabelsTest, MatchesBruteForceDefinitionOnRandomMaps) {
     for (int k = 0; k < static_cast<int>(rng() % 3); ++k) {
       ObjectInstance o{"o" + std::to_string(k), {}, res * static_cast<double>(rng() % 7) / 2};
       for (int j = 0; j < static_cast<int>(rng() % 3); ++j) {
-        o.cells.push_back({static_cast<std::int32_t>(rng() % w),
-                           static_cast<std::int32_t>(rng() % h)});
+        o.cells.push_back(
+            {static_cast<std::int32_t>(rng() % w), static_cast<std::int32_t>(rng() % h)});
       }
       objects.push_back(o);
     }
@@ -196,8 +192,7 @@ TEST(LabelsTest, MatchesBruteForceDefinitionOnRandomMaps) {
             if (near(y, o.radius)) want.insert(o.name);
           }
         }
-        ASSERT_EQ(LabelAt(*l, *g, {c, r}), want) << "trial " << trial << " cell " << c << ","
-                                                 << r;
+        ASSERT_EQ(LabelAt(*l, *g, {c, r}), want) << "trial " << trial << " cell " << c << "," << r;
       }
     }
   }
@@ -222,7 +217,8 @@ TEST(LabelsTest, TiledPlanMatchesDiskStampingOnLargeSparseMaps) {
         const int c0 = static_cast<int>(rng() % w), r0 = static_cast<int>(rng() % h);
         for (int dr = 0; dr < 3; ++dr)
           for (int dc = 0; dc < 4; ++dc)
-            if (c0 + dc < w && r0 + dr < h) cells[static_cast<std::size_t>(r0 + dr) * w + c0 + dc] = 1 + k;
+            if (c0 + dc < w && r0 + dr < h)
+              cells[static_cast<std::size_t>(r0 + dr) * w + c0 + dc] = 1 + k;
       }
     }
     ObjectInstance obj{"target", {{0, 0}, {w - 1, h - 1}, {w / 2, h / 2}, {w / 2, h / 2}}, 3.2};

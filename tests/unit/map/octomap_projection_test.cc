@@ -48,20 +48,21 @@ TEST(ProjectionTest, RulesOneToFour) {
   opt.z_ground = 0.0;
   opt.z_ceiling = 3.0;
   auto g = ProjectToGrid(
-      FromVoxels({// column 0: nothing observed -> UNKNOWN (rule 1)
-                  // column 1: observed, all free -> FREE (rule 2)
-                  Free(1.5, 0.5), Free(1.5, 1.5),
-                  // column 2: occupied voxels all NULL -> NULL (rule 3)
-                  Free(2.5, 0.5), Null(2.5, 1.5), Null(2.5, 2.5),
-                  // column 3: NULL on top, chair below, table highest of the classes -> table
-                  Labelled(3.5, 0.5, 3), Labelled(3.5, 1.5, 4), Null(3.5, 2.5),
-                  // column 4: chair above table -> chair (largest z wins, not majority)
-                  Labelled(4.5, 0.5, 4), Labelled(4.5, 1.5, 4), Labelled(4.5, 2.5, 3),
-                  // column 5: the chair lies above the band; in the band only free -> FREE
-                  Free(5.5, 1.5), Labelled(5.5, 3.5, 3),
-                  // column 6: only voxels outside the band (z = z_ground is outside: strict)
-                  Labelled(6.5, 0.0, 3), Free(6.5, 3.0), Free(6.5, -1.0)},
-                 1.0, 7, 1),
+      FromVoxels(
+          {// column 0: nothing observed -> UNKNOWN (rule 1)
+           // column 1: observed, all free -> FREE (rule 2)
+           Free(1.5, 0.5), Free(1.5, 1.5),
+           // column 2: occupied voxels all NULL -> NULL (rule 3)
+           Free(2.5, 0.5), Null(2.5, 1.5), Null(2.5, 2.5),
+           // column 3: NULL on top, chair below, table highest of the classes -> table
+           Labelled(3.5, 0.5, 3), Labelled(3.5, 1.5, 4), Null(3.5, 2.5),
+           // column 4: chair above table -> chair (largest z wins, not majority)
+           Labelled(4.5, 0.5, 4), Labelled(4.5, 1.5, 4), Labelled(4.5, 2.5, 3),
+           // column 5: the chair lies above the band; in the band only free -> FREE
+           Free(5.5, 1.5), Labelled(5.5, 3.5, 3),
+           // column 6: only voxels outside the band (z = z_ground is outside: strict)
+           Labelled(6.5, 0.0, 3), Free(6.5, 3.0), Free(6.5, -1.0)},
+          1.0, 7, 1),
       opt);
   ASSERT_TRUE(g.ok()) << g.status();
   ASSERT_EQ(g->width(), 7);
@@ -161,10 +162,10 @@ TEST(OctomapImportTest, ColorOcTreeWithPalette) {
     tree.updateNode(octomap::point3d(x, 0.25f, 0.75f), true);
     tree.setNodeColor(x, 0.25f, 0.75f, r, gg, b);
   };
-  put(0.25f, 255, 0, 0);   // exact chair colour
-  put(0.75f, 250, 6, 0);   // near chair (distance 7.8), matched with tolerance 10
-  put(1.25f, 0, 255, 0);   // no palette colour: NULL
-  put(1.75f, 0, 0, 255);   // the palette's "free": reserved, so NULL
+  put(0.25f, 255, 0, 0);  // exact chair colour
+  put(0.75f, 250, 6, 0);  // near chair (distance 7.8), matched with tolerance 10
+  put(1.25f, 0, 255, 0);  // no palette colour: NULL
+  put(1.75f, 0, 0, 255);  // the palette's "free": reserved, so NULL
   tree.updateNode(octomap::point3d(2.25f, 0.25f, 0.75f), false);
   OctomapImportOptions opt;
   auto table = ParseClassTableYaml(
@@ -189,8 +190,8 @@ TEST(OctomapImportTest, ColorOcTreeWithPalette) {
 }
 
 TEST(OctomapImportTest, LoadMapFileDispatchesOnExtension) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("ltlcg_octomap_test_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("ltlcg_octomap_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   octomap::OcTree tree = SmallTree();
   ASSERT_TRUE(tree.writeBinary((dir / "m.bt").string()));
@@ -248,11 +249,11 @@ TEST(OctomapImportTest, CorruptFilesAreErrors) {
   std::string nan_node(4, '\0');
   const float nan = std::nanf("");
   std::memcpy(nan_node.data(), &nan, 4);
-  EXPECT_THAT(ImportOctomap("# Octomap OcTree file\nid OcTree\nsize 1\nres 0.1\ndata\n" +
-                            nan_node + '\0')
-                  .status()
-                  .message(),
-              HasSubstr("non-finite"));
+  EXPECT_THAT(
+      ImportOctomap("# Octomap OcTree file\nid OcTree\nsize 1\nres 0.1\ndata\n" + nan_node + '\0')
+          .status()
+          .message(),
+      HasSubstr("non-finite"));
   // Random byte flips in the node data: each result is an error or a valid grid.
   std::mt19937_64 rng(3);
   for (int trial = 0; trial < 300; ++trial) {
@@ -288,7 +289,7 @@ TEST(SemanticOctreeTest, WallSeenFromASensor) {
   }
   ASSERT_TRUE(tree->InsertScan(scan, {0.05, 0.05, 0.55}).ok());
   using S = SemanticOctree::VoxelState;
-  EXPECT_EQ(tree->StateAt(1.05, 0.05, 0.55), S::kFree);   // between sensor and wall: carved
+  EXPECT_EQ(tree->StateAt(1.05, 0.05, 0.55), S::kFree);  // between sensor and wall: carved
   EXPECT_EQ(tree->StateAt(0.55, 0.05, 0.55), S::kFree);
   EXPECT_EQ(tree->StateAt(2.05, 0.05, 0.55), S::kOccupied);
   EXPECT_EQ(tree->StateAt(2.55, 0.05, 0.55), S::kUnknown);  // behind the wall
@@ -325,9 +326,10 @@ TEST(SemanticOctreeTest, WallSeenFromASensor) {
   // Options are validated.
   ASSERT_TRUE(SemanticOctree::Create({0.1, {}, -1, 10}).ok());
   EXPECT_FALSE(SemanticOctree::Create({std::nan(""), {}, -1, 10}).ok());
-  EXPECT_FALSE(SemanticOctree::Create({0.1, {{1, "a", false, 0, Reserved::kNone},
-                                             {1, "b", false, 0, Reserved::kNone}}, -1, 10})
-                   .ok());
+  EXPECT_FALSE(
+      SemanticOctree::Create(
+          {0.1, {{1, "a", false, 0, Reserved::kNone}, {1, "b", false, 0, Reserved::kNone}}, -1, 10})
+          .ok());
 }
 
 TEST(SemanticOctreeTest, EmptyTreeCannotBeProjected) {

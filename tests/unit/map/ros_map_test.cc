@@ -77,8 +77,7 @@ TEST(PnmTest, ParsesAllVariantsAndRejectsBadHeaders) {
   EXPECT_THAT(ParsePnm("P5\n99999999999999999999 1\n255\n", 100).status().message(),
               HasSubstr("larger"));
   EXPECT_THAT(ParsePnm("P2\n2 1\n10\n3 11\n", 100).status().message(), HasSubstr("larger"));
-  EXPECT_THAT(ParsePnm("P5\n1 1\n200\n\xff", 100).status().message(),
-              HasSubstr("exceeds maxval"));
+  EXPECT_THAT(ParsePnm("P5\n1 1\n200\n\xff", 100).status().message(), HasSubstr("exceeds maxval"));
 }
 
 constexpr const char* kYaml =
@@ -119,9 +118,8 @@ TEST(RosMapTest, ThresholdBoundariesNegateAndModes) {
   EXPECT_EQ(ClassName(*g, {2, 0}), "unknown");
   EXPECT_EQ(ClassName(*g, {3, 0}), "free");
   // negate: occ = v/255.
-  auto neg = ParseRosMap(
-      "image: map.pgm\nresolution: 1\norigin: [0, 0, 0]\nnegate: 1\n",
-      Files({{"map.pgm", Pgm(2, 1, {0, 255})}}));
+  auto neg = ParseRosMap("image: map.pgm\nresolution: 1\norigin: [0, 0, 0]\nnegate: 1\n",
+                         Files({{"map.pgm", Pgm(2, 1, {0, 255})}}));
   ASSERT_TRUE(neg.ok()) << neg.status();
   EXPECT_EQ(ClassName(*neg, {0, 0}), "free");
   EXPECT_EQ(ClassName(*neg, {1, 0}), "null");
@@ -163,9 +161,9 @@ TEST(RosMapTest, SemanticLayerWithIdsAndColours) {
       "color_tolerance: 10\n";
   const std::string pgm = Pgm(3, 1, {255, 255, 0});
   // Ids: chair over free space, carpet, and "free" (reserved: keep occupancy, here NULL).
-  auto g = ParseRosMap(std::string(kYaml) + "semantic_image: ids.pgm\nsemantic_classes: c.yaml\n",
-                       Files({{"map.pgm", pgm}, {"ids.pgm", Pgm(3, 1, {5, 7, 0})},
-                              {"c.yaml", classes}}));
+  auto g = ParseRosMap(
+      std::string(kYaml) + "semantic_image: ids.pgm\nsemantic_classes: c.yaml\n",
+      Files({{"map.pgm", pgm}, {"ids.pgm", Pgm(3, 1, {5, 7, 0})}, {"c.yaml", classes}}));
   ASSERT_TRUE(g.ok()) << g.status();
   EXPECT_EQ(ClassName(*g, {0, 0}), "chair");
   EXPECT_FALSE(g->Traversable({0, 0}));
@@ -173,7 +171,7 @@ TEST(RosMapTest, SemanticLayerWithIdsAndColours) {
   EXPECT_TRUE(g->Traversable({1, 0}));
   EXPECT_EQ(ClassName(*g, {2, 0}), "null");
   EXPECT_EQ(g->ClassById(5).radius, 1.0);
-  EXPECT_EQ(g->ClassById(7).radius, 0.75);  // default 1.5 x resolution
+  EXPECT_EQ(g->ClassById(7).radius, 0.75);     // default 1.5 x resolution
   EXPECT_EQ(g->ClassById(9).name, "unknown");  // the table's id for the reserved class
   EXPECT_THAT(g->Propositions(), ::testing::ElementsAre("chair", "carpet"));
 
@@ -194,13 +192,12 @@ TEST(RosMapTest, SemanticLayerWithIdsAndColours) {
                                 {"c.yaml", classes}}));
   EXPECT_THAT(far.status().message(), HasSubstr("matches no palette entry"));
   auto bad_id = ParseRosMap(
-      std::string(kYaml) +
-          "semantic_image: ids.pgm\nsemantic_classes:\n  - {id: 5, name: chair}\n",
+      std::string(kYaml) + "semantic_image: ids.pgm\nsemantic_classes:\n  - {id: 5, name: chair}\n",
       Files({{"map.pgm", pgm}, {"ids.pgm", Pgm(3, 1, {5, 6, 5})}}));
   EXPECT_THAT(bad_id.status().message(), HasSubstr("value 6 is not a class id"));
-  auto size = ParseRosMap(
-      std::string(kYaml) + "semantic_image: ids.pgm\nsemantic_classes: c.yaml\n",
-      Files({{"map.pgm", pgm}, {"ids.pgm", Pgm(2, 1, {5, 5})}, {"c.yaml", classes}}));
+  auto size =
+      ParseRosMap(std::string(kYaml) + "semantic_image: ids.pgm\nsemantic_classes: c.yaml\n",
+                  Files({{"map.pgm", pgm}, {"ids.pgm", Pgm(2, 1, {5, 5})}, {"c.yaml", classes}}));
   EXPECT_THAT(size.status().message(), HasSubstr("semantic image is 2 x 1"));
 }
 
@@ -213,8 +210,7 @@ TEST(RosMapTest, YamlErrors) {
   };
   EXPECT_THAT(err("resolution: 1\norigin: [0,0,0]\n"), HasSubstr("image: missing"));
   EXPECT_THAT(err("image: map.pgm\norigin: [0,0,0]\n"), HasSubstr("resolution: missing"));
-  EXPECT_THAT(err("image: map.pgm\nresolution: .nan\norigin: [0,0,0]\n"),
-              HasSubstr("resolution"));
+  EXPECT_THAT(err("image: map.pgm\nresolution: .nan\norigin: [0,0,0]\n"), HasSubstr("resolution"));
   EXPECT_THAT(err("image: map.pgm\nresolution: -1\norigin: [0,0,0]\n"), HasSubstr("positive"));
   EXPECT_THAT(err("image: map.pgm\nresolution: 1\n"), HasSubstr("origin: missing"));
   EXPECT_THAT(err("image: map.pgm\nresolution: 1\norigin: [0,0]\n"), HasSubstr("[x, y, yaw]"));
@@ -225,8 +221,7 @@ TEST(RosMapTest, YamlErrors) {
               HasSubstr("free_thresh <= occupied_thresh"));
   EXPECT_THAT(err("image: map.pgm\nresolution: 1\norigin: [0,0,0]\nnegate: 2\n"),
               HasSubstr("negate"));
-  EXPECT_THAT(err("image: other.pgm\nresolution: 1\norigin: [0,0,0]\n"),
-              HasSubstr("no such file"));
+  EXPECT_THAT(err("image: other.pgm\nresolution: 1\norigin: [0,0,0]\n"), HasSubstr("no such file"));
   EXPECT_THAT(err("image: map.pgm\nresolution: 1\norigin: [0,0,0]\nsemantic_image: x.pgm\n"),
               HasSubstr("semantic_classes: required"));
   EXPECT_THAT(err("image: [map.pgm\n"), HasSubstr("invalid YAML"));
@@ -258,12 +253,12 @@ TEST(ClassTableTest, ParsesAndChecks) {
   EXPECT_EQ(MatchColor(pal, {6, 5, 0}, 2), 3);
   EXPECT_EQ(MatchColor(pal, {10, 10, 0}, 6), std::nullopt);  // 1, 2 at 10, 3 at 7.07 > 6
   EXPECT_EQ(MatchColor(pal, {10, 10, 0}, 7.1), 3);
-  EXPECT_EQ(MatchColor(pal, {5, 0, 0}, 5), 1);    // tie between 1 (5) and 3 (5): earlier
+  EXPECT_EQ(MatchColor(pal, {5, 0, 0}, 5), 1);  // tie between 1 (5) and 3 (5): earlier
 }
 
 TEST(RosMapTest, LoadMapFileResolvesPathsNextToTheYaml) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("ltlcg_ros_map_test_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("ltlcg_ros_map_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "map.pgm", std::ios::binary) << Pgm(2, 2, {0, 255, 255, 255});
   std::ofstream(dir / "office.yaml") << kYaml;

@@ -15,8 +15,8 @@ inline std::vector<SemanticClass> ArtClasses(double radius) {
   std::vector<SemanticClass> cls = {{0, "free", true, 0, Reserved::kNone},
                                     {1, "wall", false, 0, Reserved::kNone}};
   for (int i = 0; i < 5; ++i) {
-    cls.push_back({2 + i, std::string(1, static_cast<char>('a' + i)), false, radius,
-                   Reserved::kNone});
+    cls.push_back(
+        {2 + i, std::string(1, static_cast<char>('a' + i)), false, radius, Reserved::kNone});
   }
   return cls;
 }

@@ -13,3 +13,8 @@ ltlcg_test(plan_test
   DEPS ltlcg_plan ltlcg_map ltlcg_automaton ltlcg_ltl
   LABELS unit
   TIMEOUT 120)
+
+# The GameTraversalBenchmark runner lives in core/eval (ltlcg_eval).
+if(TARGET ltlcg_eval)
+  ltlcg_test(gtb_test SOURCES gtb_test.cc DEPS ltlcg_eval ltlcg_plan LABELS unit TIMEOUT 120)
+endif()
