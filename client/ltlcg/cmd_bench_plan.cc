@@ -43,7 +43,8 @@ void PrintRow(const plan::BenchRow& r) {
     std::cout << " | Dijkstra skipped";
   }
   std::cout << " | chained2D " << r.chained_ms << " ms | flood " << r.flood_ms << " ms";
-  std::cout << std::setprecision(2) << " || total/flood " << (r.flood_ms > 0 ? r.total_ms() / r.flood_ms : 0);
+  std::cout << std::setprecision(2) << " || total/flood "
+            << (r.flood_ms > 0 ? r.total_ms() / r.flood_ms : 0);
   if (r.dijkstra_run && r.dijkstra_expanded > 0) {
     std::cout << ", exp A*/Dij " << static_cast<double>(r.expanded) / r.dijkstra_expanded;
   }

@@ -30,8 +30,8 @@ int BadInput(const std::string& problem) {
 }
 
 int RunEvalGtb(const std::vector<std::string>& argv) {
-  auto args = Args::Parse(argv, {"data", "connectivity", "translator", "sequencing", "report"},
-                          {"json"});
+  auto args =
+      Args::Parse(argv, {"data", "connectivity", "translator", "sequencing", "report"}, {"json"});
   if (!args.ok()) return BadInput(std::string(args.status().message()));
   const auto data = args->Get("data");
   if (!data) return BadInput("--data is required");
@@ -88,13 +88,13 @@ int RunEvalGtb(const std::vector<std::string>& argv) {
             << ", " << conn << "-connected, translator " << translator_name << " ("
             << sequencing_name << ")\n";
   std::cout << "accuracy " << report->accuracy << " % (" << report->reached << " / "
-            << report->objectives << " objectives), mean path length "
-            << report->mean_path_length << " over " << report->solved_maps << " of "
-            << report->maps.size() << " fully solved maps\n";
+            << report->objectives << " objectives), mean path length " << report->mean_path_length
+            << " over " << report->solved_maps << " of " << report->maps.size()
+            << " fully solved maps\n";
   for (const eval::GtbMapResult& m : report->maps) {
     if (m.status == "OK") continue;
-    std::cout << "  map " << m.index << " " << m.status << " (" << m.reached << "/"
-              << m.objectives << "): " << m.explanation;
+    std::cout << "  map " << m.index << " " << m.status << " (" << m.reached << "/" << m.objectives
+              << "): " << m.explanation;
     for (const std::string& q : m.quirks) std::cout << " [" << q << "]";
     std::cout << "\n";
   }

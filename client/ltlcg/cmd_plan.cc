@@ -34,8 +34,7 @@ constexpr char kUsage[] =
 
 int Fail(const absl::Status& s) {
   std::cerr << "ltlcg plan: " << s.message() << "\n";
-  return s.code() == absl::StatusCode::kInvalidArgument ||
-                 s.code() == absl::StatusCode::kNotFound
+  return s.code() == absl::StatusCode::kInvalidArgument || s.code() == absl::StatusCode::kNotFound
              ? kExitBadInput
              : kExitFailure;
 }
@@ -50,8 +49,8 @@ double MsSince(std::chrono::steady_clock::time_point t0) {
 }
 
 int RunPlan(const std::vector<std::string>& argv) {
-  auto args = Args::Parse(argv, {"map", "formula", "start", "connectivity", "safety-margin"},
-                          {"json"});
+  auto args =
+      Args::Parse(argv, {"map", "formula", "start", "connectivity", "safety-margin"}, {"json"});
   if (!args.ok()) return BadInput(std::string(args.status().message()));
   if (!args->positional().empty()) return BadInput("unexpected argument " + args->positional()[0]);
   const auto map_path = args->Get("map");
@@ -120,9 +119,8 @@ int RunPlan(const std::vector<std::string>& argv) {
             << result->waypoints.size() << " waypoints\n";
   std::cout << "waypoints:";
   for (const auto& w : result->waypoints) std::cout << " (" << w[0] << ", " << w[1] << ")";
-  std::cout << "\nexpanded " << result->expanded << " nodes, automaton "
-            << result->dfa->num_states << " states, " << result->states_per_cell
-            << " states per expanded cell\n";
+  std::cout << "\nexpanded " << result->expanded << " nodes, automaton " << result->dfa->num_states
+            << " states, " << result->states_per_cell << " states per expanded cell\n";
   std::cout << "timings: load " << load_ms << " ms, prepare " << prepare_ms << " ms, search "
             << result->timings.search_ms << " ms\n";
   return kExitOk;

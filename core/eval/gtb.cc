@@ -32,10 +32,10 @@ std::string ParseTileList(const std::string& text) {
 struct BuiltMap {
   std::shared_ptr<const plan::PreparedMap> prepared;
   map::Cell start;
-  std::vector<std::string> placed;   // objective names that are objects on the map
-  std::vector<map::Cell> cells;      // objective cells (placed or not; -1 if out of range)
+  std::vector<std::string> placed;  // objective names that are objects on the map
+  std::vector<map::Cell> cells;     // objective cells (placed or not; -1 if out of range)
   std::vector<std::string> quirks;
-  std::vector<bool> usable;          // in range and on a walkable tile
+  std::vector<bool> usable;  // in range and on a walkable tile
 };
 
 absl::StatusOr<BuiltMap> BuildMap(const GtbMap& m) {
@@ -77,8 +77,8 @@ absl::StatusOr<BuiltMap> BuildMap(const GtbMap& m) {
     }
     const bool walkable = cells[o.row * width + o.col] == 0;
     if (!walkable) {
-      out.quirks.push_back(absl::StrCat(name, " is on non-walkable tile '",
-                                        std::string(1, actual), "'"));
+      out.quirks.push_back(
+          absl::StrCat(name, " is on non-walkable tile '", std::string(1, actual), "'"));
     }
     out.cells.push_back({o.col, o.row});
     out.usable.push_back(walkable);
@@ -156,7 +156,8 @@ absl::StatusOr<std::vector<GtbMap>> ParseGtb(std::string_view json_text) {
             absl::StrCat(where, ": objective '", text, "' is not [tile, row, col]"));
       }
       const std::string tile = v[0].get<std::string>();
-      m.objectives.push_back({text, tile.empty() ? '\0' : tile[0], v[1].get<int>(), v[2].get<int>()});
+      m.objectives.push_back(
+          {text, tile.empty() ? '\0' : tile[0], v[1].get<int>(), v[2].get<int>()});
     }
     out.push_back(std::move(m));
   }
@@ -193,13 +194,14 @@ ltl::Formula SequenceFormula(const std::vector<std::string>& objects, Sequencing
 }
 
 GtbTranslator ReferenceTranslator(Sequencing sequencing) {
-  return [sequencing](const std::string&, const std::vector<std::string>& objects)
-             -> absl::StatusOr<ltl::Formula> { return SequenceFormula(objects, sequencing); };
+  return [sequencing](const std::string&,
+                      const std::vector<std::string>& objects) -> absl::StatusOr<ltl::Formula> {
+    return SequenceFormula(objects, sequencing);
+  };
 }
 
-absl::StatusOr<GtbReport> RunGtb(const std::vector<GtbMap>& maps,
-                                 const GtbTranslator& translator, const GtbOptions& options,
-                                 const CancelToken& cancel) {
+absl::StatusOr<GtbReport> RunGtb(const std::vector<GtbMap>& maps, const GtbTranslator& translator,
+                                 const GtbOptions& options, const CancelToken& cancel) {
   GtbReport report;
   std::int64_t solved_moves = 0;
   for (const GtbMap& m : maps) {
@@ -220,7 +222,8 @@ absl::StatusOr<GtbReport> RunGtb(const std::vector<GtbMap>& maps,
     }
     r.quirks = built->quirks;
     std::vector<std::string> all;
-    for (std::size_t i = 0; i < m.objectives.size(); ++i) all.push_back(absl::StrCat("objective_", i + 1));
+    for (std::size_t i = 0; i < m.objectives.size(); ++i)
+      all.push_back(absl::StrCat("objective_", i + 1));
 
     // Plans `objects` (translated from their instruction); nullopt-like via status.
     auto plan_for = [&](const std::vector<std::string>& objects, std::string* formula_text,
@@ -311,7 +314,8 @@ absl::StatusOr<GtbReport> RunGtb(const std::vector<GtbMap>& maps,
       }
     }
     report.reached += r.reached;
-    r.plan_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    r.plan_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     report.maps.push_back(std::move(r));
   }
   report.accuracy = report.objectives > 0 ? 100.0 * report.reached / report.objectives : 0;

@@ -64,7 +64,7 @@ ltl::Formula SequenceFormula(const std::vector<std::string>& objects, Sequencing
 GtbTranslator ReferenceTranslator(Sequencing sequencing);
 
 struct GtbOptions {
-  int first_map = 2, last_map = 150;  // inclusive, as the benchmark's runner
+  int first_map = 2, last_map = 150;                         // inclusive, as the benchmark's runner
   plan::Connectivity connectivity = plan::Connectivity::k4;  // the benchmark's moves
 };
 
@@ -88,9 +88,8 @@ struct GtbReport {
   double mean_path_length = 0;  // over maps with status OK
 };
 
-absl::StatusOr<GtbReport> RunGtb(const std::vector<GtbMap>& maps,
-                                 const GtbTranslator& translator, const GtbOptions& options = {},
-                                 const CancelToken& cancel = {});
+absl::StatusOr<GtbReport> RunGtb(const std::vector<GtbMap>& maps, const GtbTranslator& translator,
+                                 const GtbOptions& options = {}, const CancelToken& cancel = {});
 
 nlohmann::ordered_json GtbReportToJson(const GtbReport& report);
 

@@ -104,36 +104,127 @@ void AppendString(std::string& out, const std::string& s) {
   out += Json(s).dump(-1, ' ', false, Json::error_handler_t::replace);
 }
 
+// SAX handler: builds the DOM for everything but the top-level "cells" array, whose integers go
+// straight into a vector. A map is mostly cells, so this skips one DOM node per cell (about 2x
+// faster on the 1001 x 1001 benchmark map). A non-integer cell stops the parse with an error
+// naming its index.
+class MapSax {
+ public:
+  using number_integer_t = Json::number_integer_t;
+  using number_unsigned_t = Json::number_unsigned_t;
+  using number_float_t = Json::number_float_t;
+  using string_t = Json::string_t;
+  using binary_t = Json::binary_t;
+
+  explicit MapSax(Json& root) : dom_(root, /*allow_exceptions=*/false) {}
+
+  bool null() { return capturing_ ? BadCell("null") : dom_.null(); }
+  bool boolean(bool v) { return capturing_ ? BadCell("boolean") : dom_.boolean(v); }
+  bool number_integer(number_integer_t v) {
+    if (!capturing_) return dom_.number_integer(v);
+    if (v < kInt32Min || v > kInt32Max) return OutOfRange(absl::StrCat(v));
+    cells_.push_back(static_cast<std::int32_t>(v));
+    return true;
+  }
+  bool number_unsigned(number_unsigned_t v) {
+    if (!capturing_) return dom_.number_unsigned(v);
+    if (v > static_cast<number_unsigned_t>(kInt32Max)) return OutOfRange(absl::StrCat(v));
+    cells_.push_back(static_cast<std::int32_t>(v));
+    return true;
+  }
+  bool number_float(number_float_t v, const string_t& text) {
+    return capturing_ ? BadCell(text) : dom_.number_float(v, text);
+  }
+  bool string(string_t& v) { return capturing_ ? BadCell("string") : dom_.string(v); }
+  bool binary(binary_t& v) { return capturing_ ? BadCell("binary") : dom_.binary(v); }
+  bool start_object(std::size_t n) {
+    if (capturing_) return BadCell("object");
+    ++depth_;
+    return dom_.start_object(n);
+  }
+  bool key(string_t& k) {
+    next_is_cells_ = depth_ == 1 && k == "cells";
+    return dom_.key(k);
+  }
+  bool end_object() {
+    --depth_;
+    return dom_.end_object();
+  }
+  bool start_array(std::size_t n) {
+    if (capturing_) return BadCell("array");
+    if (depth_ == 1 && next_is_cells_) {
+      capturing_ = true;
+      cells_.clear();
+    }
+    ++depth_;
+    return dom_.start_array(capturing_ ? 0 : n);
+  }
+  bool end_array() {
+    --depth_;
+    capturing_ = false;
+    return dom_.end_array();
+  }
+  bool parse_error(std::size_t pos, const std::string& token,
+                   const nlohmann::detail::exception& e) {
+    syntax_error_ = e.what();
+    return dom_.parse_error(pos, token, e);
+  }
+
+  std::vector<std::int32_t>& cells() { return cells_; }
+  const std::string& syntax_error() const { return syntax_error_; }
+  const std::string& cell_error() const { return cell_error_; }
+
+ private:
+  bool BadCell(const std::string& got) {
+    cell_error_ = absl::StrCat("cells[", cells_.size(), "]: expected an integer, got ", got);
+    return false;
+  }
+  bool OutOfRange(const std::string& v) {
+    cell_error_ = absl::StrCat("cells[", cells_.size(), "]: ", v, " is out of range [", kInt32Min,
+                               ", ", kInt32Max, "]");
+    return false;
+  }
+
+  nlohmann::detail::json_sax_dom_parser<Json> dom_;
+  int depth_ = 0;
+  bool next_is_cells_ = false;
+  bool capturing_ = false;
+  std::vector<std::int32_t> cells_;
+  std::string syntax_error_, cell_error_;
+};
+
+struct ParsedDocument {
+  Json doc;
+  std::vector<std::int32_t> cells;
+};
+
+absl::StatusOr<ParsedDocument> ParseDocument(std::string_view text) {
+  ParsedDocument out;
+  MapSax sax(out.doc);
+  bool ok = false;
+  try {
+    // Syntax errors arrive through parse_error, never as exceptions; this catch is for
+    // allocation failures on huge inputs.
+    ok = Json::sax_parse(text.begin(), text.end(), &sax);
+  } catch (const std::exception& e) {
+    return absl::InvalidArgumentError(absl::StrCat("map JSON: cannot parse: ", e.what()));
+  }
+  if (!sax.cell_error().empty()) {
+    return absl::InvalidArgumentError(absl::StrCat("map JSON: ", sax.cell_error()));
+  }
+  if (!ok || out.doc.is_discarded()) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("map JSON: not valid JSON: ", sax.syntax_error()));
+  }
+  out.cells = std::move(sax.cells());
+  return out;
+}
+
 }  // namespace
 
 absl::StatusOr<SemanticGrid> ParseMapJson(std::string_view text, const MapLimits& limits) {
-  // allow_exceptions=false: a syntax error yields a discarded value, never a throw.
-  Json doc = Json::parse(text.begin(), text.end(), nullptr, /*allow_exceptions=*/false);
-  if (doc.is_discarded()) {
-    // Re-run the SAX parser only to recover the position of the syntax error for the message.
-    struct ErrorSax : nlohmann::json_sax<Json> {
-      std::string message;
-      bool null() override { return true; }
-      bool boolean(bool) override { return true; }
-      bool number_integer(number_integer_t) override { return true; }
-      bool number_unsigned(number_unsigned_t) override { return true; }
-      bool number_float(number_float_t, const string_t&) override { return true; }
-      bool string(string_t&) override { return true; }
-      bool binary(binary_t&) override { return true; }
-      bool start_object(std::size_t) override { return true; }
-      bool key(string_t&) override { return true; }
-      bool end_object() override { return true; }
-      bool start_array(std::size_t) override { return true; }
-      bool end_array() override { return true; }
-      bool parse_error(std::size_t, const std::string&,
-                       const nlohmann::detail::exception& e) override {
-        message = e.what();
-        return false;
-      }
-    } sax;
-    Json::sax_parse(text.begin(), text.end(), &sax);
-    return absl::InvalidArgumentError(absl::StrCat("map JSON: not valid JSON: ", sax.message));
-  }
+  LTLCG_MAP_ASSIGN_OR_RETURN(ParsedDocument parsed, ParseDocument(text));
+  const Json& doc = parsed.doc;
   if (!doc.is_object()) {
     return absl::InvalidArgumentError(
         absl::StrCat("map JSON: expected an object at the top level, got ", TypeName(doc)));
@@ -204,25 +295,12 @@ absl::StatusOr<SemanticGrid> ParseMapJson(std::string_view text, const MapLimits
   if (!cells_it->is_array()) {
     return FieldError("cells", absl::StrCat("expected an array, got ", TypeName(*cells_it)));
   }
-  if (static_cast<std::int64_t>(cells_it->size()) != width * height) {
-    return FieldError("cells", absl::StrCat("has ", cells_it->size(),
-                                            " entries, expected width x height = ", width, " x ",
-                                            height, " = ", width * height));
-  }
-  std::vector<std::int32_t> cells;
-  cells.reserve(cells_it->size());
-  for (std::size_t i = 0; i < cells_it->size(); ++i) {
-    const Json& v = (*cells_it)[i];
-    if (v.is_number_integer() && !v.is_number_unsigned()) {
-      const std::int64_t x = v.get<std::int64_t>();
-      if (x >= kInt32Min && x <= kInt32Max) {
-        cells.push_back(static_cast<std::int32_t>(x));
-        continue;
-      }
-    }
-    LTLCG_MAP_ASSIGN_OR_RETURN(auto x,
-                               AsInt(v, absl::StrCat("cells[", i, "]"), kInt32Min, kInt32Max));
-    cells.push_back(static_cast<std::int32_t>(x));
+  // The parser captured the last top-level "cells" array (the one the DOM would keep).
+  std::vector<std::int32_t> cells = std::move(parsed.cells);
+  if (static_cast<std::int64_t>(cells.size()) != width * height) {
+    return FieldError(
+        "cells", absl::StrCat("has ", cells.size(), " entries, expected width x height = ", width,
+                              " x ", height, " = ", width * height));
   }
 
   std::vector<ObjectInstance> objects;

@@ -31,7 +31,7 @@ struct SemanticClass {
   std::string name;
   bool traversable = false;
   double radius = 0;  // metres; the loader fills 1.5 x resolution when absent
-  Reserved reserved = Reserved::kNone;
+  Reserved reserved = Reserved::kNone;  // set by SemanticGrid::Create from the name
 };
 
 struct ObjectInstance {
@@ -50,7 +50,10 @@ class SemanticGrid {
  public:
   // Validates everything (dimensions, finite positive resolution, cell count, known class ids,
   // unique class ids and proposition names, object cells in range) and returns a clear error
-  // naming the first problem found.
+  // naming the first problem found. Also: class names non-empty and unique case-insensitively;
+  // class ids spanning at most 2^20 values (they index a dense table); object names not
+  // reserved; radii finite and >= 0. Objects may have no cells (a proposition that never
+  // holds). Each class's `reserved` is derived from its name.
   static absl::StatusOr<SemanticGrid> Create(std::int32_t width, std::int32_t height,
                                              double resolution, double origin_x, double origin_y,
                                              std::vector<SemanticClass> classes,

@@ -38,7 +38,8 @@ absl::StatusOr<std::shared_ptr<const map::SemanticGrid>> GenerateBenchMap(int n,
   std::mt19937_64 rng(seed * 1000003 + n * 31 + propositions);
   std::vector<map::SemanticClass> classes = {{0, "free", true, 0, map::Reserved::kFree},
                                              {1, "wall", false, 0.0}};
-  for (int p = 0; p < propositions; ++p) classes.push_back({2 + p, absl::StrCat("p", p), false, 1.0});
+  for (int p = 0; p < propositions; ++p)
+    classes.push_back({2 + p, absl::StrCat("p", p), false, 1.0});
   std::vector<std::int32_t> cells(static_cast<std::size_t>(n) * n, 0);
   // Sparse wall segments (about 5 % of the cells), leaving the map open.
   const int segments = std::max(1, n / 4);
@@ -53,9 +54,11 @@ absl::StatusOr<std::shared_ptr<const map::SemanticGrid>> GenerateBenchMap(int n,
   }
   for (int p = 0; p < propositions; ++p) {
     for (int blob = 0; blob < 3; ++blob) {
-      const int c0 = 2 + static_cast<int>(rng() % (n - 6)), r0 = 2 + static_cast<int>(rng() % (n - 6));
+      const int c0 = 2 + static_cast<int>(rng() % (n - 6)),
+                r0 = 2 + static_cast<int>(rng() % (n - 6));
       for (int dr = 0; dr < 3; ++dr) {
-        for (int dc = 0; dc < 3; ++dc) cells[static_cast<std::size_t>(r0 + dr) * n + c0 + dc] = 2 + p;
+        for (int dc = 0; dc < 3; ++dc)
+          cells[static_cast<std::size_t>(r0 + dr) * n + c0 + dc] = 2 + p;
       }
     }
   }
@@ -76,9 +79,11 @@ absl::StatusOr<std::vector<BenchCase>> GeneratedCases(int n, std::uint64_t seed)
   const std::vector<Spec> specs = {
       {4, "seq2", Sequence(0, 2)},
       {4, "avoid", Formula::And(Sequence(0, 3), Formula::Globally(Formula::Not(Ap(3))))},
-      {4, "until", Formula::And(Formula::Until(Formula::Not(Ap(1)), Ap(0)), Formula::Finally(Ap(1)))},
-      {4, "disj", Formula::And({Formula::Finally(Formula::Or(Ap(0), Ap(1))),
-                                Formula::Finally(Formula::Or(Ap(2), Ap(3)))})},
+      {4, "until",
+       Formula::And(Formula::Until(Formula::Not(Ap(1)), Ap(0)), Formula::Finally(Ap(1)))},
+      {4, "disj",
+       Formula::And({Formula::Finally(Formula::Or(Ap(0), Ap(1))),
+                     Formula::Finally(Formula::Or(Ap(2), Ap(3)))})},
       {16, "seq4", Sequence(0, 4)},
       {64, "seq8", Sequence(0, 8)},
   };
@@ -194,16 +199,20 @@ nlohmann::ordered_json BenchRowToJson(const BenchRow& r) {
   j["formula"] = r.formula;
   j["status"] = r.status;
   j["automaton_states"] = r.automaton_states;
-  j["astar"] = {{"map_prepare_ms", r.map_prepare_ms}, {"task_prepare_ms", r.task_prepare_ms},
-                {"search_ms", r.search_ms},           {"total_ms", r.total_ms()},
-                {"expanded", r.expanded},             {"cost", r.cost}};
+  j["astar"] = {{"map_prepare_ms", r.map_prepare_ms},
+                {"task_prepare_ms", r.task_prepare_ms},
+                {"search_ms", r.search_ms},
+                {"total_ms", r.total_ms()},
+                {"expanded", r.expanded},
+                {"cost", r.cost}};
   if (r.dijkstra_run) {
     j["product_dijkstra"] = {{"ms", r.dijkstra_ms},
                              {"expanded", r.dijkstra_expanded},
                              {"cost", r.dijkstra_cost},
                              {"same_cost", r.dijkstra_cost == r.cost}};
   }
-  j["chained_2d"] = {{"ms", r.chained_ms}, {"expanded", r.chained_expanded}, {"cost", r.chained_cost}};
+  j["chained_2d"] = {
+      {"ms", r.chained_ms}, {"expanded", r.chained_expanded}, {"cost", r.chained_cost}};
   j["flood"] = {{"ms", r.flood_ms}, {"settled", r.flood_settled}};
   j["total_over_flood"] = r.flood_ms > 0 ? r.total_ms() / r.flood_ms : 0;
   return j;

@@ -42,7 +42,8 @@ std::string DiagnoseInfeasible(const DiagnosisInput& in, const CancelToken& canc
   // Which propositions occur anywhere, and on safe cells reachable from the start.
   const std::size_t num_props = labels.propositions.size();
   std::vector<std::uint8_t> on_map(num_props, 0), reachable(num_props, 0);
-  std::vector<std::uint8_t> label_seen(labels.label_sets.size(), 0), label_reached(labels.label_sets.size(), 0);
+  std::vector<std::uint8_t> label_seen(labels.label_sets.size(), 0),
+      label_reached(labels.label_sets.size(), 0);
   for (std::uint32_t l : labels.cell_label) label_seen[l] = 1;
   const bool start_ok = graph.InBounds(in.start) && graph.Safe(graph.Pad(in.start));
   if (start_ok) {
@@ -75,14 +76,13 @@ std::string DiagnoseInfeasible(const DiagnosisInput& in, const CancelToken& canc
     }
   }
   if (!missing.empty()) {
-    findings.push_back(absl::StrCat("the formula needs ", Quoted(missing),
-                                    " but the map has no cell labelled so (map propositions: ",
-                                    labels.propositions.empty() ? "none" : Quoted(labels.propositions),
-                                    ")"));
+    findings.push_back(
+        absl::StrCat("the formula needs ", Quoted(missing),
+                     " but the map has no cell labelled so (map propositions: ",
+                     labels.propositions.empty() ? "none" : Quoted(labels.propositions), ")"));
   }
   if (!unreachable.empty()) {
-    findings.push_back(absl::StrCat(Quoted(unreachable),
-                                    unreachable.size() == 1 ? " is" : " are",
+    findings.push_back(absl::StrCat(Quoted(unreachable), unreachable.size() == 1 ? " is" : " are",
                                     " on the map but on no safe cell reachable from the start (",
                                     in.start.col, ",", in.start.row, ")"));
   }
@@ -103,23 +103,24 @@ std::string DiagnoseInfeasible(const DiagnosisInput& in, const CancelToken& canc
     // With propositions missing that is the explanation already; otherwise the map's label
     // sets cannot be combined into an accepted word.
     if (missing.empty()) {
-      findings.push_back(absl::StrCat(
-          "no sequence of the label sets this map has satisfies ", in.formula->ToString(),
-          " (propositions it needs together never occur together)"));
+      findings.push_back(absl::StrCat("no sequence of the label sets this map has satisfies ",
+                                      in.formula->ToString(),
+                                      " (propositions it needs together never occur together)"));
     }
     formula_blamed = true;
   }
 
   // The start.
   if (!formula_blamed && start_ok && in.dfa != nullptr && in.dfa->IsSink(in.start_state)) {
-    const std::uint32_t l = labels.cell_label[static_cast<std::size_t>(in.start.row) * graph.width() + in.start.col];
+    const std::uint32_t l =
+        labels.cell_label[static_cast<std::size_t>(in.start.row) * graph.width() + in.start.col];
     if (in.start_state_given) {
       findings.push_back(absl::StrCat("the given start state ", in.start_state,
                                       " can no longer satisfy the task"));
     } else {
       findings.push_back(absl::StrCat("the start cell (", in.start.col, ",", in.start.row,
-                                      ") with label ", LabelText(labels, l),
-                                      " already violates ", in.formula->ToString()));
+                                      ") with label ", LabelText(labels, l), " already violates ",
+                                      in.formula->ToString()));
     }
     formula_blamed = true;
   }
@@ -134,12 +135,13 @@ std::string DiagnoseInfeasible(const DiagnosisInput& in, const CancelToken& canc
         }
       }
     }
-    std::string text = absl::StrCat(
-        "every safe path from the start (", in.start.col, ",", in.start.row,
-        ") is blocked by a constraint of ", in.formula->ToString(),
-        " (e.g. an avoided region or an ordering that cannot be kept on this map)");
+    std::string text =
+        absl::StrCat("every safe path from the start (", in.start.col, ",", in.start.row,
+                     ") is blocked by a constraint of ", in.formula->ToString(),
+                     " (e.g. an avoided region or an ordering that cannot be kept on this map)");
     if (!obligations.empty()) {
-      absl::StrAppend(&text, "; obligations the search reached: ", absl::StrJoin(obligations, " | "));
+      absl::StrAppend(&text,
+                      "; obligations the search reached: ", absl::StrJoin(obligations, " | "));
     }
     findings.push_back(text);
   }

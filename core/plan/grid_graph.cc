@@ -44,7 +44,8 @@ int GridGraph::MoveDirection(map::Cell a, map::Cell b, Connectivity connectivity
     if (kDx[dir] != dx || kDy[dir] != dy) continue;
     if (dir < 4) return dir;
     if (connectivity == Connectivity::k4) return -1;
-    const bool ortho_safe = Safe(map::Cell{a.col + dx, a.row}) && Safe(map::Cell{a.col, a.row + dy});
+    const bool ortho_safe =
+        Safe(map::Cell{a.col + dx, a.row}) && Safe(map::Cell{a.col, a.row + dy});
     return ortho_safe ? dir : -1;
   }
   return -1;

@@ -48,44 +48,80 @@ absl::StatusOr<LtlHeuristic> LtlHeuristic::Build(const ProductProblem& problem,
   const LetterClasses& lc = *problem.classes;
   const GridGraph& graph = *problem.graph;
 
-  // Event classes, then the boundary of each event class's safe region: the closest pair of
-  // two disjoint regions always lies on their boundaries (the cell after the first one on a
-  // shortest octile path would otherwise be a closer member).
-  std::vector<std::uint8_t> is_event(lc.num_classes, 0);
+  // Event classes, their regions (8-connected components of safe event cells of one class)
+  // and each region's boundary: the closest pair of two disjoint regions always lies on their
+  // boundaries (the cell after the first one on a shortest octile path would otherwise be a
+  // closer member).
+  h.is_event_.assign(lc.num_classes, 0);
   for (StateId q = 0; q < lc.num_states; ++q) {
-    for (std::int32_t k = 0; k < lc.num_classes; ++k) is_event[k] |= IsEvent(lc, q, k);
+    for (std::int32_t k = 0; k < lc.num_classes; ++k) h.is_event_[k] |= IsEvent(lc, q, k);
   }
-  std::vector<std::vector<PaddedIndex>> boundary(lc.num_classes);
-  std::vector<std::uint8_t> has_safe(lc.num_classes, 0);
   const std::int32_t w = graph.stride();
   const std::int32_t offsets[8] = {1, -1, w, -w, w + 1, w - 1, -w + 1, -w - 1};
-  for (std::int32_t r = 0; r < graph.height(); ++r) {
+  auto in_class = [&](PaddedIndex n, std::int32_t k) {
+    return graph.Safe(n) && problem.cell_class[n] == k;
+  };
+  h.region_of_.assign(graph.padded_size(), -1);
+  std::vector<std::vector<PaddedIndex>> region_boundary;
+  std::vector<PaddedIndex> stack;
+  bool whole_classes = false;
+  for (std::int32_t r = 0; r < graph.height() && !whole_classes; ++r) {
     if (r % 256 == 0) {
       if (absl::Status s = cancel.Check(); !s.ok()) return s;
     }
     for (PaddedIndex p = graph.Pad({0, r}), end = p + graph.width(); p < end; ++p) {
-      if (!graph.Safe(p)) continue;
+      if (!graph.Safe(p) || h.region_of_[p] >= 0) continue;
       const std::int32_t k = problem.cell_class[p];
-      if (!is_event[k]) continue;
-      has_safe[k] = 1;
+      if (!h.is_event_[k]) continue;
+      if (static_cast<std::int32_t>(h.region_class_.size()) == kMaxRegions) {
+        whole_classes = true;  // too fragmented: fall back to one region per class
+        break;
+      }
+      const std::int32_t id = static_cast<std::int32_t>(h.region_class_.size());
+      h.region_class_.push_back(k);
+      region_boundary.emplace_back();
+      h.region_of_[p] = id;
+      stack.assign(1, p);
+      while (!stack.empty()) {
+        const PaddedIndex x = stack.back();
+        stack.pop_back();
+        bool on_boundary = false;
+        for (std::int32_t off : offsets) {
+          const PaddedIndex n = x + off;
+          if (!in_class(n, k)) {
+            on_boundary = true;
+          } else if (h.region_of_[n] < 0) {
+            h.region_of_[n] = id;
+            stack.push_back(n);
+          }
+        }
+        if (on_boundary) region_boundary[id].push_back(x);
+      }
+    }
+  }
+  if (whole_classes) {
+    std::vector<std::int32_t> class_region(lc.num_classes, -1);
+    h.region_class_.clear();
+    region_boundary.clear();
+    for (PaddedIndex p = 0; p < graph.padded_size(); ++p) {
+      h.region_of_[p] = -1;
+      if (!graph.Safe(p) || !h.is_event_[problem.cell_class[p]]) continue;
+      const std::int32_t k = problem.cell_class[p];
+      if (class_region[k] < 0) {
+        class_region[k] = static_cast<std::int32_t>(h.region_class_.size());
+        h.region_class_.push_back(k);
+        region_boundary.emplace_back();
+      }
+      h.region_of_[p] = class_region[k];
       for (std::int32_t off : offsets) {
-        const PaddedIndex n = p + off;
-        if (!graph.Safe(n) || problem.cell_class[n] != k) {
-          boundary[k].push_back(p);
+        if (!in_class(p + off, k)) {
+          region_boundary[class_region[k]].push_back(p);
           break;
         }
       }
     }
   }
-  h.event_index_.assign(lc.num_classes, -1);
-  std::vector<std::vector<PaddedIndex>> event_boundary;
-  for (std::int32_t k = 0; k < lc.num_classes; ++k) {
-    if (!is_event[k] || !has_safe[k]) continue;
-    h.event_index_[k] = static_cast<std::int32_t>(h.events_.size());
-    h.events_.push_back(k);
-    event_boundary.push_back(std::move(boundary[k]));
-  }
-  h.ComputeLabelCosts(event_boundary);
+  h.ComputeLabelCosts(region_boundary);
   if (absl::Status s = cancel.Check(); !s.ok()) return s;
   h.ComputePotentials();
   h.state_.assign(lc.num_states, kUnknown);
@@ -96,13 +132,13 @@ absl::StatusOr<LtlHeuristic> LtlHeuristic::Build(const ProductProblem& problem,
 
 void LtlHeuristic::ComputeLabelCosts(const std::vector<std::vector<PaddedIndex>>& boundary) {
   const GridGraph& graph = *problem_->graph;
-  const std::size_t n = events_.size();
+  const std::size_t n = region_class_.size();
   label_cost_.assign(n * n, kInf);
   std::size_t total_boundary = 0;
   for (const auto& b : boundary) total_boundary += b.size();
   for (std::size_t a = 0; a < n; ++a) {
     label_cost_[a * n + a] = 0;
-    // Per source class: brute force over boundary pairs, or one distance transform from the
+    // Per source region: brute force over boundary pairs, or one distance transform from the
     // source boundary when that is cheaper (large regions such as "nothing holds").
     const double brute = static_cast<double>(boundary[a].size()) * total_boundary;
     const double transform = 4.0 * static_cast<double>(graph.padded_size());
@@ -133,24 +169,24 @@ void LtlHeuristic::ComputeLabelCosts(const std::vector<std::vector<PaddedIndex>>
 void LtlHeuristic::ComputePotentials() {
   const LetterClasses& lc = *classes_;
   const std::int32_t num_q = lc.num_states;
-  const std::int32_t n = static_cast<std::int32_t>(events_.size());
+  const std::int32_t n = static_cast<std::int32_t>(region_class_.size());
   potential_.assign(static_cast<std::size_t>(n) * num_q, kInf);
-  // Reverse edges of the (event class, state) graph: (e, q) -> (e', T(q, k')) costs
-  // c(e, e') for every e, so per target node we only store the source states q.
+  // Reverse edges of the (region, state) graph: (r, q) -> (r2, T(q, k(r2))) costs c(r, r2)
+  // for every r, so per target node we only store the source states q.
   std::vector<std::vector<StateId>> preds(static_cast<std::size_t>(n) * num_q);
   for (StateId q = 0; q < num_q; ++q) {
-    for (std::int32_t e2 = 0; e2 < n; ++e2) {
-      const std::int32_t k2 = events_[e2];
-      if (IsEvent(lc, q, k2)) preds[e2 * num_q + lc.Next(q, k2)].push_back(q);
+    for (std::int32_t r2 = 0; r2 < n; ++r2) {
+      const std::int32_t k2 = region_class_[r2];
+      if (IsEvent(lc, q, k2)) preds[r2 * num_q + lc.Next(q, k2)].push_back(q);
     }
   }
-  using Item = std::pair<double, std::int32_t>;  // (g, e * Q + q)
+  using Item = std::pair<double, std::int32_t>;  // (g, r * Q + q)
   std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-  for (std::int32_t e = 0; e < n; ++e) {
+  for (std::int32_t r = 0; r < n; ++r) {
     for (StateId q = 0; q < num_q; ++q) {
-      if (!lc.IsSink(q) && lc.Stop(q, events_[e])) {
-        potential_[e * num_q + q] = 0;
-        queue.push({0.0, e * num_q + q});
+      if (!lc.IsSink(q) && lc.Stop(q, region_class_[r])) {
+        potential_[r * num_q + q] = 0;
+        queue.push({0.0, r * num_q + q});
       }
     }
   }
@@ -158,43 +194,39 @@ void LtlHeuristic::ComputePotentials() {
     const auto [d, node] = queue.top();
     queue.pop();
     if (d > potential_[node]) continue;
-    const std::int32_t e2 = node / num_q;
+    const std::int32_t r2 = node / num_q;
     for (StateId q : preds[node]) {
-      for (std::int32_t e = 0; e < n; ++e) {
-        const double nd = d + label_cost_[e * n + e2];
-        double& cur = potential_[e * num_q + q];
-        if (nd < cur && !(lc.Stop(q, events_[e]))) {
+      for (std::int32_t r = 0; r < n; ++r) {
+        const double nd = d + label_cost_[static_cast<std::size_t>(r) * n + r2];
+        double& cur = potential_[r * num_q + q];
+        if (nd < cur && !lc.Stop(q, region_class_[r])) {
           cur = nd;
-          queue.push({nd, e * num_q + q});
+          queue.push({nd, r * num_q + q});
         }
       }
     }
   }
 }
 
-double LtlHeuristic::LabelCost(std::int32_t k1, std::int32_t k2) const {
-  const std::int32_t a = event_index_[k1], b = event_index_[k2];
-  if (a < 0 || b < 0) return kInf;
-  return label_cost_[a * events_.size() + b];
-}
-
-double LtlHeuristic::Potential(std::int32_t k, StateId q) const {
-  const std::int32_t e = event_index_[k];
-  if (e < 0) return kInf;
-  return potential_[static_cast<std::size_t>(e) * classes_->num_states + q];
+double LtlHeuristic::Potential(PaddedIndex p, StateId q) const {
+  const std::int32_t r = region_of_[p];
+  if (r < 0) return kInf;
+  return potential_[static_cast<std::size_t>(r) * classes_->num_states + q];
 }
 
 void LtlHeuristic::ComputeField(StateId q) {
   const auto t0 = std::chrono::steady_clock::now();
   const LetterClasses& lc = *classes_;
   const GridGraph& graph = *problem_->graph;
-  // Seed value per class: g(k, T(q, k)) for event classes of q.
-  std::vector<double> seed(lc.num_classes, kInf);
+  // Seed value per region: g(r, T(q, k(r))) for regions whose class is an event of q.
+  const std::size_t num_regions = region_class_.size();
+  std::vector<double> seed(num_regions, kInf);
   bool any = false;
-  for (std::int32_t k = 0; k < lc.num_classes; ++k) {
-    if (event_index_[k] < 0 || !IsEvent(lc, q, k)) continue;
-    seed[k] = Potential(k, lc.Next(q, k));
-    any |= std::isfinite(seed[k]);
+  for (std::size_t r = 0; r < num_regions; ++r) {
+    const std::int32_t k = region_class_[r];
+    if (!IsEvent(lc, q, k)) continue;
+    seed[r] = potential_[r * lc.num_states + lc.Next(q, k)];
+    any |= std::isfinite(seed[r]);
   }
   if (!any) {
     state_[q] = kDead;
@@ -202,9 +234,8 @@ void LtlHeuristic::ComputeField(StateId q) {
     return;
   }
   scratch_.assign(graph.padded_size(), kInf);
-  const std::uint8_t* safe = graph.padded_safe().data();
   for (std::size_t p = 0; p < scratch_.size(); ++p) {
-    if (safe[p]) scratch_[p] = seed[problem_->cell_class[p]];
+    if (region_of_[p] >= 0) scratch_[p] = seed[region_of_[p]];
   }
   OctileDistanceTransform(scratch_, graph.width(), graph.height());
   auto field = std::make_unique_for_overwrite<float[]>(scratch_.size());

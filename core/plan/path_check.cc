@@ -63,7 +63,8 @@ absl::Status CheckPlan(const PathCheckInput& in, const ltl::Formula& formula,
   std::vector<ltl::Letter> word;
   word.reserve(cells.size());
   for (const map::Cell& c : cells) {
-    word.push_back((*in.letters)[in.cell_letter[static_cast<std::size_t>(c.row) * in.width + c.col]]);
+    word.push_back(
+        (*in.letters)[in.cell_letter[static_cast<std::size_t>(c.row) * in.width + c.col]]);
   }
   if (!ltl::EvaluateOnStutteredWord(formula, word)) {
     return absl::InvalidArgumentError(

@@ -9,13 +9,13 @@ absl::Status ValidateProblem(const ProductProblem& p) {
   if (p.classes == nullptr) return absl::InvalidArgumentError("problem has no automaton");
   if (p.cell_class.size() != p.graph->padded_size()) {
     return absl::InvalidArgumentError(absl::StrCat("cell classes have ", p.cell_class.size(),
-                                                   " entries, expected ",
-                                                   p.graph->padded_size()));
+                                                   " entries, expected ", p.graph->padded_size()));
   }
   const LetterClasses& lc = *p.classes;
   if (lc.num_states <= 0 || lc.num_classes <= 0 ||
       lc.next.size() != static_cast<std::size_t>(lc.num_states) * lc.num_classes ||
-      lc.stop.size() != lc.next.size() || lc.sink.size() != static_cast<std::size_t>(lc.num_states)) {
+      lc.stop.size() != lc.next.size() ||
+      lc.sink.size() != static_cast<std::size_t>(lc.num_states)) {
     return absl::InvalidArgumentError("automaton tables are inconsistent");
   }
   for (StateId q : lc.next) {
@@ -32,8 +32,8 @@ absl::Status ValidateProblem(const ProductProblem& p) {
     return absl::InvalidArgumentError("start is outside the grid");
   }
   if (p.start_state < 0 || p.start_state >= lc.num_states) {
-    return absl::InvalidArgumentError(absl::StrCat("start state ", p.start_state,
-                                                   " out of range [0, ", lc.num_states, ")"));
+    return absl::InvalidArgumentError(
+        absl::StrCat("start state ", p.start_state, " out of range [0, ", lc.num_states, ")"));
   }
   return absl::OkStatus();
 }

@@ -31,9 +31,9 @@ struct SearchOptions {
 };
 
 struct SearchStats {
-  std::int64_t expanded = 0;   // nodes taken off the open list and expanded
-  std::int64_t generated = 0;  // successor nodes whose cost improved (pushed)
-  std::int64_t reopened = 0;   // closed nodes pushed again (float rounding only)
+  std::int64_t expanded = 0;        // nodes taken off the open list and expanded
+  std::int64_t generated = 0;       // successor nodes whose cost improved (pushed)
+  std::int64_t reopened = 0;        // closed nodes pushed again (float rounding only)
   std::int64_t distinct_cells = 0;  // cells expanded in at least one state
   double search_ms = 0;
 };

@@ -71,8 +71,8 @@ std::vector<map::Cell> ShortcutVertices(const GridGraph& graph,
   std::size_t i = 0;
   while (i + 1 < cells.size()) {
     std::size_t best = i + 1;  // a single grid move is always valid
-    for (std::size_t j = i + 2; j < cells.size() && j - i <= static_cast<std::size_t>(max_segment_cells);
-         ++j) {
+    for (std::size_t j = i + 2;
+         j < cells.size() && j - i <= static_cast<std::size_t>(max_segment_cells); ++j) {
       if (!segment_ok(i, j)) break;
       best = j;
     }

@@ -37,7 +37,6 @@ std::vector<map::Cell> ShortcutVertices(const GridGraph& graph,
 
 // Cell centres in world coordinates: origin + resolution * (index + 0.5).
 std::vector<std::array<double, 2>> CellCentres(const std::vector<map::Cell>& cells,
-                                               double resolution, double origin_x,
-                                               double origin_y);
+                                               double resolution, double origin_x, double origin_y);
 
 }  // namespace ltlcg::plan

@@ -68,7 +68,8 @@ void BM_DijkstraFlood(benchmark::State& state) {
   auto prepared = ltlcg::plan::PrepareMap(c.grid, 0.0);
   const auto& graph = *(*prepared)->graph;
   for (auto _ : state) {
-    auto flood = ltlcg::plan::DijkstraFlood(graph, ltlcg::plan::Connectivity::k8, graph.Pad(c.start));
+    auto flood =
+        ltlcg::plan::DijkstraFlood(graph, ltlcg::plan::Connectivity::k8, graph.Pad(c.start));
     benchmark::DoNotOptimize(flood->settled);
   }
 }

@@ -73,10 +73,10 @@ TEST(LtlHeuristic, SequenceBoundChainsLabelDistances) {
   // a at 0, b at 6, c at 12 on one row; from the start at 3, F(a & F(b & F c)) costs
   // 3 + 6 + 6 = 15, and the label-graph bound sees all of it.
   auto map = testing::Prepare({"a.....b.....c"});
-  auto f = ltl::Formula::Finally(ltl::Formula::And(
-      ltl::Formula::Ap("a"),
-      ltl::Formula::Finally(ltl::Formula::And(ltl::Formula::Ap("b"),
-                                              ltl::Formula::Finally(ltl::Formula::Ap("c"))))));
+  auto f = ltl::Formula::Finally(
+      ltl::Formula::And(ltl::Formula::Ap("a"),
+                        ltl::Formula::Finally(ltl::Formula::And(
+                            ltl::Formula::Ap("b"), ltl::Formula::Finally(ltl::Formula::Ap("c"))))));
   auto dfa = automaton::BuildPlanningDfa(f, map->labels.LetterNames());
   ASSERT_TRUE(dfa.ok());
   const LetterClasses lc = GroupLetters(*dfa);
@@ -93,6 +93,25 @@ TEST(LtlHeuristic, SequenceBoundChainsLabelDistances) {
   EXPECT_DOUBLE_EQ(astar->CostCells(), 15.0);
   // A perfect bound on a corridor: only the path itself is expanded.
   EXPECT_LE(astar->stats.expanded, 16);
+}
+
+TEST(LtlHeuristic, RegionsKeepTheirOwnDistances) {
+  // Two a's: the nearer (col 0) is 11 from b, the farther (col 5) only 6. Per region the bound
+  // from the start (col 2) is exact, 3 + 6 = 9; per label class it would be 2 + 6 = 8.
+  auto map = testing::Prepare({"a.s..a.....b"});
+  auto f = ltl::Formula::Finally(
+      ltl::Formula::And(ltl::Formula::Ap("a"), ltl::Formula::Finally(ltl::Formula::Ap("b"))));
+  auto dfa = automaton::BuildPlanningDfa(f, map->labels.LetterNames());
+  ASSERT_TRUE(dfa.ok());
+  const LetterClasses lc = GroupLetters(*dfa);
+  const auto cls = PaddedCellClasses(*map->graph, map->labels.cell_label, lc);
+  const PaddedIndex start = map->graph->Pad({2, 0});
+  const StateId q0 = lc.Next(dfa->initial, cls[start]);
+  ProductProblem problem{map->graph.get(), Connectivity::k8, cls, &lc, start, q0};
+  auto heur = LtlHeuristic::Build(problem);
+  ASSERT_TRUE(heur.ok());
+  EXPECT_EQ(heur->num_regions(), 3);
+  EXPECT_NEAR(heur->Value(start, q0, cls[start]), 9.0, 1e-4);
 }
 
 }  // namespace

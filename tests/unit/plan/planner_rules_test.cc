@@ -35,8 +35,13 @@ void ExpectValid(const PreparedMap& map, const std::string& formula, const PlanR
                  Connectivity conn = Connectivity::k8) {
   ASSERT_EQ(r.status, PlanStatus::kOk) << r.diagnosis;
   const auto letters = map.labels.LetterNames();
-  PathCheckInput in{map.grid->width(), map.grid->height(), map.grid->resolution(), map.safe,
-                    map.labels.cell_label, &letters, conn};
+  PathCheckInput in{map.grid->width(),
+                    map.grid->height(),
+                    map.grid->resolution(),
+                    map.safe,
+                    map.labels.cell_label,
+                    &letters,
+                    conn};
   EXPECT_TRUE(CheckPlan(in, F(formula), r.cells, r.cost).ok())
       << CheckPlan(in, F(formula), r.cells, r.cost);
 }

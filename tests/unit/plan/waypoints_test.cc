@@ -10,8 +10,7 @@ namespace {
 
 TEST(Waypoints, CollinearRunsMerged) {
   const std::vector<map::Cell> path = {{0, 0}, {1, 0}, {2, 0}, {3, 1}, {4, 2}, {4, 3}};
-  EXPECT_EQ(CollinearVertices(path),
-            (std::vector<map::Cell>{{0, 0}, {2, 0}, {4, 2}, {4, 3}}));
+  EXPECT_EQ(CollinearVertices(path), (std::vector<map::Cell>{{0, 0}, {2, 0}, {4, 2}, {4, 3}}));
   EXPECT_EQ(CollinearVertices({{1, 1}}), (std::vector<map::Cell>{{1, 1}}));
   // A reversal is a vertex, not a merge.
   EXPECT_EQ(CollinearVertices({{0, 0}, {1, 0}, {0, 0}}).size(), 3u);
