@@ -123,6 +123,7 @@ absl::StatusOr<std::int64_t> IntArithmetic(BinaryOp op, std::int64_t x, std::int
 absl::StatusOr<Value> Repeat(Interpreter& in, const Value& seq, std::int64_t n, int line) {
   n = std::max<std::int64_t>(n, 0);
   if (const auto* s = std::get_if<std::string>(&seq)) {
+    if (s->empty()) return std::string();  // also keeps '' * 10**18 from looping
     if (!s->empty() && n > static_cast<std::int64_t>(in.limits().max_string_length / s->size())) {
       return in.CheckStringSize(in.limits().max_string_length + 1, line);
     }
@@ -133,8 +134,8 @@ absl::StatusOr<Value> Repeat(Interpreter& in, const Value& seq, std::int64_t n, 
     return out;
   }
   const ListObj* l = std::get<ListObj*>(seq);
-  if (!l->items.empty() &&
-      n > static_cast<std::int64_t>(in.limits().max_list_length / l->items.size())) {
+  if (l->items.empty()) return in.NewList(l->is_tuple);
+  if (n > static_cast<std::int64_t>(in.limits().max_list_length / l->items.size())) {
     return in.CheckListSize(in.limits().max_list_length + 1, line);
   }
   const std::int64_t total = n * static_cast<std::int64_t>(l->items.size());
@@ -364,9 +365,19 @@ absl::StatusOr<Value> GetSlice(Interpreter& in, const Value& container, const Va
   };
   lo = adjust(has_lo, lo, st < 0 ? n - 1 : 0);
   hi = adjust(has_hi, hi, st < 0 ? -1 : n);
+  // Count first: a slice of range(2**40) must fail on its size, not allocate it.
+  std::int64_t count = 0;
+  if (st > 0 && lo < hi) count = (hi - lo - 1) / st + 1;
+  if (st < 0 && lo > hi) count = (lo - hi - 1) / (-st) + 1;
+  if (std::holds_alternative<std::string>(container)) {
+    CG_RETURN_IF_ERROR(in.CheckStringSize(static_cast<std::size_t>(count), line));
+  } else {
+    CG_RETURN_IF_ERROR(in.CheckListSize(static_cast<std::size_t>(count), line));
+  }
+  CG_RETURN_IF_ERROR(in.Charge(line, count));
   std::vector<std::int64_t> picks;
-  for (std::int64_t i = lo; st > 0 ? i < hi : i > hi; i += st) picks.push_back(i);
-  CG_RETURN_IF_ERROR(in.Charge(line, static_cast<std::int64_t>(picks.size())));
+  picks.reserve(static_cast<std::size_t>(count));
+  for (std::int64_t k = 0, i = lo; k < count; ++k, i += st) picks.push_back(i);
   if (const auto* s = std::get_if<std::string>(&container)) {
     std::string out;
     for (std::int64_t i : picks) out += (*s)[static_cast<std::size_t>(i)];

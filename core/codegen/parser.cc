@@ -790,6 +790,11 @@ class Parser {
         g.conditions.push_back(std::move(cond));
       }
       comp->generators.push_back(std::move(g));
+      // Each clause is one level of evaluator recursion (see CompLoop).
+      if (static_cast<int>(comp->generators.size()) > limits_.max_nesting / 4) {
+        return LimitError("RecursionError", comp->line,
+                          "too many 'for' clauses in one comprehension");
+      }
     }
     return Finish(std::move(comp));
   }

@@ -25,6 +25,7 @@ struct Node {
   std::uint32_t tree_size = 1;
   std::uint32_t depth = 1;
   std::weak_ptr<const Node> self;
+  mutable const Node* next_pending = nullptr;  // deferred-deletion list, see ReleaseNode
 };
 
 namespace {
@@ -63,10 +64,12 @@ bool SameKey(const Node& n, Op op, std::string_view name, const std::vector<Form
 
 // Deleting a node drops its children's handles, which may delete them in turn. Done
 // naively that recursion is as deep as the formula; instead, a release that happens while
-// this thread is already deleting a node is queued and the outermost release drains the
-// queue, so destroying a formula of any depth uses constant stack.
+// this thread is already deleting a node is queued (an intrusive list through
+// Node::next_pending) and the outermost release drains the queue, so destroying a formula
+// of any depth uses constant stack. Both thread-locals are trivially destructible, so
+// formulas released during static destruction are safe too.
 thread_local bool releasing = false;
-thread_local std::vector<const Node*> pending_deletes;
+thread_local const Node* pending_deletes = nullptr;
 
 void ReleaseNode(const Node* node) {
   Shard& shard = Shards()[node->hash % kShards];
@@ -81,14 +84,15 @@ void ReleaseNode(const Node* node) {
   }
   live_nodes.fetch_sub(1, std::memory_order_relaxed);
   if (releasing) {
-    pending_deletes.push_back(node);
+    node->next_pending = pending_deletes;
+    pending_deletes = node;
     return;
   }
   releasing = true;
   delete node;
-  while (!pending_deletes.empty()) {
-    const Node* next = pending_deletes.back();
-    pending_deletes.pop_back();
+  while (pending_deletes != nullptr) {
+    const Node* next = pending_deletes;
+    pending_deletes = next->next_pending;
     delete next;
   }
   releasing = false;

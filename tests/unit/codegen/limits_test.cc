@@ -195,3 +195,25 @@ def question():
 
 }  // namespace
 }  // namespace ltlcg::codegen
+
+namespace ltlcg::codegen {
+namespace {
+
+TEST(SandboxLimits, DegenerateSizesStayCheap) {
+  using testing::FailureOf;
+  using testing::RunReply;
+  // Repeating an empty sequence a huge number of times is instant (and empty).
+  EXPECT_EQ(RunReply("def question():\n    return ap('a' + '' * 10**18 + str(len([] * 10**18)))\n"),
+            "a0");
+  // A slice of a huge range fails on its size before allocating anything.
+  EXPECT_EQ(FailureOf("def question():\n    x = range(2**40)[::1]\n"),
+            "MemoryError: list longer than 100000 elements (line 2)");
+  std::string comp = "def question():\n    return [1";
+  for (int i = 0; i < 5000; ++i) comp += " for a in [1]";
+  comp += "]\n";
+  EXPECT_EQ(FailureOf(comp),
+            "RecursionError: too many 'for' clauses in one comprehension (line 2)");
+}
+
+}  // namespace
+}  // namespace ltlcg::codegen

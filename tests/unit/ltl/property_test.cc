@@ -1,7 +1,9 @@
 // Randomised property tests (fixed seeds): printer/parser round trips, NNF and Simplify
 // preserve truth on random lasso words, and the lasso evaluator satisfies the LTL laws.
+#include <atomic>
 #include <random>
 #include <set>
+#include <thread>
 
 #include "core/ltl/lasso_eval.h"
 #include "core/ltl/parser.h"
@@ -204,6 +206,34 @@ TEST(Property, RandomFormulaIsDeterministicAndSized) {
     }
   }
   EXPECT_EQ(seen.size(), 14u);
+}
+
+}  // namespace
+}  // namespace ltlcg::ltl
+
+namespace ltlcg::ltl {
+namespace {
+
+// The server parses, prints and drops formulas on many threads at once; interning and the
+// deferred node deletion must keep every thread's formulas intact.
+TEST(Property, ConcurrentParseAndPrint) {
+  std::atomic<int> failures{0};
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t) {
+    threads.emplace_back([t, &failures] {
+      std::mt19937_64 rng(100 + t);
+      for (int n = 0; n < 300; ++n) {
+        // Deep chains share subformulas across threads and release them in long cascades.
+        Formula f = RandomFormula(rng, kAps, 1 + n % 30);
+        for (int k = 0; k < 50; ++k) f = Formula::Next(Formula::Or(f, Formula::Ap("a")));
+        const std::string s = ToSpot(f);
+        absl::StatusOr<Formula> back = ParseFormula(s, Syntax::kSpot);
+        if (!back.ok() || *back != f || ToSpot(*back) != s) ++failures;
+      }
+    });
+  }
+  for (std::thread& th : threads) th.join();
+  EXPECT_EQ(failures.load(), 0);
 }
 
 }  // namespace

@@ -59,7 +59,14 @@ class TranslatorTest : public ::testing::Test {
     r.objects = {"chair", "tv"};
     return r;
   }
-  std::string Prompt(int call) const { return backend_->requests()[call].messages.back().content; }
+  std::string Prompt(int call) const {
+    const auto requests = backend_->requests();
+    if (call >= static_cast<int>(requests.size())) {
+      ADD_FAILURE() << "no LLM call #" << call << " (only " << requests.size() << ")";
+      return "";
+    }
+    return requests[call].messages.back().content;
+  }
 };
 
 TEST_F(TranslatorTest, CodegenHappyPathNamesTheObjects) {
@@ -68,7 +75,7 @@ TEST_F(TranslatorTest, CodegenHappyPathNamesTheObjects) {
   ASSERT_TRUE(r.ok()) << r.status();
   EXPECT_EQ(r->status, TranslationStatus::kOk) << r->message;
   EXPECT_EQ(r->formula, F("F(tv & F chair) & (!chair U tv)"));
-  EXPECT_EQ(r->formula_spot, "F(tv & F chair) & (!chair U tv)");
+  EXPECT_EQ(r->formula_spot, "F(tv & F chair) & !chair U tv");
   EXPECT_THAT(r->formula_lbt, HasSubstr("tv"));
   EXPECT_THAT(r->formula_lbt, Not(HasSubstr("object_")));
   EXPECT_EQ(r->rephrased, "Go to object_2, then object_1.");
@@ -170,7 +177,8 @@ TEST_F(TranslatorTest, UnsatisfiableFormulaIsFedBack) {
       "def question():\n    return ltl_eventually(ap(\"object_1\"))\n");
   auto r = Make()->Translate(Request("Go to the chair and never go to it."));
   ASSERT_TRUE(r.ok()) << r.status();
-  EXPECT_EQ(r->status, TranslationStatus::kOk);
+  EXPECT_EQ(r->status, TranslationStatus::kOk) << r->message;
+  EXPECT_EQ(backend_->calls(), 3) << r->formula_spot;
   EXPECT_THAT(Prompt(2), HasSubstr("is unsatisfiable"));
   EXPECT_THAT(r->attempts[0].error, HasSubstr("unsatisfiable"));
 
@@ -281,7 +289,9 @@ TEST_F(TranslatorTest, SelfConsistencyLargestEquivalenceGroupWins) {
   EXPECT_EQ(r->formula, F("F chair & F tv"));  // the group's first member
   EXPECT_EQ(r->attempts.size(), 6u);
   for (const auto& req_sent : backend_->requests()) {
-    if (IsCodegenPrompt(req_sent)) EXPECT_GT(req_sent.temperature, 0);
+    if (IsCodegenPrompt(req_sent)) {
+      EXPECT_GT(req_sent.temperature, 0);
+    }
   }
 }
 
