@@ -105,8 +105,8 @@ void AppendString(std::string& out, const std::string& s) {
 }
 
 // SAX handler: builds the DOM for everything but the top-level "cells" array, whose integers go
-// straight into a vector. A map is mostly cells, so this skips one DOM node per cell (about 2x
-// faster on the 1001 x 1001 benchmark map). A non-integer cell stops the parse with an error
+// straight into a vector. A map is mostly cells, so this skips one DOM node per cell (several
+// times faster on the benchmark maps). A non-integer cell stops the parse with an error
 // naming its index.
 class MapSax {
  public:

@@ -23,12 +23,6 @@ bool IsEvent(const LetterClasses& lc, StateId q, std::int32_t k) {
   return !lc.IsSink(q2) && (q2 != q || lc.Stop(q2, k));
 }
 
-double Octile(const GridGraph& g, PaddedIndex a, PaddedIndex b) {
-  const map::Cell ca = g.Unpad(a), cb = g.Unpad(b);
-  const double dx = std::abs(ca.col - cb.col), dy = std::abs(ca.row - cb.row);
-  return std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy);
-}
-
 // Float copy rounded towards -inf, so the stored bound never exceeds the exact one.
 float RoundDown(double v) {
   float f = static_cast<float>(v);
@@ -52,10 +46,45 @@ absl::StatusOr<LtlHeuristic> LtlHeuristic::Build(const ProductProblem& problem,
   // and each region's boundary: the closest pair of two disjoint regions always lies on their
   // boundaries (the cell after the first one on a shortest octile path would otherwise be a
   // closer member).
-  h.is_event_.assign(lc.num_classes, 0);
-  for (StateId q = 0; q < lc.num_states; ++q) {
-    for (std::int32_t k = 0; k < lc.num_classes; ++k) h.is_event_[k] |= IsEvent(lc, q, k);
+  // Only states the search can reach matter (successors of reachable states are reachable,
+  // so the bound stays consistent on them); this keeps the pre-read initial state, for which
+  // every letter is an event, out of the tables.
+  h.reachable_.assign(lc.num_states, 0);
+  std::vector<StateId> todo = {problem.start_state};
+  h.reachable_[problem.start_state] = 1;
+  while (!todo.empty()) {
+    const StateId q = todo.back();
+    todo.pop_back();
+    for (std::int32_t k = 0; k < lc.num_classes; ++k) {
+      const StateId q2 = lc.Next(q, k);
+      if (!h.reachable_[q2]) {
+        h.reachable_[q2] = 1;
+        todo.push_back(q2);
+      }
+    }
   }
+  // A state where stopping is accepted on every class makes every node a goal (h = 0); its
+  // events would only add useless regions (often the whole free space), so it is skipped as
+  // a source. Its potential is 0 on every region anyway.
+  for (StateId q = 0; q < lc.num_states; ++q) {
+    bool all_stop = true;
+    for (std::int32_t k = 0; k < lc.num_classes && all_stop; ++k) all_stop = lc.Stop(q, k);
+    if (all_stop) h.reachable_[q] = 0;
+  }
+  h.is_event_.assign(lc.num_classes, 0);
+  // Classes that change the state somewhere are split into regions; classes that are events
+  // only by ending the task where the robot is (T(q, k) = q, Stop) have potential 0 there, so
+  // one region per class loses nothing and keeps free space a single region.
+  std::vector<std::uint8_t> progress(lc.num_classes, 0);
+  for (StateId q = 0; q < lc.num_states; ++q) {
+    if (!h.reachable_[q]) continue;
+    for (std::int32_t k = 0; k < lc.num_classes; ++k) {
+      if (!IsEvent(lc, q, k)) continue;
+      h.is_event_[k] = 1;
+      progress[k] |= lc.Next(q, k) != q;
+    }
+  }
+  std::vector<std::int32_t> class_region(lc.num_classes, -1);
   const std::int32_t w = graph.stride();
   const std::int32_t offsets[8] = {1, -1, w, -w, w + 1, w - 1, -w + 1, -w - 1};
   auto in_class = [&](PaddedIndex n, std::int32_t k) {
@@ -73,6 +102,21 @@ absl::StatusOr<LtlHeuristic> LtlHeuristic::Build(const ProductProblem& problem,
       if (!graph.Safe(p) || h.region_of_[p] >= 0) continue;
       const std::int32_t k = problem.cell_class[p];
       if (!h.is_event_[k]) continue;
+      if (!progress[k]) {
+        if (class_region[k] < 0) {
+          class_region[k] = static_cast<std::int32_t>(h.region_class_.size());
+          h.region_class_.push_back(k);
+          region_boundary.emplace_back();
+        }
+        h.region_of_[p] = class_region[k];
+        for (std::int32_t off : offsets) {
+          if (!in_class(p + off, k)) {
+            region_boundary[class_region[k]].push_back(p);
+            break;
+          }
+        }
+        continue;
+      }
       if (static_cast<std::int32_t>(h.region_class_.size()) == kMaxRegions) {
         whole_classes = true;  // too fragmented: fall back to one region per class
         break;
@@ -100,7 +144,7 @@ absl::StatusOr<LtlHeuristic> LtlHeuristic::Build(const ProductProblem& problem,
     }
   }
   if (whole_classes) {
-    std::vector<std::int32_t> class_region(lc.num_classes, -1);
+    class_region.assign(lc.num_classes, -1);
     h.region_class_.clear();
     region_boundary.clear();
     for (PaddedIndex p = 0; p < graph.padded_size(); ++p) {
@@ -134,22 +178,28 @@ void LtlHeuristic::ComputeLabelCosts(const std::vector<std::vector<PaddedIndex>>
   const GridGraph& graph = *problem_->graph;
   const std::size_t n = region_class_.size();
   label_cost_.assign(n * n, kInf);
-  std::size_t total_boundary = 0;
-  for (const auto& b : boundary) total_boundary += b.size();
+  std::vector<std::vector<map::Cell>> coords(n);
+  for (std::size_t a = 0; a < n; ++a) {
+    for (PaddedIndex x : boundary[a]) coords[a].push_back(graph.Unpad(x));
+  }
+  // Regions with a long boundary (free space, big rooms) get one distance transform each,
+  // which gives their distance to every other region at once; pairs of small regions are
+  // compared boundary cell by boundary cell. Cost: O(large * cells + sum small^2).
+  constexpr std::size_t kLargeBoundary = 1024;
   for (std::size_t a = 0; a < n; ++a) {
     label_cost_[a * n + a] = 0;
-    // Per source region: brute force over boundary pairs, or one distance transform from the
-    // source boundary when that is cheaper (large regions such as "nothing holds").
-    const double brute = static_cast<double>(boundary[a].size()) * total_boundary;
-    const double transform = 4.0 * static_cast<double>(graph.padded_size());
-    if (brute <= transform) {
+    if (boundary[a].size() <= kLargeBoundary) {
       for (std::size_t b = a + 1; b < n; ++b) {
+        if (boundary[b].size() > kLargeBoundary) continue;  // done by b's transform
         double best = kInf;
-        for (PaddedIndex x : boundary[a]) {
-          for (PaddedIndex y : boundary[b]) best = std::min(best, Octile(graph, x, y));
+        for (const map::Cell& x : coords[a]) {
+          for (const map::Cell& y : coords[b]) {
+            const int dx = std::abs(x.col - y.col), dy = std::abs(x.row - y.row);
+            best = std::min(best, std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy));
+          }
         }
-        label_cost_[a * n + b] = std::min(label_cost_[a * n + b], best);
-        label_cost_[b * n + a] = label_cost_[a * n + b];
+        label_cost_[a * n + b] = best;
+        label_cost_[b * n + a] = best;
       }
     } else {
       scratch_.assign(graph.padded_size(), kInf);
@@ -175,6 +225,7 @@ void LtlHeuristic::ComputePotentials() {
   // for every r, so per target node we only store the source states q.
   std::vector<std::vector<StateId>> preds(static_cast<std::size_t>(n) * num_q);
   for (StateId q = 0; q < num_q; ++q) {
+    if (!reachable_[q]) continue;
     for (std::int32_t r2 = 0; r2 < n; ++r2) {
       const std::int32_t k2 = region_class_[r2];
       if (IsEvent(lc, q, k2)) preds[r2 * num_q + lc.Next(q, k2)].push_back(q);

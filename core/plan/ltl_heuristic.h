@@ -4,6 +4,8 @@
 // on the cost of any grid path; a node (x, q) holds the state q AFTER reading class(x)):
 //   event(q, k)  <=>  q and q' = T(q, k) are not sinks and (q' != q or Stop(q', k)):
 //                a cell of class k can change the task state, or end the task, from q.
+//                Only states reachable from the start state are considered (the search
+//                never leaves them, and they are closed under T).
 //   regions    = the 8-connected components of the safe cells of each event class (one
 //                chair, one doorway...); k(r) is a region's class. Eq. 4-5 are over label
 //                classes in the paper; splitting classes into regions is a refinement (any
@@ -91,6 +93,7 @@ class LtlHeuristic {
 
   const ProductProblem* problem_ = nullptr;
   const LetterClasses* classes_ = nullptr;
+  std::vector<std::uint8_t> reachable_;     // per state, from the problem's start state
   std::vector<std::uint8_t> is_event_;      // per class
   std::vector<std::int32_t> region_of_;     // padded cell -> region, -1 if none
   std::vector<std::int32_t> region_class_;  // region -> class

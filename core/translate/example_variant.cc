@@ -77,7 +77,8 @@ std::string ApplyVariant(std::string_view code_in, PromptVariant variant) {
     }
     absl::StrAppend(&out, line, "\n");
   }
-  if (!code.empty() && code.back() != '\n' && !out.empty()) out.pop_back();
+  // Every piece got a '\n', one more than the input had between its lines.
+  if (!out.empty()) out.pop_back();
   return out;
 }
 

@@ -212,6 +212,15 @@ TEST(MapJsonTest, EveryErrorNamesItsField) {
               HasSubstr("cells: has 2 entries, expected width x height = 2 x 2 = 4"));
   EXPECT_THAT(ErrorOf(R"({"resolution":1,"width":2,"height":1,)" + cls + R"(,"cells":[0,"a"]})"),
               HasSubstr("cells[1]: expected an integer"));
+  EXPECT_THAT(ErrorOf(R"({"resolution":1,"width":2,"height":1,)" + cls + R"(,"cells":[0,1.5]})"),
+              HasSubstr("cells[1]: expected an integer, got 1.5"));
+  EXPECT_THAT(ErrorOf(R"({"resolution":1,"width":2,"height":1,)" + cls + R"(,"cells":[0,[0]]})"),
+              HasSubstr("cells[1]: expected an integer, got array"));
+  EXPECT_THAT(
+      ErrorOf(R"({"resolution":1,"width":2,"height":1,)" + cls + R"(,"cells":[-3000000000,0]})"),
+      HasSubstr("cells[0]: -3000000000 is out of range"));
+  EXPECT_THAT(ErrorOf(R"({"resolution":1,"width":1,"height":1,)" + cls + R"(,"cells":7})"),
+              HasSubstr("cells: expected an array, got number"));
   EXPECT_THAT(ErrorOf(R"({"resolution":1,"width":2,"height":1,)" + cls + R"(,"cells":[0,5]})"),
               HasSubstr("cells[1] (col 1, row 0): unknown class id 5"));
   EXPECT_THAT(

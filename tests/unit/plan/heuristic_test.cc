@@ -110,7 +110,7 @@ TEST(LtlHeuristic, RegionsKeepTheirOwnDistances) {
   ProductProblem problem{map->graph.get(), Connectivity::k8, cls, &lc, start, q0};
   auto heur = LtlHeuristic::Build(problem);
   ASSERT_TRUE(heur.ok());
-  EXPECT_EQ(heur->num_regions(), 3);
+  EXPECT_EQ(heur->num_regions(), 3);  // two a, one b: free space is never an event here
   EXPECT_NEAR(heur->Value(start, q0, cls[start]), 9.0, 1e-4);
 }
 
