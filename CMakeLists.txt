@@ -30,6 +30,13 @@ if(LTLCG_SANITIZE)
   add_link_options(-fsanitize=${LTLCG_SANITIZE})
 endif()
 
+# Fuzz builds instrument every library for coverage, not just the fuzz entry points, or
+# libFuzzer would run blind inside core/.
+if(LTLCG_BUILD_FUZZERS)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(PkgConfig REQUIRED)
 find_package(absl REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)

@@ -88,7 +88,7 @@ int RunTranslate(const std::vector<std::string>& argv) {
   req.instruction = *instruction;
   std::shared_ptr<const plan::PreparedMap> prepared;
   if (auto objects = args->Get("objects")) {
-    for (std::string_view o : absl::StrSplit(*objects, ',', absl::SkipWhitespace())) {
+    for (absl::string_view o : absl::StrSplit(*objects, ',', absl::SkipWhitespace())) {
       req.objects.emplace_back(absl::StripAsciiWhitespace(o));
     }
   } else {
