@@ -2,6 +2,13 @@
 # so adding a command never touches main.cc or this file.
 file(GLOB LTLCG_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cc)
 get_property(core_libs GLOBAL PROPERTY LTLCG_CORE_LIBS)
+# The operator commands over gRPC need the service proto; without the service they are left out.
+if(TARGET ltlcg_rpc_client)
+  list(APPEND LTLCG_CLI_EXTRA_LIBS ltlcg_rpc_client)
+else()
+  list(FILTER LTLCG_COMMAND_SOURCES EXCLUDE REGEX "cmd_service\\.cc$")
+endif()
+list(APPEND LTLCG_CLI_EXTRA_LIBS ltlcg_render)
 add_library(ltlcg_cli STATIC args.cc command_registry.cc)
 target_include_directories(ltlcg_cli PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(ltlcg_cli PRIVATE ${LTLCG_WARNINGS})

@@ -16,6 +16,7 @@
 
 #include "client/ltlcg/args.h"
 #include "client/ltlcg/command_registry.h"
+#include "client/ltlcg/translator_flags.h"
 #include "core/eval/gtb.h"
 
 namespace ltlcg::cli {
@@ -30,8 +31,9 @@ int BadInput(const std::string& problem) {
 }
 
 int RunEvalGtb(const std::vector<std::string>& argv) {
-  auto args =
-      Args::Parse(argv, {"data", "connectivity", "translator", "sequencing", "report"}, {"json"});
+  auto args = Args::Parse(
+      argv, WithTranslatorFlags({"data", "connectivity", "translator", "sequencing", "report"}),
+      {"json"});
   if (!args.ok()) return BadInput(std::string(args.status().message()));
   const auto data = args->Get("data");
   if (!data) return BadInput("--data is required");
@@ -49,9 +51,30 @@ int RunEvalGtb(const std::vector<std::string>& argv) {
     translator = eval::ReferenceTranslator(sequencing_name == "strict" ? eval::Sequencing::kStrict
                                                                        : eval::Sequencing::kLoose);
   } else if (translator_name == "llm") {
-    std::cerr << "ltlcg eval gtb: --translator llm is not wired to the translation pipeline "
-                 "in this build; use --translator reference\n";
-    return kExitFailure;
+    // The translation pipeline with the GameTraversalBenchmark prompt examples; the LLM flags
+    // are those of `ltlcg translate` (translator_flags.h). A failed translation is that map's
+    // failure; the run goes on.
+    auto flags = TranslatorFromArgs(*args);
+    if (!flags.ok()) return BadInput(std::string(flags.status().message()));
+    auto shared = std::make_shared<TranslatorFlags>(*std::move(flags));
+    translator = [shared](const std::string& instruction,
+                          const std::vector<std::string>& objects) -> absl::StatusOr<ltl::Formula> {
+      translate::TranslateRequest req;
+      req.instruction = instruction;
+      req.objects = objects;
+      req.mode = shared->mode;
+      req.variant = shared->variant;
+      req.samples = shared->samples;
+      req.domain = "gtb";
+      auto r = shared->translator->Translate(
+          req, CancelToken::WithDeadline(CancelToken::Clock::now() + shared->timeout));
+      if (!r.ok()) return r.status();
+      if (r->status != translate::TranslationStatus::kOk) {
+        return absl::FailedPreconditionError(absl::StrCat(
+            "translation ", std::string(translate::StatusName(r->status)), ": ", r->message));
+      }
+      return r->formula;
+    };
   } else {
     return BadInput("--translator must be reference or llm");
   }

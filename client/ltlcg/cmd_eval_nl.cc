@@ -80,7 +80,8 @@ int RunEng2Ltl(const std::vector<std::string>& argv) {
   eval::Eng2LtlOptions opts;
   opts.domain = args->GetOr("domain", "");
   opts.data_dir = args->GetOr("data", "../shared/data/eng2ltl");
-  if (opts.domain.empty()) return Fail("eng2ltl", absl::InvalidArgumentError("--domain is required"));
+  if (opts.domain.empty())
+    return Fail("eng2ltl", absl::InvalidArgumentError("--domain is required"));
   auto limit = args->GetInt("limit", 0);
   auto seed = args->GetInt("seed", 1);
   auto conc = args->GetInt("concurrency", 1);
@@ -115,8 +116,8 @@ int RunEng2Ltl(const std::vector<std::string>& argv) {
               << s["semantic_failure"].get<int>() << ")\n"
               << "  syntactic failure  " << Pct(s, "syntactic_failure_pct") << " %  ("
               << s["syntactic_failure"].get<int>() << ")\n"
-              << "  LLM errors         " << Pct(s, "error_pct") << " %  ("
-              << s["errors"].get<int>() << ")\n"
+              << "  LLM errors         " << Pct(s, "error_pct") << " %  (" << s["errors"].get<int>()
+              << ")\n"
               << absl::StrFormat("  LLM time           %.3f s mean, %.3f s std, %.1f s total\n",
                                  j["llm_time_s"]["mean"].get<double>(),
                                  j["llm_time_s"]["std"].get<double>(),
@@ -129,7 +130,8 @@ int RunTiersCmd(const std::vector<std::string>& argv) {
   if (!args.ok()) return Fail("tiers", args.status());
   eval::TiersOptions opts;
   opts.cases_path = args->GetOr("cases", "");
-  if (opts.cases_path.empty()) return Fail("tiers", absl::InvalidArgumentError("--cases is required"));
+  if (opts.cases_path.empty())
+    return Fail("tiers", absl::InvalidArgumentError("--cases is required"));
   auto conc = args->GetInt("concurrency", 1);
   if (!conc.ok()) return Fail("tiers", conc.status());
   if (*conc < 1 || *conc > 256) {
@@ -157,9 +159,8 @@ int RunTiersCmd(const std::vector<std::string>& argv) {
     auto row = [&](const std::string& label, const nlohmann::json& s) {
       std::cout << absl::StrFormat("  %-5s %5d   %s    %s     %s   %s  %.2f +- %.2f\n", label,
                                    s["cases"].get<int>(), Pct(s, "accuracy_pct"),
-                                   Pct(s, "semantic_failure_pct"),
-                                   Pct(s, "syntactic_failure_pct"), Pct(s, "error_pct"),
-                                   s["runtime_s"]["mean"].get<double>(),
+                                   Pct(s, "semantic_failure_pct"), Pct(s, "syntactic_failure_pct"),
+                                   Pct(s, "error_pct"), s["runtime_s"]["mean"].get<double>(),
                                    s["runtime_s"]["std"].get<double>());
     };
     for (const auto& t : j["tiers"]) row(std::to_string(t["tier"].get<int>()), t);

@@ -98,15 +98,16 @@ int RunTranslate(const std::vector<std::string>& argv) {
     std::stringstream buf;
     buf << in.rdbuf();
     auto grid = map::ParseMapJson(buf.str());
-    if (!grid.ok()) return Fail(absl::InvalidArgumentError(path + ": " + std::string(grid.status().message())));
+    if (!grid.ok())
+      return Fail(absl::InvalidArgumentError(path + ": " + std::string(grid.status().message())));
     req.objects = grid->Propositions();
     if (auto start = args->Get("start")) {
       auto cell = ParseCell(*start);
       if (!cell.ok()) return Fail(cell.status());
       auto margin = args->GetDouble("safety-margin", 0.0);
       if (!margin.ok()) return Fail(margin.status());
-      auto p = plan::PrepareMap(std::make_shared<const map::SemanticGrid>(*std::move(grid)),
-                                *margin);
+      auto p =
+          plan::PrepareMap(std::make_shared<const map::SemanticGrid>(*std::move(grid)), *margin);
       if (!p.ok()) return Fail(p.status());
       prepared = *std::move(p);
       req.map = prepared.get();
@@ -119,8 +120,7 @@ int RunTranslate(const std::vector<std::string>& argv) {
   req.mode = flags->mode;
   req.variant = flags->variant;
   req.samples = flags->samples;
-  const CancelToken cancel =
-      CancelToken::WithDeadline(CancelToken::Clock::now() + flags->timeout);
+  const CancelToken cancel = CancelToken::WithDeadline(CancelToken::Clock::now() + flags->timeout);
   auto result = flags->translator->Translate(req, cancel);
   if (!result.ok()) return Fail(result.status());
 

@@ -25,9 +25,9 @@
 namespace ltlcg::cli {
 
 inline const std::set<std::string>& TranslatorValueFlags() {
-  static const std::set<std::string> flags = {"llm-url", "model",        "prompt-dir",
+  static const std::set<std::string> flags = {"llm-url",      "model",      "prompt-dir",
                                               "api-key-file", "timeout-ms", "max-attempts",
-                                              "mode",    "variant",      "samples"};
+                                              "mode",         "variant",    "samples"};
   return flags;
 }
 

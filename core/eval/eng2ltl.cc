@@ -27,9 +27,12 @@ absl::StatusOr<std::vector<std::pair<std::string, std::string>>> DatasetObjectNa
   // The data sets' README (../shared/data/README.md) says what each letter stands for.
   const absl::string_view d(domain.data(), domain.size());
   if (d == "cleanup") {
-    return std::vector<std::pair<std::string, std::string>>{
-        {"B", "blue_room"},   {"R", "red_room"},   {"Y", "yellow_room"},
-        {"C", "green_room"},  {"X", "blue_room_with_chair"}, {"Z", "green_room_with_chair"}};
+    return std::vector<std::pair<std::string, std::string>>{{"B", "blue_room"},
+                                                            {"R", "red_room"},
+                                                            {"Y", "yellow_room"},
+                                                            {"C", "green_room"},
+                                                            {"X", "blue_room_with_chair"},
+                                                            {"Z", "green_room_with_chair"}};
   }
   if (d == "pick") {
     return std::vector<std::pair<std::string, std::string>>{
@@ -44,8 +47,7 @@ absl::StatusOr<std::vector<std::pair<std::string, std::string>>> DatasetObjectNa
 }
 
 absl::StatusOr<Eng2LtlReport> RunEng2Ltl(translate::Translator& translator,
-                                         const Eng2LtlOptions& options,
-                                         const CancelToken& cancel) {
+                                         const Eng2LtlOptions& options, const CancelToken& cancel) {
   auto dialect = ltl::DatasetDialect(options.domain);
   if (!dialect.ok()) return dialect.status();
   auto names = DatasetObjectNames(options.domain);
@@ -81,8 +83,8 @@ absl::StatusOr<Eng2LtlReport> RunEng2Ltl(translate::Translator& translator,
   for (int n = 1; std::getline(in, line); ++n) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     auto j = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
-    if (j.is_discarded() || !j.is_object() || !j.contains("natural") ||
-        !j.contains("raw_ltl") || !j["natural"].is_string() || !j["raw_ltl"].is_string()) {
+    if (j.is_discarded() || !j.is_object() || !j.contains("natural") || !j.contains("raw_ltl") ||
+        !j["natural"].is_string() || !j["raw_ltl"].is_string()) {
       return absl::InvalidArgumentError(
           absl::StrCat(path, ":", n, ": expected an object with string natural and raw_ltl"));
     }

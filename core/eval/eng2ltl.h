@@ -22,9 +22,9 @@
 namespace ltlcg::eval {
 
 struct Eng2LtlOptions {
-  std::string domain;    // drone | cleanup | pick
-  std::string data_dir;  // folder holding <domain>/golden.jsonl
-  int limit = 0;         // 0 = every line; else a random sample of `limit` lines ...
+  std::string domain;      // drone | cleanup | pick
+  std::string data_dir;    // folder holding <domain>/golden.jsonl
+  int limit = 0;           // 0 = every line; else a random sample of `limit` lines ...
   std::uint64_t seed = 1;  // ... drawn with this seed (kept in file order)
   translate::TranslateMode mode = translate::TranslateMode::kCodegen;
   translate::PromptVariant variant = translate::PromptVariant::kFull;

@@ -22,7 +22,8 @@ absl::StatusOr<std::vector<TierCase>> LoadTierCases(const std::string& path) {
     };
     auto j = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
     if (j.is_discarded() || !j.is_object()) return bad("not a JSON object");
-    if (!j.contains("tier") || !j["tier"].is_number_integer()) return bad("tier must be an integer");
+    if (!j.contains("tier") || !j["tier"].is_number_integer())
+      return bad("tier must be an integer");
     if (!j.contains("instruction") || !j["instruction"].is_string()) {
       return bad("instruction must be a string");
     }
@@ -59,8 +60,8 @@ absl::StatusOr<std::vector<TierCase>> LoadTierCases(const std::string& path) {
   return cases;
 }
 
-absl::StatusOr<TiersReport> RunTiers(translate::Translator& translator,
-                                     const TiersOptions& options, const CancelToken& cancel) {
+absl::StatusOr<TiersReport> RunTiers(translate::Translator& translator, const TiersOptions& options,
+                                     const CancelToken& cancel) {
   auto cases = LoadTierCases(options.cases_path);
   if (!cases.ok()) return cases.status();
   TiersReport report;
@@ -84,9 +85,9 @@ absl::StatusOr<TiersReport> RunTiers(translate::Translator& translator,
         auto result = translator.Translate(req, cancel);
         const ltl::Formula reference = *ltl::ParseFormula(c.reference);  // checked on load
         c.scored = ScoreTranslation(result, reference);
-        c.scored.wall_ms = std::chrono::duration<double, std::milli>(
-                               std::chrono::steady_clock::now() - start)
-                               .count();
+        c.scored.wall_ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                .count();
       },
       [&](int done) {
         if (options.progress) options.progress(done, total);

@@ -49,8 +49,7 @@ struct TiersReport {
 // Reads and validates the cases file (errors name the line).
 absl::StatusOr<std::vector<TierCase>> LoadTierCases(const std::string& path);
 
-absl::StatusOr<TiersReport> RunTiers(translate::Translator& translator,
-                                     const TiersOptions& options,
+absl::StatusOr<TiersReport> RunTiers(translate::Translator& translator, const TiersOptions& options,
                                      const CancelToken& cancel = {});
 
 }  // namespace ltlcg::eval

@@ -52,8 +52,8 @@ absl::StatusOr<PromptVariant> ParseVariant(std::string_view name_in) {
   if (name == "full") return PromptVariant::kFull;
   if (name == "no-explanation") return PromptVariant::kNoExplanation;
   if (name == "no-comment") return PromptVariant::kNoComment;
-  return absl::InvalidArgumentError(absl::StrCat(
-      "unknown variant '", name, "' (expected full, no-explanation or no-comment)"));
+  return absl::InvalidArgumentError(
+      absl::StrCat("unknown variant '", name, "' (expected full, no-explanation or no-comment)"));
 }
 
 }  // namespace ltlcg::translate

@@ -99,8 +99,7 @@ absl::StatusOr<std::vector<PromptExample>> ParseExamples(absl::string_view file,
     PromptExample ex;
     ex.code = std::string(absl::StripTrailingAsciiWhitespace(chunk));
     const std::size_t open = ex.code.find("\"\"\"");
-    const std::size_t close =
-        open == std::string::npos ? open : ex.code.find("\"\"\"", open + 3);
+    const std::size_t close = open == std::string::npos ? open : ex.code.find("\"\"\"", open + 3);
     const absl::string_view header = absl::string_view(ex.code).substr(0, ex.code.find('\n'));
     if (close == std::string::npos) {
       return absl::InvalidArgumentError(
@@ -111,15 +110,14 @@ absl::StatusOr<std::vector<PromptExample>> ParseExamples(absl::string_view file,
                        absl::ByAnyChar(" \n\t"), absl::SkipEmpty());
     ex.instruction = absl::StrJoin(words, " ");
     // Run every variant: all must work and agree, or the ablations would teach wrong code.
-    const std::string as_question =
-        absl::StrCat("def question():", ex.code.substr(header.size()));
+    const std::string as_question = absl::StrCat("def question():", ex.code.substr(header.size()));
     for (PromptVariant v :
          {PromptVariant::kFull, PromptVariant::kNoExplanation, PromptVariant::kNoComment}) {
       auto out = codegen::RunGeneratedCode(ApplyVariant(as_question, v));
       if (!out.ok()) {
         return absl::InvalidArgumentError(absl::StrCat(file, ": example '", header, "' (variant ",
-                                                       AbslView(VariantName(v)), ") does not run: ",
-                                                       out.status().message()));
+                                                       AbslView(VariantName(v)),
+                                                       ") does not run: ", out.status().message()));
       }
       if (v == PromptVariant::kFull) {
         ex.formula = out->formula;
@@ -221,8 +219,8 @@ absl::StatusOr<std::shared_ptr<const PromptLibrary>> PromptLibrary::FromFiles(
     lib->domains_.emplace(name, std::move(d));
   }
   if (!lib->domains_.count(kDefaultDomain)) {
-    return absl::NotFoundError(
-        absl::StrCat("prompt set has no examples/", AbslView(kDefaultDomain), "/ (the default domain)"));
+    return absl::NotFoundError(absl::StrCat("prompt set has no examples/", AbslView(kDefaultDomain),
+                                            "/ (the default domain)"));
   }
   return std::shared_ptr<const PromptLibrary>(std::move(lib));
 }
@@ -262,14 +260,13 @@ absl::StatusOr<const PromptDomain*> PromptLibrary::Domain(std::string_view name_
   auto it = domains_.find(name_in);
   if (it == domains_.end()) {
     return absl::NotFoundError(absl::StrCat("no prompt examples for domain '", name,
-                                            "' (have: ", absl::StrJoin(DomainNames(), ", "),
-                                            ")"));
+                                            "' (have: ", absl::StrJoin(DomainNames(), ", "), ")"));
   }
   return &it->second;
 }
 
-std::map<std::string, std::string, std::less<>> PromptLibrary::RetryValues(
-    const RetryNote& retry, bool indent) const {
+std::map<std::string, std::string, std::less<>> PromptLibrary::RetryValues(const RetryNote& retry,
+                                                                           bool indent) const {
   std::map<std::string, std::string, std::less<>> values;
   if (!retry.previous_answer.empty()) {
     values["previous_answer"] = templates_[kPreviousAnswer].Render(

@@ -13,7 +13,8 @@ bool IsNameChar(char c) {
 
 }  // namespace
 
-absl::StatusOr<PromptTemplate> PromptTemplate::Parse(std::string_view name_in, std::string_view text_in,
+absl::StatusOr<PromptTemplate> PromptTemplate::Parse(std::string_view name_in,
+                                                     std::string_view text_in,
                                                      const std::set<std::string>& placeholders) {
   const absl::string_view name = AbslView(name_in), text = AbslView(text_in);
   PromptTemplate t;
@@ -56,9 +57,9 @@ absl::StatusOr<PromptTemplate> PromptTemplate::Parse(std::string_view name_in, s
     }
     std::string ph(text.substr(i + 1, j - i - 1));
     if (!placeholders.count(ph)) {
-      return absl::InvalidArgumentError(
-          absl::StrCat(name, " line ", line, ": unknown placeholder {", ph, "} (allowed: {",
-                       absl::StrJoin(placeholders, "}, {"), "})"));
+      return absl::InvalidArgumentError(absl::StrCat(name, " line ", line,
+                                                     ": unknown placeholder {", ph, "} (allowed: {",
+                                                     absl::StrJoin(placeholders, "}, {"), "})"));
     }
     flush();
     used.insert(ph);

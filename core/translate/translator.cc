@@ -40,8 +40,9 @@ std::string CleanRephrased(absl::string_view reply) {
     if (line.empty() || absl::StartsWith(line, "```")) continue;
     absl::ConsumePrefix(&line, "Output text:");
     line = absl::StripAsciiWhitespace(line);
-    while (line.size() >= 2 && (line.front() == '"' || line.front() == '`' ||
-                                line.front() == '\'') && line.back() == line.front()) {
+    while (line.size() >= 2 &&
+           (line.front() == '"' || line.front() == '`' || line.front() == '\'') &&
+           line.back() == line.front()) {
       line = absl::StripAsciiWhitespace(line.substr(1, line.size() - 2));
     }
     if (!line.empty()) return std::string(line);
@@ -100,19 +101,19 @@ class Run {
   bool IdentifyObjects() {
     RetryNote retry;
     for (int attempt = 1; attempt <= options_.max_object_attempts; ++attempt) {
-      auto reply = Call(prompts_.ObjectIdentification(domain_, object_ids_, request_.instruction,
-                                                      retry),
-                        options_.temperature);
+      auto reply =
+          Call(prompts_.ObjectIdentification(domain_, object_ids_, request_.instruction, retry),
+               options_.temperature);
       if (!reply.ok()) return false;
       std::string rephrased = CleanRephrased(*reply);
       auto unknown = UnknownObjectIds(rephrased, request_.objects.size());
       result_.rephrased = rephrased;
       if (unknown.empty()) return true;
       retry.previous_answer = rephrased;
-      retry.failure_reason = absl::StrCat(
-          absl::StrJoin(unknown, ", "), unknown.size() == 1 ? " is" : " are",
-          " not in the object id correspondence; use only object_1 .. ",
-          ObjectId(request_.objects.size() - 1), " as listed");
+      retry.failure_reason =
+          absl::StrCat(absl::StrJoin(unknown, ", "), unknown.size() == 1 ? " is" : " are",
+                       " not in the object id correspondence; use only object_1 .. ",
+                       ObjectId(request_.objects.size() - 1), " as listed");
     }
     result_.status = TranslationStatus::kUnknownObject;
     result_.message = retry.failure_reason;
@@ -125,10 +126,10 @@ class Run {
     RetryNote retry;
     for (int attempt = 1; attempt <= options_.max_attempts; ++attempt) {
       const bool direct = request_.mode == TranslateMode::kDirect;
-      auto reply = Call(direct ? prompts_.Direct(domain_, object_ids_, result_.rephrased, retry)
-                               : prompts_.Codegen(domain_, request_.variant, result_.rephrased,
-                                                  retry),
-                        temperature);
+      auto reply =
+          Call(direct ? prompts_.Direct(domain_, object_ids_, result_.rephrased, retry)
+                      : prompts_.Codegen(domain_, request_.variant, result_.rephrased, retry),
+               temperature);
       if (!reply.ok()) return reply.status();
       std::string code;
       absl::StatusOr<ltl::Formula> ids_formula = ParseAnswer(*reply, direct, &code);
@@ -283,8 +284,9 @@ std::pair<std::size_t, int> Vote(const std::vector<ltl::Formula>& formulas,
 
 std::string CacheKey(const std::string& model, const std::string& version,
                      const std::string& domain, const TranslateRequest& r) {
-  std::string key = absl::StrCat(model, "\x1f", version, "\x1f", domain, "\x1f", AbslView(ModeName(r.mode)),
-                                 "\x1f", AbslView(VariantName(r.variant)), "\x1f", r.samples, "\x1f");
+  std::string key =
+      absl::StrCat(model, "\x1f", version, "\x1f", domain, "\x1f", AbslView(ModeName(r.mode)),
+                   "\x1f", AbslView(VariantName(r.variant)), "\x1f", r.samples, "\x1f");
   for (const auto& o : r.objects) absl::StrAppend(&key, o.size(), ":", o, "\x1e");
   absl::StrAppend(&key, "\x1f", r.instruction);
   return key;
@@ -295,8 +297,8 @@ absl::Status ValidateRequest(const TranslateRequest& r, const TranslatorOptions&
     return absl::InvalidArgumentError("the instruction is empty");
   }
   if (r.instruction.size() > o.max_instruction_bytes) {
-    return absl::InvalidArgumentError(absl::StrCat("the instruction is longer than ",
-                                                   o.max_instruction_bytes, " bytes"));
+    return absl::InvalidArgumentError(
+        absl::StrCat("the instruction is longer than ", o.max_instruction_bytes, " bytes"));
   }
   if (r.objects.empty()) return absl::InvalidArgumentError("no objects given");
   if (r.objects.size() > o.max_objects) {
@@ -337,14 +339,15 @@ Translator::Translator(std::shared_ptr<llm::LlmBackend> backend,
 absl::StatusOr<TranslationResult> Translator::Translate(const TranslateRequest& request,
                                                         const CancelToken& cancel) {
   if (absl::Status s = ValidateRequest(request, options_); !s.ok()) return s;
-  const std::string& domain_name = request.domain.empty() ? options_.default_domain : request.domain;
+  const std::string& domain_name =
+      request.domain.empty() ? options_.default_domain : request.domain;
   auto domain = prompts_->Domain(domain_name);
   if (!domain.ok()) return absl::InvalidArgumentError(domain.status().message());
 
   const bool cacheable = request.map == nullptr;
-  const std::string key = cacheable ? CacheKey(backend_->model(), prompts_->version(), domain_name,
-                                               request)
-                                    : std::string();
+  const std::string key =
+      cacheable ? CacheKey(backend_->model(), prompts_->version(), domain_name, request)
+                : std::string();
   if (cacheable) {
     if (auto hit = cache_.Get(key)) {
       hit->cached = true;
@@ -374,7 +377,8 @@ absl::StatusOr<TranslationResult> Translator::Translate(const TranslateRequest& 
   }
 
   std::vector<SampleOutcome> outcomes;
-  const double temperature = request.samples > 1 ? options_.sample_temperature : options_.temperature;
+  const double temperature =
+      request.samples > 1 ? options_.sample_temperature : options_.temperature;
   for (int s = 0; s < request.samples; ++s) {
     auto outcome = run.Sample(temperature);
     if (!outcome.ok()) {
@@ -401,8 +405,8 @@ absl::StatusOr<TranslationResult> Translator::Translate(const TranslateRequest& 
     if (o.formula) SetFormula(result, *o.formula);
     return std::move(result);
   }
-  auto [winner, votes] = good.size() == 1 ? std::pair<std::size_t, int>{0, 1}
-                                          : Vote(good, options_.buchi);
+  auto [winner, votes] =
+      good.size() == 1 ? std::pair<std::size_t, int>{0, 1} : Vote(good, options_.buchi);
   const SampleOutcome& o = outcomes[good_index[winner]];
   result.status = TranslationStatus::kOk;
   result.code = o.code;

@@ -47,9 +47,9 @@
 namespace ltlcg::translate {
 
 struct TranslatorOptions {
-  int max_attempts = 3;         // code-generation (or formula) calls per sample, as the paper
-  int max_object_attempts = 3;  // object identification calls
-  double temperature = 0;       // single-sample calls
+  int max_attempts = 3;             // code-generation (or formula) calls per sample, as the paper
+  int max_object_attempts = 3;      // object identification calls
+  double temperature = 0;           // single-sample calls
   double sample_temperature = 0.7;  // self-consistency samples
   int max_tokens = 1024;
   std::size_t cache_capacity = 1024;  // 0 disables the cache

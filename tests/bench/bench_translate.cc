@@ -73,8 +73,8 @@ void BM_RenderCodegenPrompt(benchmark::State& state) {
   auto lib = Prompts();
   const PromptDomain* d = *lib->Domain("indoor");
   for (auto _ : state) {
-    benchmark::DoNotOptimize(lib->Codegen(*d, PromptVariant::kFull,
-                                          "Go to object_2, then object_3.", {}));
+    benchmark::DoNotOptimize(
+        lib->Codegen(*d, PromptVariant::kFull, "Go to object_2, then object_3.", {}));
   }
 }
 BENCHMARK(BM_RenderCodegenPrompt)->Unit(benchmark::kMicrosecond);

@@ -64,8 +64,9 @@ std::string Fixtures() {
            "def question():\n    return ltl_eventually(ap(\"object_6\"))\n"});
   AddCase(lines, "Go to the sofa.", "Go to object_4.", {nlohmann::json{{"status", 500}}});
   AddCase(lines, "Go to the table.", "Go to object_2.",
-          {nlohmann::json{{"delay_ms", 4000},
-                          {"content", "def question():\n    return ltl_eventually(ap(\"object_2\"))\n"}}});
+          {nlohmann::json{
+              {"delay_ms", 4000},
+              {"content", "def question():\n    return ltl_eventually(ap(\"object_2\"))\n"}}});
   AddCase(lines, "Go to the chair.", "Go to object_1.", {nlohmann::json{{"malformed", true}}});
   std::string out;
   for (const auto& l : lines) out += l.dump() + "\n";
@@ -75,8 +76,7 @@ std::string Fixtures() {
 class TranslatePipeline : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new fs::path(fs::temp_directory_path() /
-                        absl::StrCat("ltlcg-translate-it-", getpid()));
+    dir_ = new fs::path(fs::temp_directory_path() / absl::StrCat("ltlcg-translate-it-", getpid()));
     fs::create_directories(*dir_);
     std::ofstream(*dir_ / "fixtures.jsonl") << Fixtures();
     auto p = testing::Process::Start(
@@ -116,8 +116,9 @@ class TranslatePipeline : public ::testing::Test {
   }
 
   absl::StatusOr<translate::TranslationResult> Translate(
-      const std::string& instruction, CancelToken cancel = CancelToken::WithDeadline(
-                                          CancelToken::Clock::now() + std::chrono::seconds(20))) {
+      const std::string& instruction,
+      CancelToken cancel = CancelToken::WithDeadline(CancelToken::Clock::now() +
+                                                     std::chrono::seconds(20))) {
     translate::TranslateRequest req;
     req.instruction = instruction;
     req.objects = kObjects;
@@ -141,8 +142,8 @@ class TranslatePipeline : public ::testing::Test {
   static CliRun RunCli(std::vector<std::string> args) {
     args.insert(args.begin(), LTLCG_BIN_DIR "/ltlcg");
     const fs::path out = *dir_ / "cli.out";
-    auto p = testing::Process::Start({.args = args, .stdout_path = out.string(),
-                                      .working_dir = dir_->string()});
+    auto p = testing::Process::Start(
+        {.args = args, .stdout_path = out.string(), .working_dir = dir_->string()});
     EXPECT_TRUE(p.ok()) << p.status();
     auto status = (*p)->Wait(std::chrono::seconds(60));
     EXPECT_TRUE(status.has_value());
@@ -239,10 +240,10 @@ TEST_F(TranslatePipeline, MalformedJsonBodies) {
 }
 
 TEST_F(TranslatePipeline, TranslateCommandLineJson) {
-  auto run = RunCli({"translate", "--llm-url", *url_, "--model", "mock-model", "--objects",
-                     "chair,table,tv,sofa,kitchen,door", "--instruction",
-                     "Go to the tv, then the sofa.", "--json", "--prompt-dir",
-                     LTLCG_SOURCE_DIR "/prompts"});
+  auto run =
+      RunCli({"translate", "--llm-url", *url_, "--model", "mock-model", "--objects",
+              "chair,table,tv,sofa,kitchen,door", "--instruction", "Go to the tv, then the sofa.",
+              "--json", "--prompt-dir", LTLCG_SOURCE_DIR "/prompts"});
   ASSERT_EQ(run.exit_code, 0) << run.out;
   auto j = nlohmann::json::parse(run.out);
   EXPECT_EQ(j["status"], "OK");
@@ -257,9 +258,9 @@ TEST_F(TranslatePipeline, TranslateCommandLineJson) {
   EXPECT_EQ(plain.exit_code, 0);
   EXPECT_EQ(plain.out, "F kitchen\n");
 
-  auto failed = RunCli({"translate", "--llm-url", *url_, "--model", "mock-model", "--objects",
-                        "chair,table,tv,sofa,kitchen,door", "--instruction",
-                        "Dance with the chair."});
+  auto failed =
+      RunCli({"translate", "--llm-url", *url_, "--model", "mock-model", "--objects",
+              "chair,table,tv,sofa,kitchen,door", "--instruction", "Dance with the chair."});
   EXPECT_EQ(failed.exit_code, 1);
   auto bad = RunCli({"translate", "--llm-url", *url_, "--model", "m", "--instruction", "x"});
   EXPECT_EQ(bad.exit_code, 2);
@@ -290,10 +291,10 @@ TEST_F(TranslatePipeline, EvalTiersAgainstTheDemoFixtures) {
   EXPECT_EQ(j["tiers"][3]["semantic_failure"], 1);
 
   // The NL2LTL baseline against the same fixtures.
-  auto direct = RunCli({"eval", "tiers", "--cases", LTLCG_SOURCE_DIR "/tests/data/tiers_demo.jsonl",
-                        "--llm-url", absl::StrCat("http://127.0.0.1:", *port, "/v1"), "--model",
-                        "mock-model", "--mode", "direct", "--json", "--report",
-                        (*dir_ / "tiers-direct.json").string()});
+  auto direct =
+      RunCli({"eval", "tiers", "--cases", LTLCG_SOURCE_DIR "/tests/data/tiers_demo.jsonl",
+              "--llm-url", absl::StrCat("http://127.0.0.1:", *port, "/v1"), "--model", "mock-model",
+              "--mode", "direct", "--json", "--report", (*dir_ / "tiers-direct.json").string()});
   ASSERT_EQ(direct.exit_code, 0) << direct.out;
   auto d = nlohmann::json::parse(direct.out);
   EXPECT_EQ(d["mode"], "direct");

@@ -48,6 +48,20 @@ constexpr Example kExamples[] = {
     {"b R a", "a;a", true},
 };
 
+// `word` with every proposition outside `keep` removed (the letters of a full alphabet).
+std::vector<ltl::Letter> Project(const std::vector<ltl::Letter>& word,
+                                 const std::vector<std::string>& keep) {
+  std::vector<ltl::Letter> out;
+  for (const auto& l : word) {
+    ltl::Letter p;
+    for (const auto& name : l) {
+      if (std::find(keep.begin(), keep.end(), name) != keep.end()) p.push_back(name);
+    }
+    out.push_back(p);
+  }
+  return out;
+}
+
 // Runs `dfa` over `word` (letters must be letters of the dfa, matched as sets).
 bool RunDfa(const PlanningDfa& dfa, const std::vector<ltl::Letter>& word) {
   auto id_of = [&](ltl::Letter l) {
@@ -86,16 +100,8 @@ TEST(PlanningDfa, SemanticsExamplesOverTheFullAlphabetAndAMapsLetters) {
     auto full = BuildPlanningDfaFullAlphabet(f);
     ASSERT_TRUE(full.ok()) << full.status();
     // Letters of the word projected onto the formula's propositions are in the full alphabet.
-    std::vector<ltl::Letter> projected;
-    for (const auto& l : word) {
-      ltl::Letter p;
-      for (const auto& name : l) {
-        auto props = f.Propositions();
-        if (std::find(props.begin(), props.end(), name) != props.end()) p.push_back(name);
-      }
-      projected.push_back(p);
-    }
-    EXPECT_EQ(RunDfa(*full, projected), ex.accept) << ex.formula << " on " << ex.word;
+    EXPECT_EQ(RunDfa(*full, Project(word, f.Propositions())), ex.accept)
+        << ex.formula << " on " << ex.word;
 
     // A "map" with extra labels nobody mentions: {}, {a}, {b}, {a,b}, {c}, {door}, {a,door}.
     std::vector<ltl::Letter> map_letters = {{},    {"a"},    {"b"},        {"a", "b"},
@@ -215,29 +221,12 @@ TEST(PlanningDfaProperty, VerdictEqualsEvaluationOnStutteredWord) {
     for (int w = 0; w < 8; ++w) {
       auto word = testing::RandomWord(rng, aps, 1, 6);
       const bool expected = ltl::EvaluateOnStutteredWord(f, word);
-      std::vector<ltl::Letter> projected;
-      const auto props = f.Propositions();
-      for (const auto& l : word) {
-        ltl::Letter p;
-        for (const auto& name : l) {
-          if (std::find(props.begin(), props.end(), name) != props.end()) p.push_back(name);
-        }
-        projected.push_back(p);
-      }
-      ASSERT_EQ(RunDfa(*full, projected), expected)
+      ASSERT_EQ(RunDfa(*full, Project(word, f.Propositions())), expected)
           << f.ToString() << " on " << FormatLetters(word);
       std::vector<ltl::Letter> over_map;
       for (int j = 0; j < 5; ++j) over_map.push_back(letters[rng() % letters.size()]);
-      ltl::Letter l_eval;
-      std::vector<ltl::Letter> eval_word;
-      for (const auto& l : over_map) {
-        ltl::Letter e;
-        for (const auto& name : l) {
-          if (name != "noise") e.push_back(name);
-        }
-        eval_word.push_back(e);
-      }
-      ASSERT_EQ(RunDfa(*lazy, over_map), ltl::EvaluateOnStutteredWord(f, eval_word))
+      // The evaluator sees the word without the label the formula does not mention.
+      ASSERT_EQ(RunDfa(*lazy, over_map), ltl::EvaluateOnStutteredWord(f, Project(over_map, aps)))
           << f.ToString() << " on " << FormatLetters(over_map);
       ++checked;
     }

@@ -57,7 +57,9 @@ TEST_F(DurableFileTest, RejectsEveryTruncationAndAnyFlippedByte) {
     std::ofstream(path, std::ios::binary | std::ios::trunc) << bad;
     auto r = ReadRecord(path);
     EXPECT_FALSE(r.ok()) << "flipped byte " << i << " not detected";
-    if (!r.ok()) EXPECT_EQ(r.status().code(), absl::StatusCode::kDataLoss);
+    if (!r.ok()) {
+      EXPECT_EQ(r.status().code(), absl::StatusCode::kDataLoss);
+    }
   }
 }
 

@@ -46,8 +46,10 @@ TEST(ExecutionMonitor, FollowingThePlanEndsDoneAndReportsProgress) {
     for (int k = 0; k < 2; ++k) {
       auto step = m.Observe(Cx(*map, cells[i]) + 0.1 * k, Cy(*map, cells[i]));
       ASSERT_TRUE(step.ok());
-      if (k == 1) EXPECT_EQ(step->kind, i + 1 == cells.size() ? MonitorStep::Kind::kDone
-                                                                : MonitorStep::Kind::kSameCell);
+      if (k == 1) {
+        EXPECT_EQ(step->kind, i + 1 == cells.size() ? MonitorStep::Kind::kDone
+                                                     : MonitorStep::Kind::kSameCell);
+      }
       s = *step;
     }
     EXPECT_FALSE(s.replan_reason.has_value()) << "cell " << i;

@@ -1,9 +1,9 @@
 #include "core/translate/object_ids.h"
 
-#include "gmock/gmock.h"
-#include "gtest/gtest.h"
 #include "core/ltl/parser.h"
 #include "core/ltl/printer.h"
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
 
 namespace ltlcg::translate {
 namespace {

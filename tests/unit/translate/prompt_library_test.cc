@@ -4,9 +4,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/ltl/parser.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
-#include "core/ltl/parser.h"
 #include "tests/unit/translate/test_util.h"
 
 namespace ltlcg::translate {
@@ -55,15 +55,15 @@ TEST(PromptLibrary, CodegenPromptFollowsThePaperStructure) {
   auto d = *lib->Domain("indoor");
   const std::string p = lib->Codegen(*d, PromptVariant::kFull, "Go to object_1.", {});
   EXPECT_THAT(p, HasSubstr("from ltl_operators import ap"));
-  for (const char* fn : {"ltl_and", "ltl_or", "ltl_not", "ltl_next", "ltl_until",
-                         "ltl_eventually", "ltl_always", "ltl_imply", "ltl_equiv"}) {
+  for (const char* fn : {"ltl_and", "ltl_or", "ltl_not", "ltl_next", "ltl_until", "ltl_eventually",
+                         "ltl_always", "ltl_imply", "ltl_equiv"}) {
     EXPECT_THAT(p, HasSubstr(fn));
   }
   EXPECT_THAT(p, HasSubstr("def example_1():"));
   EXPECT_THAT(p, HasSubstr("# explanation of the instruction:"));
   EXPECT_THAT(p, HasSubstr("def question():\n    \"\"\"\n    Go to object_1.\n    \"\"\""));
   EXPECT_THAT(p, Not(HasSubstr("previous answer")));
-  EXPECT_THAT(p, Not(HasSubstr("{")) ) << "no unrendered placeholder";
+  EXPECT_THAT(p, Not(HasSubstr("{"))) << "no unrendered placeholder";
 }
 
 TEST(PromptLibrary, RetryCarriesPreviousAnswerAndFailureReason) {
@@ -105,7 +105,8 @@ TEST(PromptLibrary, DirectPromptShowsTheExamplesAsFormulas) {
   auto lib = testing::RepoPrompts();
   auto d = *lib->Domain("indoor");
   const std::string p = lib->Direct(*d, FormatObjectIds({"chair", "tv"}), "Go to object_2.", {});
-  EXPECT_THAT(p, HasSubstr("Instruction: Reach object_2 and object_1.\nLTL: F object_2 & F object_1"));
+  EXPECT_THAT(p,
+              HasSubstr("Instruction: Reach object_2 and object_1.\nLTL: F object_2 & F object_1"));
   EXPECT_THAT(p, HasSubstr("'object_2' : 'tv'"));
   EXPECT_THAT(p, HasSubstr("Instruction: Go to object_2.\nLTL:"));
 }
@@ -113,8 +114,8 @@ TEST(PromptLibrary, DirectPromptShowsTheExamplesAsFormulas) {
 TEST(PromptLibrary, ObjectIdentificationPrompt) {
   auto lib = testing::RepoPrompts();
   auto d = *lib->Domain("indoor");
-  const std::string p = lib->ObjectIdentification(*d, FormatObjectIds({"chair", "tv"}),
-                                                  "Watch tv.", {});
+  const std::string p =
+      lib->ObjectIdentification(*d, FormatObjectIds({"chair", "tv"}), "Watch tv.", {});
   EXPECT_THAT(p, HasSubstr("'object_1' : 'chair'\n'object_2' : 'tv'"));
   EXPECT_TRUE(absl::EndsWith(p, "Input text: Watch tv.\nOutput text:\n"));
 }

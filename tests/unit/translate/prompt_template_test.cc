@@ -16,8 +16,8 @@ TEST(PromptTemplate, RendersPlaceholdersAndEscapedBraces) {
 }
 
 TEST(PromptTemplate, UnknownPlaceholderIsALoadError) {
-  auto t = PromptTemplate::Parse("codegen.txt", "line\n{instruction} {intruction}",
-                                 {"instruction"});
+  auto t =
+      PromptTemplate::Parse("codegen.txt", "line\n{instruction} {intruction}", {"instruction"});
   ASSERT_FALSE(t.ok());
   EXPECT_THAT(t.status().message(), HasSubstr("codegen.txt line 2"));
   EXPECT_THAT(t.status().message(), HasSubstr("unknown placeholder {intruction}"));

@@ -4,19 +4,19 @@
 
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
-#include "gmock/gmock.h"
-#include "gtest/gtest.h"
 #include "core/ltl/parser.h"
 #include "core/map/semantic_grid.h"
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
 #include "tests/unit/translate/test_util.h"
 
 namespace ltlcg::translate {
 namespace {
 
 using ::testing::HasSubstr;
-using ::testing::Not;
 using testing::IsCodegenPrompt;
 using testing::IsObjectPrompt;
+using ::testing::Not;
 
 constexpr char kSequenceCode[] = R"(Here is the code:
 ```python
@@ -97,8 +97,9 @@ TEST_F(TranslatorTest, CodegenHappyPathNamesTheObjects) {
 }
 
 TEST_F(TranslatorTest, RetryCarriesTheFailureReasonAndPreviousCode) {
-  backend_->Reply("Go to object_1.").Reply(kUndefinedFunctionCode).Reply(
-      "def question():\n    return ltl_eventually(ap(\"object_1\"))\n");
+  backend_->Reply("Go to object_1.")
+      .Reply(kUndefinedFunctionCode)
+      .Reply("def question():\n    return ltl_eventually(ap(\"object_1\"))\n");
   auto r = Make()->Translate(Request("Go to the chair."));
   ASSERT_TRUE(r.ok()) << r.status();
   EXPECT_EQ(r->status, TranslationStatus::kOk) << r->message;
@@ -138,8 +139,9 @@ TEST_F(TranslatorTest, MaxAttemptsIsConfigurable) {
 }
 
 TEST_F(TranslatorTest, UnknownObjectIdInRephrasingIsFedBack) {
-  backend_->Reply("Go to object_7.").Reply("Go to object_1.").Reply(
-      "def question():\n    return ltl_eventually(ap(\"object_1\"))\n");
+  backend_->Reply("Go to object_7.")
+      .Reply("Go to object_1.")
+      .Reply("def question():\n    return ltl_eventually(ap(\"object_1\"))\n");
   auto r = Make()->Translate(Request("Go to the chair."));
   ASSERT_TRUE(r.ok()) << r.status();
   EXPECT_EQ(r->status, TranslationStatus::kOk) << r->message;
@@ -173,8 +175,9 @@ TEST_F(TranslatorTest, UnsatisfiableFormulaIsFedBack) {
   constexpr char kContradiction[] =
       "def question():\n    a = ap(\"object_1\")\n"
       "    return ltl_and(ltl_eventually(a), ltl_always(ltl_not(a)))\n";
-  backend_->Reply("Go to object_1 and never go to object_1.").Reply(kContradiction).Reply(
-      "def question():\n    return ltl_eventually(ap(\"object_1\"))\n");
+  backend_->Reply("Go to object_1 and never go to object_1.")
+      .Reply(kContradiction)
+      .Reply("def question():\n    return ltl_eventually(ap(\"object_1\"))\n");
   auto r = Make()->Translate(Request("Go to the chair and never go to it."));
   ASSERT_TRUE(r.ok()) << r.status();
   EXPECT_EQ(r->status, TranslationStatus::kOk) << r->message;
@@ -230,16 +233,16 @@ TEST_F(TranslatorTest, CancellationReachesTheLlmCall) {
 
 TEST_F(TranslatorTest, DeadlineExceeded) {
   backend_->Reply("Go to object_1.", std::chrono::seconds(30));
-  auto r = Make()->Translate(
-      Request(), CancelToken::WithDeadline(CancelToken::Clock::now() + std::chrono::milliseconds(50)));
+  auto r = Make()->Translate(Request(), CancelToken::WithDeadline(CancelToken::Clock::now() +
+                                                                  std::chrono::milliseconds(50)));
   ASSERT_FALSE(r.ok());
   EXPECT_TRUE(absl::IsDeadlineExceeded(r.status())) << r.status();
 }
 
 TEST_F(TranslatorTest, CacheHitMakesNoCall) {
   auto t = Make();
-  backend_->Reply("Go to object_1.").Reply(
-      "def question():\n    return ltl_eventually(ap(\"object_1\"))\n");
+  backend_->Reply("Go to object_1.")
+      .Reply("def question():\n    return ltl_eventually(ap(\"object_1\"))\n");
   auto first = t->Translate(Request("Go to the chair."));
   ASSERT_TRUE(first.ok());
   ASSERT_EQ(first->status, TranslationStatus::kOk);
@@ -255,8 +258,8 @@ TEST_F(TranslatorTest, CacheHitMakesNoCall) {
   // Another variant, other objects or another instruction are different keys.
   auto other = Request("Go to the chair.");
   other.variant = PromptVariant::kNoComment;
-  backend_->Reply("Go to object_1.").Reply(
-      "def question():\n    return ltl_eventually(ap(\"object_1\"))\n");
+  backend_->Reply("Go to object_1.")
+      .Reply("def question():\n    return ltl_eventually(ap(\"object_1\"))\n");
   auto third = t->Translate(other);
   ASSERT_TRUE(third.ok());
   EXPECT_FALSE(third->cached);
@@ -273,10 +276,12 @@ TEST_F(TranslatorTest, FailuresAreNotCached) {
 TEST_F(TranslatorTest, SelfConsistencyLargestEquivalenceGroupWins) {
   backend_->Reply("Go to object_1 and object_2.")
       .Reply("def question():\n    return ltl_eventually(ap(\"object_1\"))\n")
-      .Reply("def question():\n    return ltl_and(ltl_eventually(ap(\"object_1\")), "
-             "ltl_eventually(ap(\"object_2\")))\n")
-      .Reply("def question():\n    return ltl_and(ltl_eventually(ap(\"object_2\")), "
-             "ltl_eventually(ap(\"object_1\")))\n")
+      .Reply(
+          "def question():\n    return ltl_and(ltl_eventually(ap(\"object_1\")), "
+          "ltl_eventually(ap(\"object_2\")))\n")
+      .Reply(
+          "def question():\n    return ltl_and(ltl_eventually(ap(\"object_2\")), "
+          "ltl_eventually(ap(\"object_1\")))\n")
       .Reply("nonsense")  // the fourth sample fails three times
       .Reply("nonsense")
       .Reply("nonsense");

@@ -1,0 +1,372 @@
+// ltlcg-robot: the thin robot-side client of PlannerService.Execute.
+//
+//   ltlcg-robot --target ADDR [--token_file F] [--tls_ca F] --session ID
+//               (--instruction TEXT | --formula F)
+//               [--sim --start X,Y [--yaw RAD] [--noise SIGMA] [--seed S] [--rate HZ]
+//                [--max_steps N]]
+//               [--lookahead M] [--max_v V] [--max_w W] [--goal_tolerance M]
+//               [--deviation M] [--connectivity 8|4] [--timeout S]
+//
+// It opens Execute, streams odometry and follows the plan's waypoints with pure pursuit,
+// switching to every REPLAN as it arrives. Progress (task parts done, replans, violations) goes
+// to stderr. --sim drives a built-in unicycle (Gaussian position noise SIGMA metres per step,
+// fixed seed) in simulated time: a step every 1/HZ simulated seconds, as fast as the server
+// answers; after each step that enters a new cell it waits for the server's answer to that
+// cell, so replans take effect where they were computed. Without --sim it reads odometry lines
+// "t x y yaw" on stdin (the first one is the start of the plan) and writes one velocity command
+// "v w" per line on stdout.
+// Exit: 0 when the server reports the task accepted (DONE), 1 on a violation, a server error,
+// a closed stream or the step bound, 2 on bad input.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <cstdio>
+#include <deque>
+#include <iostream>
+#include <mutex>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "absl/strings/numbers.h"
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
+#include "absl/strings/str_split.h"
+#include "client/ltlcg/args.h"
+#include "client/robot/pure_pursuit.h"
+#include "client/robot/unicycle.h"
+#include "client/rpc/channel.h"
+#include "ltlcodegen/v1/planner.grpc.pb.h"
+
+namespace ltlcg::robot {
+namespace {
+
+namespace pb = ::ltlcodegen::v1;
+using Stream = grpc::ClientReaderWriter<pb::ExecuteRequest, pb::ExecuteUpdate>;
+
+constexpr int kOk = 0, kFail = 1, kBadInput = 2;
+
+int BadInput(const std::string& msg) {
+  std::cerr << "ltlcg-robot: " << msg << "\n";
+  return kBadInput;
+}
+
+// Reads the server's updates on its own thread, so the control loop never blocks on a server
+// that has nothing to say (it only answers when the robot enters a new cell).
+class UpdateQueue {
+ public:
+  explicit UpdateQueue(Stream* stream) : thread_([this, stream] {
+    pb::ExecuteUpdate u;
+    while (stream->Read(&u)) {
+      std::lock_guard<std::mutex> lock(mu_);
+      queue_.push_back(u);
+      ++received_;
+      cv_.notify_all();
+    }
+    std::lock_guard<std::mutex> lock(mu_);
+    ended_ = true;
+    cv_.notify_all();
+  }) {}
+  ~UpdateQueue() { thread_.join(); }
+
+  // Waits until more than `seen` updates arrived in total or the stream ended.
+  void WaitBeyond(long seen, std::chrono::milliseconds timeout) {
+    std::unique_lock<std::mutex> lock(mu_);
+    cv_.wait_for(lock, timeout, [&] { return received_ > seen || ended_; });
+  }
+  std::deque<pb::ExecuteUpdate> Drain() {
+    std::lock_guard<std::mutex> lock(mu_);
+    return std::exchange(queue_, {});
+  }
+  long received() {
+    std::lock_guard<std::mutex> lock(mu_);
+    return received_;
+  }
+  bool ended() {
+    std::lock_guard<std::mutex> lock(mu_);
+    return ended_ && queue_.empty();
+  }
+
+ private:
+  std::mutex mu_;
+  std::condition_variable cv_;
+  std::deque<pb::ExecuteUpdate> queue_;
+  long received_ = 0;
+  bool ended_ = false;
+  std::thread thread_;  // last: starts after the members it uses exist
+};
+
+// Map geometry, to tell when the robot enters a new cell (the server answers only then).
+struct Geometry {
+  double origin_x = 0, origin_y = 0, resolution = 1;
+  std::pair<long, long> CellOf(double x, double y) const {
+    return {static_cast<long>(std::floor((x - origin_x) / resolution)),
+            static_cast<long>(std::floor((y - origin_y) / resolution))};
+  }
+};
+
+enum class Outcome { kRunning, kDone, kViolated };
+
+// Applies one server update to the controller and reports it on stderr.
+class Follower {
+ public:
+  explicit Follower(PursuitParams params) : pursuit_(params) {}
+
+  Outcome Handle(const pb::ExecuteUpdate& u) {
+    if (u.has_plan() && (u.event() == pb::EXECUTE_EVENT_PLAN ||
+                         u.event() == pb::EXECUTE_EVENT_REPLAN)) {
+      std::vector<Point2> path;
+      for (const auto& w : u.plan().waypoints()) path.push_back({w.x(), w.y()});
+      pursuit_.SetPath(std::move(path));
+      if (u.event() == pb::EXECUTE_EVENT_PLAN) {
+        std::cerr << "ltlcg-robot: plan for " << u.plan().formula() << ": cost "
+                  << u.plan().cost() << " m, " << u.plan().waypoints_size() << " waypoints\n";
+      } else {
+        std::cerr << "ltlcg-robot: replan #" << u.replans() << " (" << u.reason() << "): cost "
+                  << u.plan().cost() << " m, " << u.plan().waypoints_size() << " waypoints\n";
+      }
+    }
+    replans_ = std::max(replans_, u.replans());
+    const auto& p = u.progress();
+    const std::string visited = absl::StrJoin(p.visited(), ",");
+    if (visited != visited_) {
+      visited_ = visited;
+      std::cerr << "ltlcg-robot: at (" << p.cell().col() << "," << p.cell().row()
+                << ") done so far: [" << visited << "], remaining: " << p.remaining() << "\n";
+    }
+    if (u.event() == pb::EXECUTE_EVENT_PROGRESS && !u.reason().empty()) {
+      std::cerr << "ltlcg-robot: " << u.reason() << "\n";
+    }
+    if (u.event() == pb::EXECUTE_EVENT_DONE) {
+      std::cerr << "ltlcg-robot: DONE: task accepted at (" << p.cell().col() << ","
+                << p.cell().row() << ") after " << replans_ << " replan(s)\n";
+      return Outcome::kDone;
+    }
+    if (u.event() == pb::EXECUTE_EVENT_VIOLATED) {
+      std::cerr << "ltlcg-robot: VIOLATED at (" << p.cell().col() << "," << p.cell().row()
+                << "): " << u.reason() << "\n";
+      return Outcome::kViolated;
+    }
+    return Outcome::kRunning;
+  }
+
+  PurePursuit& pursuit() { return pursuit_; }
+
+ private:
+  PurePursuit pursuit_;
+  std::string visited_;
+  int replans_ = 0;
+};
+
+std::optional<Point2> ParsePoint(const std::string& text) {
+  std::vector<std::string> parts = absl::StrSplit(text, ',');
+  Point2 p;
+  if (parts.size() != 2 || !absl::SimpleAtod(parts[0], &p.x) || !absl::SimpleAtod(parts[1], &p.y)) {
+    return std::nullopt;
+  }
+  return p;
+}
+
+pb::ExecuteRequest Odometry(double t, const Pose2& pose) {
+  pb::ExecuteRequest r;
+  r.mutable_odometry()->set_t(t);
+  r.mutable_odometry()->set_x(pose.x);
+  r.mutable_odometry()->set_y(pose.y);
+  r.mutable_odometry()->set_yaw(pose.yaw);
+  return r;
+}
+
+// One odometry round: send it, wait for the server's answer if the pose entered a new cell,
+// apply all updates. The answer wait is bounded: a cell boundary computed slightly differently
+// by the server (floating point) must not stall the robot.
+Outcome SendAndCollect(Stream* stream, UpdateQueue* updates, Follower* follower,
+                       const Geometry& geometry, std::pair<long, long>* last_cell, double t,
+                       const Pose2& pose) {
+  const long seen = updates->received();
+  stream->Write(Odometry(t, pose));
+  const auto cell = geometry.CellOf(pose.x, pose.y);
+  if (cell != *last_cell) {
+    *last_cell = cell;
+    updates->WaitBeyond(seen, std::chrono::milliseconds(2000));
+  }
+  for (const auto& u : updates->Drain()) {
+    if (Outcome o = follower->Handle(u); o != Outcome::kRunning) return o;
+  }
+  return Outcome::kRunning;
+}
+
+int Main(int argc, char** argv) {
+  std::vector<std::string> argv_vec(argv + 1, argv + argc);
+  auto args = cli::Args::Parse(
+      argv_vec,
+      {"target", "token_file", "tls_ca", "session", "instruction", "formula", "start", "yaw",
+       "noise", "seed", "rate", "max_steps", "lookahead", "max_v", "max_w", "goal_tolerance",
+       "deviation", "connectivity", "timeout"},
+      {"sim"});
+  if (!args.ok()) return BadInput(std::string(args.status().message()));
+  auto session = args->Get("session");
+  auto formula = args->Get("formula");
+  auto instruction = args->Get("instruction");
+  if (!session || formula.has_value() == instruction.has_value()) {
+    return BadInput("usage: ltlcg-robot --session ID (--formula F | --instruction TEXT) "
+                    "[--sim --start X,Y] [--target ADDR]");
+  }
+  const bool sim = args->Has("sim");
+  PursuitParams params;
+  double yaw = 0, noise = 0, rate = 20, deviation = 0, timeout_s = 120;
+  int seed = 1, max_steps = 20000;
+  for (auto [flag, out] : std::initializer_list<std::pair<const char*, double*>>{
+           {"lookahead", &params.lookahead_m},
+           {"max_v", &params.max_v},
+           {"max_w", &params.max_w},
+           {"goal_tolerance", &params.goal_tolerance_m},
+           {"yaw", &yaw},
+           {"noise", &noise},
+           {"rate", &rate},
+           {"deviation", &deviation},
+           {"timeout", &timeout_s}}) {
+    auto v = args->GetDouble(flag, *out);
+    if (!v.ok()) return BadInput(std::string(v.status().message()));
+    if (!std::isfinite(*v)) return BadInput(absl::StrCat("--", flag, " must be finite"));
+    *out = *v;
+  }
+  auto s = args->GetInt("seed", seed);
+  auto m = args->GetInt("max_steps", max_steps);
+  if (!s.ok() || !m.ok()) return BadInput("--seed and --max_steps must be integers");
+  seed = *s;
+  max_steps = *m;
+  if (params.lookahead_m <= 0 || params.max_v <= 0 || params.max_w <= 0 ||
+      params.goal_tolerance_m <= 0 || rate <= 0 || noise < 0 || deviation < 0 ||
+      timeout_s <= 0 || max_steps <= 0) {
+    return BadInput("--lookahead, --max_v, --max_w, --goal_tolerance, --rate, --timeout and "
+                    "--max_steps must be > 0; --noise and --deviation >= 0");
+  }
+  const std::string conn = args->GetOr("connectivity", "8");
+  if (conn != "8" && conn != "4") return BadInput("--connectivity must be 8 or 4");
+  std::optional<Point2> start;
+  if (auto text = args->Get("start")) {
+    start = ParsePoint(*text);
+    if (!start) return BadInput("--start must be X,Y in metres, got '" + *text + "'");
+  }
+  if (sim && !start) return BadInput("--sim needs --start X,Y");
+
+  client::ChannelOptions options;
+  options.target = args->GetOr("target", options.target);
+  options.token_file = args->GetOr("token_file", "");
+  options.tls_ca = args->GetOr("tls_ca", "");
+  auto client = client::RpcClient::Create(options);
+  if (!client.ok()) return BadInput(std::string(client.status().message()));
+  auto stub = pb::PlannerService::NewStub(client->channel());
+  const auto timeout = std::chrono::milliseconds(static_cast<std::int64_t>(timeout_s * 1000));
+
+  // The map geometry tells the loop when the robot enters a new cell.
+  Geometry geometry;
+  {
+    pb::GetSessionRequest req;
+    req.set_session_id(*session);
+    pb::Session resp;
+    auto ctx = client->NewContext(timeout);
+    grpc::Status st = stub->GetSession(ctx.get(), req, &resp);
+    if (!st.ok()) {
+      std::cerr << "ltlcg-robot: " << options.target << ": " << st.error_code() << " "
+                << st.error_message() << "\n";
+      return st.error_code() == grpc::StatusCode::NOT_FOUND ? kBadInput : kFail;
+    }
+    if (!resp.has_map()) {
+      std::cerr << "ltlcg-robot: session " << *session << " has no map yet\n";
+      return kFail;
+    }
+    geometry = {resp.map().origin_x(), resp.map().origin_y(), resp.map().resolution()};
+  }
+
+  auto ctx = client->NewContext(timeout);
+  std::unique_ptr<Stream> stream = stub->Execute(ctx.get());
+  pb::ExecuteRequest first;
+  first.mutable_start()->set_session_id(*session);
+  if (formula) first.mutable_start()->set_formula(*formula);
+  if (instruction) first.mutable_start()->set_instruction(*instruction);
+  first.mutable_start()->mutable_options()->set_connectivity(conn == "8" ? pb::CONNECTIVITY_8
+                                                                         : pb::CONNECTIVITY_4);
+  first.mutable_start()->set_deviation_threshold_m(deviation);
+  stream->Write(first);
+
+  Outcome outcome = Outcome::kRunning;
+  std::string failure;
+  {
+    UpdateQueue updates(stream.get());
+    Follower follower(params);
+    std::pair<long, long> last_cell{std::numeric_limits<long>::min(), 0};
+    if (sim) {
+      Unicycle robot({start->x, start->y, yaw}, {noise, 0}, static_cast<std::uint64_t>(seed));
+      const double dt = 1.0 / rate;
+      double t = 0;
+      int idle = 0;
+      outcome = SendAndCollect(stream.get(), &updates, &follower, geometry, &last_cell, t,
+                               robot.pose());
+      for (int step = 0; outcome == Outcome::kRunning && step < max_steps; ++step) {
+        if (updates.ended()) break;
+        const VelocityCommand cmd = follower.pursuit().Step(robot.pose());
+        robot.Step(cmd, dt);
+        t += dt;
+        outcome = SendAndCollect(stream.get(), &updates, &follower, geometry, &last_cell, t,
+                                 robot.pose());
+        // At the end of the path with no verdict: give the server a moment, then give up.
+        if (outcome == Outcome::kRunning && follower.pursuit().goal_reached() && ++idle > 100) {
+          failure = "reached the end of the plan but the server did not accept the task";
+          break;
+        }
+        std::this_thread::yield();
+      }
+      if (outcome == Outcome::kRunning && failure.empty() && !updates.ended()) {
+        failure = absl::StrCat("no verdict after --max_steps=", max_steps, " steps (",
+                               max_steps / rate, " s simulated)");
+      }
+    } else {
+      std::string line;
+      while (outcome == Outcome::kRunning && !updates.ended() && std::getline(std::cin, line)) {
+        std::istringstream in(line);
+        double t = 0;
+        Pose2 pose;
+        if (!(in >> t >> pose.x >> pose.y >> pose.yaw)) {
+          if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+          failure = "bad odometry line '" + line + "' (want: t x y yaw)";
+          break;
+        }
+        outcome =
+            SendAndCollect(stream.get(), &updates, &follower, geometry, &last_cell, t, pose);
+        const VelocityCommand cmd =
+            outcome == Outcome::kRunning ? follower.pursuit().Step(pose) : VelocityCommand{};
+        std::printf("%.4f %.4f\n", cmd.v, cmd.w);
+        std::fflush(stdout);
+      }
+      if (outcome == Outcome::kRunning && failure.empty() && !updates.ended()) {
+        failure = "odometry ended before the task was done";
+      }
+    }
+    stream->WritesDone();
+    if (outcome == Outcome::kRunning) ctx->TryCancel();  // unblock the reader on our failure
+  }  // joins the reader
+  grpc::Status st = stream->Finish();
+  if (outcome == Outcome::kDone) return kOk;
+  if (outcome == Outcome::kViolated) return kFail;
+  if (!failure.empty()) {
+    std::cerr << "ltlcg-robot: " << failure << "\n";
+  } else if (!st.ok()) {
+    std::cerr << "ltlcg-robot: " << options.target << ": " << st.error_code() << " "
+              << st.error_message() << "\n";
+    if (st.error_code() == grpc::StatusCode::INVALID_ARGUMENT ||
+        st.error_code() == grpc::StatusCode::NOT_FOUND) {
+      return kBadInput;
+    }
+  } else {
+    std::cerr << "ltlcg-robot: the server ended the stream without a verdict\n";
+  }
+  return kFail;
+}
+
+}  // namespace
+}  // namespace ltlcg::robot
+
+int main(int argc, char** argv) { return ltlcg::robot::Main(argc, argv); }
