@@ -160,14 +160,15 @@ class OpenAiBackend final : public LlmBackend {
       const milliseconds timeout = std::max(
           milliseconds(1),
           std::min(config_.attempt_timeout, std::chrono::ceil<milliseconds>(deadline - now)));
-      const bool cut_by_deadline = timeout < config_.attempt_timeout;
-
       *attempts = attempt;
       const auto attempt_start = Clock::now();
       const HttpResult http = Post(body, timeout, cancel);
       const double attempt_ms = MsSince(attempt_start);
+      // A curl timeout is the caller's deadline only when that deadline has come (a connect
+      // timeout well before it is an ordinary, retryable timeout).
+      const bool deadline_reached = Clock::now() + milliseconds(10) >= deadline;
       DecodedCompletion decoded;
-      const Verdict verdict = Classify(http, cut_by_deadline, &decoded);
+      const Verdict verdict = Classify(http, deadline_reached, &decoded);
 
       AttemptReport report{.model = config_.model,
                            .attempt = attempt,
@@ -277,7 +278,7 @@ class OpenAiBackend final : public LlmBackend {
     return result;
   }
 
-  Verdict Classify(const HttpResult& http, bool cut_by_deadline, DecodedCompletion* out) const {
+  Verdict Classify(const HttpResult& http, bool deadline_reached, DecodedCompletion* out) const {
     if (http.cancelled) {
       return {AttemptOutcome::kCancelled, false, absl::CancelledError("LLM call cancelled"), {}};
     }
@@ -289,7 +290,7 @@ class OpenAiBackend final : public LlmBackend {
               {}};
     }
     if (http.curl == CURLE_OPERATION_TIMEDOUT) {
-      if (cut_by_deadline) {
+      if (deadline_reached) {
         return {AttemptOutcome::kTimeout,
                 false,
                 absl::DeadlineExceededError("LLM call deadline exceeded while waiting for "

@@ -8,6 +8,8 @@
 // an attempt is cut at it, and a sleep that would end past it is not started. Cancellation is
 // noticed within ~20 ms, also mid-transfer and mid-sleep. Final statuses: see backend.h
 // (429 exhausted -> RESOURCE_EXHAUSTED; other retryable causes exhausted -> UNAVAILABLE).
+// An attempt cut by the deadline ends in DEADLINE_EXCEEDED; when the deadline leaves no room
+// for the next back-off, the call ends at once with the last cause's status instead.
 //
 // The API key is sent only in a header and is scrubbed from every error message.
 #pragma once
