@@ -16,13 +16,13 @@ runtime_packages=(
   ca-certificates
   libgrpc++1.51 libgrpc29 libprotobuf32 libabsl20220623
   liboctomap1.9 libcurl4 libprometheus-cpp-core1.0 libprometheus-cpp-pull1.0
-  libbdd0c2 libyaml-cpp0.7 zlib1g
+  libyaml-cpp0.7 zlib1g
 )
 build_packages=(
   build-essential cmake ninja-build pkg-config git
   libgrpc++-dev libgrpc-dev protobuf-compiler protobuf-compiler-grpc libprotobuf-dev grpc-proto
   libabsl-dev libeigen3-dev liboctomap-dev libcurl4-openssl-dev
-  prometheus-cpp-dev libbdd-dev nlohmann-json3-dev libyaml-cpp-dev zlib1g-dev libcpp-httplib-dev
+  prometheus-cpp-dev nlohmann-json3-dev libyaml-cpp-dev zlib1g-dev libcpp-httplib-dev
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   clang libclang-rt-14-dev clang-format
   python3 curl
