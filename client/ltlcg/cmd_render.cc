@@ -42,7 +42,8 @@ int RunRender(const std::vector<std::string>& raw) {
   options.pixels_per_cell = *scale;
   if (auto f = args->Get("formula")) {
     auto formula = ltl::ParseFormula(*f);
-    if (!formula.ok()) return Bad("cannot parse formula: " + std::string(formula.status().message()));
+    if (!formula.ok())
+      return Bad("cannot parse formula: " + std::string(formula.status().message()));
     options.propositions = formula->Propositions();
     options.title = formula->ToString();
   }

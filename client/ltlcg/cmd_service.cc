@@ -67,8 +67,7 @@ int BadInput(const std::string& name, const std::string& problem) {
 }
 
 int FailGrpc(const std::string& name, const grpc::Status& s, const std::string& target) {
-  std::cerr << "ltlcg " << name << ": " << target << ": " << s.error_code() << " "
-            << s.error_message() << "\n";
+  std::cerr << "ltlcg " << name << ": " << target << ": " << client::FromGrpc(s).ToString() << "\n";
   return s.error_code() == grpc::StatusCode::INVALID_ARGUMENT ||
                  s.error_code() == grpc::StatusCode::NOT_FOUND
              ? kExitBadInput
@@ -138,8 +137,8 @@ std::optional<pb::TranslateMode> ParseMode(const std::string& text) {
 }
 
 std::string SessionLine(const pb::Session& s) {
-  std::string line = absl::StrCat(s.session_id(), "  name=\"", s.name(),
-                                  "\"  margin=", s.safety_margin_m(), "m");
+  std::string line =
+      absl::StrCat(s.session_id(), "  name=\"", s.name(), "\"  margin=", s.safety_margin_m(), "m");
   if (s.has_map()) {
     const pb::MapInfo& m = s.map();
     absl::StrAppend(&line, "  map ", m.width(), "x", m.height(), "@", m.resolution(), "m v",
@@ -166,15 +165,14 @@ int RunHealth(const std::vector<std::string>& argv) {
                                                              : std::chrono::milliseconds(3000));
   grpc::Status s = stub->Check(ctx.get(), req, &resp);
   if (!s.ok()) return FailGrpc("health", s, TargetOf(*inv));
-  const std::string status = grpc::health::v1::HealthCheckResponse::ServingStatus_Name(
-      resp.status());
+  const std::string status =
+      grpc::health::v1::HealthCheckResponse::ServingStatus_Name(resp.status());
   if (inv->json) {
     std::cout << ToJson(resp) << "\n";
   } else {
     std::cout << status << "\n";
   }
-  return resp.status() == grpc::health::v1::HealthCheckResponse::SERVING ? kExitOk
-                                                                          : kExitFailure;
+  return resp.status() == grpc::health::v1::HealthCheckResponse::SERVING ? kExitOk : kExitFailure;
 }
 
 // --- sessions --------------------------------------------------------------------------------
@@ -190,8 +188,8 @@ int RunSessionCreate(const std::vector<std::string>& argv) {
   req.set_safety_margin_m(*margin);
   pb::Session resp;
   auto ctx = inv->client.NewContext(inv->timeout);
-  grpc::Status s = pb::PlannerService::NewStub(inv->client.channel())
-                       ->CreateSession(ctx.get(), req, &resp);
+  grpc::Status s =
+      pb::PlannerService::NewStub(inv->client.channel())->CreateSession(ctx.get(), req, &resp);
   if (!s.ok()) return FailGrpc(inv->name, s, TargetOf(*inv));
   std::cout << (inv->json ? ToJson(resp) : resp.session_id()) << "\n";
   return kExitOk;
@@ -329,11 +327,10 @@ int RunMapUpload(const std::vector<std::string>& argv) {
     std::cout << ToJson(resp) << "\n";
   } else {
     const pb::MapInfo& m = resp.map();
-    std::cout << "uploaded " << path << " to " << *session << ": " << m.width() << "x"
-              << m.height() << " cells @ " << m.resolution() << " m, " << m.num_labels()
-              << " labels, " << m.num_safe_cells() << " safe cells, version " << m.version()
-              << ", propositions " << absl::StrJoin(m.propositions(), ",") << " ("
-              << resp.prepare_ms() << " ms)\n";
+    std::cout << "uploaded " << path << " to " << *session << ": " << m.width() << "x" << m.height()
+              << " cells @ " << m.resolution() << " m, " << m.num_labels() << " labels, "
+              << m.num_safe_cells() << " safe cells, version " << m.version() << ", propositions "
+              << absl::StrJoin(m.propositions(), ",") << " (" << resp.prepare_ms() << " ms)\n";
   }
   return kExitOk;
 }
@@ -435,8 +432,7 @@ int RunRpcPlan(const std::vector<std::string>& argv) {
 
   pb::PlanResponse resp;
   auto ctx = inv->client.NewContext(inv->timeout);
-  grpc::Status s =
-      pb::PlannerService::NewStub(inv->client.channel())->Plan(ctx.get(), req, &resp);
+  grpc::Status s = pb::PlannerService::NewStub(inv->client.channel())->Plan(ctx.get(), req, &resp);
   if (!s.ok()) {
     // An infeasible task is an answer, not a failure (as in the local `ltlcg plan`).
     if (auto d = Diagnosis(s)) {
@@ -476,8 +472,8 @@ int RunRpcPlan(const std::vector<std::string>& argv) {
     std::cout << out.dump() << "\n";
     return kExitOk;
   }
-  std::cout << "OK: " << resp.formula() << ": cost " << resp.cost() << " m, "
-            << resp.cells_size() << " cells, " << resp.waypoints_size() << " waypoints\n";
+  std::cout << "OK: " << resp.formula() << ": cost " << resp.cost() << " m, " << resp.cells_size()
+            << " cells, " << resp.waypoints_size() << " waypoints\n";
   std::cout << "waypoints:";
   for (const auto& w : resp.waypoints()) std::cout << " (" << w.x() << ", " << w.y() << ")";
   std::cout << "\nexpanded " << resp.expanded() << " nodes, automaton " << resp.automaton_states()

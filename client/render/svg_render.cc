@@ -23,10 +23,14 @@ std::string PaletteColour(std::size_t i) {
 
 std::string ClassColour(const map::SemanticClass& c, std::size_t ordinal) {
   switch (c.reserved) {
-    case map::Reserved::kFree: return "#ffffff";
-    case map::Reserved::kNull: return "#404040";
-    case map::Reserved::kUnknown: return "#a0a0a0";
-    case map::Reserved::kNone: break;
+    case map::Reserved::kFree:
+      return "#ffffff";
+    case map::Reserved::kNull:
+      return "#404040";
+    case map::Reserved::kUnknown:
+      return "#a0a0a0";
+    case map::Reserved::kNone:
+      break;
   }
   if (c.name == "wall") return "#202020";
   return PaletteColour(ordinal);
@@ -36,11 +40,20 @@ std::string Escape(const std::string& s) {
   std::string out;
   for (char ch : s) {
     switch (ch) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += ch;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += ch;
     }
   }
   return out;
@@ -51,9 +64,8 @@ std::string Escape(const std::string& s) {
 absl::StatusOr<std::string> RenderSvg(const map::SemanticGrid& grid, const PlanOverlay* plan,
                                       const RenderOptions& options) {
   const int w = grid.width(), h = grid.height();
-  const double px = options.pixels_per_cell > 0
-                        ? options.pixels_per_cell
-                        : std::clamp(900.0 / std::max(w, h), 0.05, 40.0);
+  const double px = options.pixels_per_cell > 0 ? options.pixels_per_cell
+                                                : std::clamp(900.0 / std::max(w, h), 0.05, 40.0);
   auto labels = map::ComputeLabels(grid);
   if (!labels.ok()) return labels.status();
   std::vector<std::string> props = options.propositions;
@@ -138,17 +150,20 @@ absl::StatusOr<std::string> RenderSvg(const map::SemanticGrid& grid, const PlanO
   }
 
   if (plan != nullptr && !plan->cells.empty()) {
-    svg += "<polyline id=\"path\" fill=\"none\" stroke=\"#1f1f1f\" stroke-opacity=\"0.5\" "
-           "stroke-dasharray=\"4 3\" stroke-width=\"1.5\" points=\"";
+    svg +=
+        "<polyline id=\"path\" fill=\"none\" stroke=\"#1f1f1f\" stroke-opacity=\"0.5\" "
+        "stroke-dasharray=\"4 3\" stroke-width=\"1.5\" points=\"";
     for (const auto& c : plan->cells) {
       absl::StrAppendFormat(&svg, "%.3f,%.3f ", sx(c.col + 0.5), sy(c.row + 0.5));
     }
     svg += "\"/>\n";
   }
   if (plan != nullptr && !plan->waypoints.empty()) {
-    svg += "<polyline id=\"waypoints\" fill=\"none\" stroke=\"#d62728\" stroke-width=\"2.5\" "
-           "points=\"";
-    for (const auto& p : plan->waypoints) absl::StrAppendFormat(&svg, "%.3f,%.3f ", wx(p[0]), wy(p[1]));
+    svg +=
+        "<polyline id=\"waypoints\" fill=\"none\" stroke=\"#d62728\" stroke-width=\"2.5\" "
+        "points=\"";
+    for (const auto& p : plan->waypoints)
+      absl::StrAppendFormat(&svg, "%.3f,%.3f ", wx(p[0]), wy(p[1]));
     svg += "\"/>\n";
     for (const auto& p : plan->waypoints) {
       absl::StrAppendFormat(&svg, "<circle cx=\"%.3f\" cy=\"%.3f\" r=\"3\" fill=\"#d62728\"/>\n",
@@ -176,11 +191,12 @@ absl::StatusOr<std::string> RenderSvg(const map::SemanticGrid& grid, const PlanO
   double y = 20;
   const double lx = map_w + 12;
   if (!options.title.empty()) {
-    absl::StrAppendFormat(&svg, "<text x=\"%.1f\" y=\"%.1f\" font-weight=\"bold\">%s</text>\n",
-                          lx, y, Escape(options.title));
+    absl::StrAppendFormat(&svg, "<text x=\"%.1f\" y=\"%.1f\" font-weight=\"bold\">%s</text>\n", lx,
+                          y, Escape(options.title));
     y += 20;
   }
-  svg += absl::StrFormat("<text x=\"%.1f\" y=\"%.1f\" font-weight=\"bold\">classes</text>\n", lx, y);
+  svg +=
+      absl::StrFormat("<text x=\"%.1f\" y=\"%.1f\" font-weight=\"bold\">classes</text>\n", lx, y);
   y += 18;
   for (const auto& c : grid.classes()) {
     absl::StrAppendFormat(&svg,
@@ -220,7 +236,8 @@ absl::StatusOr<PlanOverlay> ParsePlanJson(const std::string& text) {
   auto pairs = [&](const char* key, auto&& add) -> absl::Status {
     if (!j.contains(key)) return absl::OkStatus();
     const auto& a = j[key];
-    if (!a.is_array()) return absl::InvalidArgumentError(absl::StrCat("plan: \"", key, "\" is not an array"));
+    if (!a.is_array())
+      return absl::InvalidArgumentError(absl::StrCat("plan: \"", key, "\" is not an array"));
     for (const auto& e : a) {
       if (!e.is_array() || e.size() != 2 || !e[0].is_number() || !e[1].is_number()) {
         return absl::InvalidArgumentError(
@@ -230,16 +247,18 @@ absl::StatusOr<PlanOverlay> ParsePlanJson(const std::string& text) {
     }
     return absl::OkStatus();
   };
-  if (auto s = pairs("cells", [&](const nlohmann::json& e) {
-        if (!e[0].is_number_integer() || !e[1].is_number_integer()) return;
-        out.cells.push_back({e[0].get<std::int32_t>(), e[1].get<std::int32_t>()});
-      });
+  if (auto s = pairs("cells",
+                     [&](const nlohmann::json& e) {
+                       if (!e[0].is_number_integer() || !e[1].is_number_integer()) return;
+                       out.cells.push_back({e[0].get<std::int32_t>(), e[1].get<std::int32_t>()});
+                     });
       !s.ok()) {
     return s;
   }
-  if (auto s = pairs("waypoints", [&](const nlohmann::json& e) {
-        out.waypoints.push_back({e[0].get<double>(), e[1].get<double>()});
-      });
+  if (auto s = pairs("waypoints",
+                     [&](const nlohmann::json& e) {
+                       out.waypoints.push_back({e[0].get<double>(), e[1].get<double>()});
+                     });
       !s.ok()) {
     return s;
   }

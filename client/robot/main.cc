@@ -57,18 +57,19 @@ int BadInput(const std::string& msg) {
 // that has nothing to say (it only answers when the robot enters a new cell).
 class UpdateQueue {
  public:
-  explicit UpdateQueue(Stream* stream) : thread_([this, stream] {
-    pb::ExecuteUpdate u;
-    while (stream->Read(&u)) {
-      std::lock_guard<std::mutex> lock(mu_);
-      queue_.push_back(u);
-      ++received_;
-      cv_.notify_all();
-    }
-    std::lock_guard<std::mutex> lock(mu_);
-    ended_ = true;
-    cv_.notify_all();
-  }) {}
+  explicit UpdateQueue(Stream* stream)
+      : thread_([this, stream] {
+          pb::ExecuteUpdate u;
+          while (stream->Read(&u)) {
+            std::lock_guard<std::mutex> lock(mu_);
+            queue_.push_back(u);
+            ++received_;
+            cv_.notify_all();
+          }
+          std::lock_guard<std::mutex> lock(mu_);
+          ended_ = true;
+          cv_.notify_all();
+        }) {}
   ~UpdateQueue() { thread_.join(); }
 
   // Waits until more than `seen` updates arrived in total or the stream ended.
@@ -115,14 +116,14 @@ class Follower {
   explicit Follower(PursuitParams params) : pursuit_(params) {}
 
   Outcome Handle(const pb::ExecuteUpdate& u) {
-    if (u.has_plan() && (u.event() == pb::EXECUTE_EVENT_PLAN ||
-                         u.event() == pb::EXECUTE_EVENT_REPLAN)) {
+    if (u.has_plan() &&
+        (u.event() == pb::EXECUTE_EVENT_PLAN || u.event() == pb::EXECUTE_EVENT_REPLAN)) {
       std::vector<Point2> path;
       for (const auto& w : u.plan().waypoints()) path.push_back({w.x(), w.y()});
       pursuit_.SetPath(std::move(path));
       if (u.event() == pb::EXECUTE_EVENT_PLAN) {
-        std::cerr << "ltlcg-robot: plan for " << u.plan().formula() << ": cost "
-                  << u.plan().cost() << " m, " << u.plan().waypoints_size() << " waypoints\n";
+        std::cerr << "ltlcg-robot: plan for " << u.plan().formula() << ": cost " << u.plan().cost()
+                  << " m, " << u.plan().waypoints_size() << " waypoints\n";
       } else {
         std::cerr << "ltlcg-robot: replan #" << u.replans() << " (" << u.reason() << "): cost "
                   << u.plan().cost() << " m, " << u.plan().waypoints_size() << " waypoints\n";
@@ -199,19 +200,20 @@ Outcome SendAndCollect(Stream* stream, UpdateQueue* updates, Follower* follower,
 
 int Main(int argc, char** argv) {
   std::vector<std::string> argv_vec(argv + 1, argv + argc);
-  auto args = cli::Args::Parse(
-      argv_vec,
-      {"target", "token_file", "tls_ca", "session", "instruction", "formula", "start", "yaw",
-       "noise", "seed", "rate", "max_steps", "lookahead", "max_v", "max_w", "goal_tolerance",
-       "deviation", "connectivity", "timeout"},
-      {"sim"});
+  auto args =
+      cli::Args::Parse(argv_vec,
+                       {"target", "token_file", "tls_ca", "session", "instruction", "formula",
+                        "start", "yaw", "noise", "seed", "rate", "max_steps", "lookahead", "max_v",
+                        "max_w", "goal_tolerance", "deviation", "connectivity", "timeout"},
+                       {"sim"});
   if (!args.ok()) return BadInput(std::string(args.status().message()));
   auto session = args->Get("session");
   auto formula = args->Get("formula");
   auto instruction = args->Get("instruction");
   if (!session || formula.has_value() == instruction.has_value()) {
-    return BadInput("usage: ltlcg-robot --session ID (--formula F | --instruction TEXT) "
-                    "[--sim --start X,Y] [--target ADDR]");
+    return BadInput(
+        "usage: ltlcg-robot --session ID (--formula F | --instruction TEXT) "
+        "[--sim --start X,Y] [--target ADDR]");
   }
   const bool sim = args->Has("sim");
   PursuitParams params;
@@ -238,10 +240,11 @@ int Main(int argc, char** argv) {
   seed = *s;
   max_steps = *m;
   if (params.lookahead_m <= 0 || params.max_v <= 0 || params.max_w <= 0 ||
-      params.goal_tolerance_m <= 0 || rate <= 0 || noise < 0 || deviation < 0 ||
-      timeout_s <= 0 || max_steps <= 0) {
-    return BadInput("--lookahead, --max_v, --max_w, --goal_tolerance, --rate, --timeout and "
-                    "--max_steps must be > 0; --noise and --deviation >= 0");
+      params.goal_tolerance_m <= 0 || rate <= 0 || noise < 0 || deviation < 0 || timeout_s <= 0 ||
+      max_steps <= 0) {
+    return BadInput(
+        "--lookahead, --max_v, --max_w, --goal_tolerance, --rate, --timeout and "
+        "--max_steps must be > 0; --noise and --deviation >= 0");
   }
   const std::string conn = args->GetOr("connectivity", "8");
   if (conn != "8" && conn != "4") return BadInput("--connectivity must be 8 or 4");
@@ -270,8 +273,8 @@ int Main(int argc, char** argv) {
     auto ctx = client->NewContext(timeout);
     grpc::Status st = stub->GetSession(ctx.get(), req, &resp);
     if (!st.ok()) {
-      std::cerr << "ltlcg-robot: " << options.target << ": " << st.error_code() << " "
-                << st.error_message() << "\n";
+      std::cerr << "ltlcg-robot: " << options.target << ": " << client::FromGrpc(st).ToString()
+                << "\n";
       return st.error_code() == grpc::StatusCode::NOT_FOUND ? kBadInput : kFail;
     }
     if (!resp.has_map()) {
@@ -303,8 +306,8 @@ int Main(int argc, char** argv) {
       const double dt = 1.0 / rate;
       double t = 0;
       int idle = 0;
-      outcome = SendAndCollect(stream.get(), &updates, &follower, geometry, &last_cell, t,
-                               robot.pose());
+      outcome =
+          SendAndCollect(stream.get(), &updates, &follower, geometry, &last_cell, t, robot.pose());
       for (int step = 0; outcome == Outcome::kRunning && step < max_steps; ++step) {
         if (updates.ended()) break;
         const VelocityCommand cmd = follower.pursuit().Step(robot.pose());
@@ -334,8 +337,7 @@ int Main(int argc, char** argv) {
           failure = "bad odometry line '" + line + "' (want: t x y yaw)";
           break;
         }
-        outcome =
-            SendAndCollect(stream.get(), &updates, &follower, geometry, &last_cell, t, pose);
+        outcome = SendAndCollect(stream.get(), &updates, &follower, geometry, &last_cell, t, pose);
         const VelocityCommand cmd =
             outcome == Outcome::kRunning ? follower.pursuit().Step(pose) : VelocityCommand{};
         std::printf("%.4f %.4f\n", cmd.v, cmd.w);
@@ -347,15 +349,15 @@ int Main(int argc, char** argv) {
     }
     stream->WritesDone();
     if (outcome == Outcome::kRunning) ctx->TryCancel();  // unblock the reader on our failure
-  }  // joins the reader
+  }                                                      // joins the reader
   grpc::Status st = stream->Finish();
   if (outcome == Outcome::kDone) return kOk;
   if (outcome == Outcome::kViolated) return kFail;
   if (!failure.empty()) {
     std::cerr << "ltlcg-robot: " << failure << "\n";
   } else if (!st.ok()) {
-    std::cerr << "ltlcg-robot: " << options.target << ": " << st.error_code() << " "
-              << st.error_message() << "\n";
+    std::cerr << "ltlcg-robot: " << options.target << ": " << client::FromGrpc(st).ToString()
+              << "\n";
     if (st.error_code() == grpc::StatusCode::INVALID_ARGUMENT ||
         st.error_code() == grpc::StatusCode::NOT_FOUND) {
       return kBadInput;

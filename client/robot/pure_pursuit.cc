@@ -36,7 +36,8 @@ double PurePursuit::DistanceToPath(const Point2& p) const {
   if (path_.size() == 1) return Dist(p, path_[0]);
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i + 1 < path_.size(); ++i) {
-    best = std::min(best, Dist(p, Lerp(path_[i], path_[i + 1], Project(p, path_[i], path_[i + 1]))));
+    best =
+        std::min(best, Dist(p, Lerp(path_[i], path_[i + 1], Project(p, path_[i], path_[i + 1]))));
   }
   return best;
 }

@@ -24,8 +24,8 @@ struct Point2 {
 
 struct PursuitParams {
   double lookahead_m = 0.6;
-  double max_v = 0.5;           // m/s
-  double max_w = 1.5;           // rad/s
+  double max_v = 0.5;  // m/s
+  double max_w = 1.5;  // rad/s
   double goal_tolerance_m = 0.1;
   // Heading errors above this turn in place first (a pure-pursuit arc would swing wide).
   double turn_in_place_rad = 1.2;

@@ -11,7 +11,7 @@
 namespace ltlcg::robot {
 
 struct UnicycleNoise {
-  double sigma_m = 0;  // std-dev of position noise per step, metres
+  double sigma_m = 0;    // std-dev of position noise per step, metres
   double sigma_rad = 0;  // std-dev of heading noise per step, radians
 };
 

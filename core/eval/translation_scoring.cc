@@ -57,6 +57,10 @@ ScoredCase ScoreTranslation(const absl::StatusOr<translate::TranslationResult>& 
       c.verdict = Verdict::kSemanticFailure;
       return c;
   }
+  if (r.formula == reference) {  // hash-consed: structural equality is O(1) and decisive
+    c.verdict = Verdict::kCorrect;
+    return c;
+  }
   auto eq = automaton::CheckEquivalence(r.formula, reference, limits);
   if (!eq.ok()) {
     c.verdict = Verdict::kSemanticFailure;

@@ -30,7 +30,7 @@ struct SemanticClass {
   std::int32_t id = 0;
   std::string name;
   bool traversable = false;
-  double radius = 0;  // metres; the loader fills 1.5 x resolution when absent
+  double radius = 0;                    // metres; the loader fills 1.5 x resolution when absent
   Reserved reserved = Reserved::kNone;  // set by SemanticGrid::Create from the name
 };
 

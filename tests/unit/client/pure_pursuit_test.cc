@@ -23,7 +23,8 @@ RunResult Follow(PurePursuit& pp, Unicycle& robot, int max_steps, double dt = 0.
     const VelocityCommand cmd = pp.Step(robot.pose());
     r.max_v = std::max(r.max_v, std::fabs(cmd.v));
     r.max_w = std::max(r.max_w, std::fabs(cmd.w));
-    r.max_deviation = std::max(r.max_deviation, pp.DistanceToPath({robot.pose().x, robot.pose().y}));
+    r.max_deviation =
+        std::max(r.max_deviation, pp.DistanceToPath({robot.pose().x, robot.pose().y}));
     if (pp.goal_reached()) {
       EXPECT_EQ(cmd.v, 0);
       EXPECT_EQ(cmd.w, 0);
@@ -149,7 +150,8 @@ TEST(Unicycle, IntegratesStraightAndCircularMotionExactly) {
 }
 
 TEST(Unicycle, NoiseIsReproducibleWithASeed) {
-  Unicycle a({0, 0, 0}, {0.05, 0.02}, 3), b({0, 0, 0}, {0.05, 0.02}, 3), c({0, 0, 0}, {0.05, 0.02}, 4);
+  Unicycle a({0, 0, 0}, {0.05, 0.02}, 3), b({0, 0, 0}, {0.05, 0.02}, 3),
+      c({0, 0, 0}, {0.05, 0.02}, 4);
   for (int i = 0; i < 50; ++i) {
     a.Step({0.5, 0.1}, 0.05);
     b.Step({0.5, 0.1}, 0.05);

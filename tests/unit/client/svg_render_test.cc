@@ -18,10 +18,9 @@ int Count(const std::string& s, const std::string& needle) {
 map::SemanticGrid TestGrid() {
   std::vector<std::int32_t> cells(24, 0);
   for (int r = 0; r < 3; ++r) cells[r * 6 + 3] = 1;
-  auto g = map::SemanticGrid::Create(
-      6, 4, 1.0, 0, 0,
-      {{0, "free", true, 0, {}}, {1, "wall", false, 0, {}}},
-      cells, {{"sink", {{5, 3}}, 0}});
+  auto g = map::SemanticGrid::Create(6, 4, 1.0, 0, 0,
+                                     {{0, "free", true, 0, {}}, {1, "wall", false, 0, {}}}, cells,
+                                     {{"sink", {{5, 3}}, 0}});
   EXPECT_TRUE(g.ok()) << g.status();
   return *g;
 }

@@ -1,0 +1,150 @@
+// End to end through the client executables: ltlcg-server on a loopback port, the operator
+// commands (`ltlcg health`, `session create|get|list|delete`, `map upload`, `rpc plan`,
+// `render`) as child processes, and ltlcg-robot --sim following the plan to an accepted task,
+// with and without enough noise to force a replan.
+#include <fstream>
+
+#include "nlohmann/json.hpp"
+#include "tests/integration/test_server_fixture.h"
+
+namespace ltlcg::server_test {
+namespace {
+
+const char kFormula[] = "F (kitchen & F tv) & G !chair";
+
+std::string ApartmentMap() { return std::string(LTLCG_SOURCE_DIR) + "/deploy/demo/apartment.json"; }
+
+struct Run {
+  testing::ExitStatus status;
+  std::string out, err;
+};
+
+Run RunTool(const std::vector<std::string>& args, std::chrono::milliseconds timeout = 60s) {
+  Run r;
+  auto p = testing::Process::Start({args});
+  EXPECT_TRUE(p.ok()) << p.status();
+  if (!p.ok()) return r;
+  auto st = (*p)->Wait(timeout);
+  if (!st) st = (*p)->Kill();
+  r.status = *st;
+  r.out = (*p)->ReadStdout();
+  r.err = (*p)->ReadStderr();
+  return r;
+}
+
+class RobotSim : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    server_ = std::make_unique<Server>(dir_, ServerOptions{.with_llm = false});
+    target_ = absl::StrCat("127.0.0.1:", server_->port());
+  }
+  Run Ltlcg(std::vector<std::string> args) {
+    args.insert(args.begin(), Bin("ltlcg"));
+    args.push_back("--target");
+    args.push_back(target_);
+    return RunTool(args);
+  }
+  // A session holding the demo apartment, through the CLI.
+  std::string ApartmentSession() {
+    Run created = Ltlcg({"session", "create", "--name", "robot-it", "--json"});
+    EXPECT_TRUE(created.status.success()) << created.err;
+    auto j = nlohmann::json::parse(created.out, nullptr, false);
+    EXPECT_TRUE(j.is_object() && j.contains("session_id")) << created.out;
+    if (!j.is_object() || !j.contains("session_id")) return "";
+    const std::string id = j["session_id"];
+    Run up = Ltlcg({"map", "upload", "--session", id, ApartmentMap()});
+    EXPECT_TRUE(up.status.success()) << up.err;
+    EXPECT_NE(up.out.find("48x32"), std::string::npos) << up.out;
+    return id;
+  }
+  Run Robot(const std::string& session, std::vector<std::string> extra) {
+    std::vector<std::string> args = {
+        Bin("ltlcg-robot"), "--target", target_,   "--session", session,
+        "--formula",        kFormula,   "--start", "2.0,2.0",   "--sim"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return RunTool(args, 120s);
+  }
+
+  TempDir dir_;
+  std::unique_ptr<Server> server_;
+  std::string target_;
+};
+
+TEST_F(RobotSim, HealthSessionsPlanAndRender) {
+  Run health = Ltlcg({"health"});
+  EXPECT_TRUE(health.status.success()) << health.err;
+  EXPECT_EQ(health.out, "SERVING\n");
+  const std::string id = ApartmentSession();
+  ASSERT_FALSE(id.empty());
+
+  Run got = Ltlcg({"session", "get", id, "--json"});
+  ASSERT_TRUE(got.status.success()) << got.err;
+  auto session = nlohmann::json::parse(got.out);
+  EXPECT_EQ(session["session_id"], id);
+  EXPECT_EQ(session["map"]["width"], 48);
+  Run listed = Ltlcg({"session", "list", "--json"});
+  ASSERT_TRUE(listed.status.success()) << listed.err;
+  EXPECT_EQ(nlohmann::json::parse(listed.out)["sessions"].size(), 1u);
+
+  Run plan = Ltlcg(
+      {"rpc", "plan", "--session", id, "--formula", kFormula, "--start", "2.0,2.0", "--json"});
+  ASSERT_TRUE(plan.status.success()) << plan.err;
+  auto p = nlohmann::json::parse(plan.out);
+  EXPECT_EQ(p["status"], "OK");
+  EXPECT_GT(p["cost"].get<double>(), 0);
+  EXPECT_GE(p["waypoints"].size(), 2u);
+  EXPECT_EQ(p["cells"].size(), p["states"].size());
+  // Same start cell as asked: (2.0, 2.0) at 0.25 m is cell (8, 8).
+  EXPECT_EQ(p["cells"][0], nlohmann::json::array({8, 8}));
+
+  const std::string plan_path = dir_.File("plan.json", plan.out);
+  const std::string svg_path = dir_.path() + "/plan.svg";
+  Run render = RunTool({Bin("ltlcg"), "render", "--map", ApartmentMap(), "--plan", plan_path,
+                        "--formula", kFormula, "-o", svg_path});
+  ASSERT_TRUE(render.status.success()) << render.err;
+  std::ifstream svg(svg_path);
+  std::string text((std::istreambuf_iterator<char>(svg)), {});
+  EXPECT_NE(text.find("id=\"waypoints\""), std::string::npos);
+  EXPECT_NE(text.find("id=\"prop-kitchen\""), std::string::npos);
+
+  // Errors: bad formula and unknown session are bad input (2), with a message.
+  Run bad = Ltlcg({"rpc", "plan", "--session", id, "--formula", "F (", "--start", "2,2"});
+  EXPECT_EQ(bad.status.exit_code, 2) << bad.err;
+  EXPECT_FALSE(bad.err.empty());
+  Run missing = Ltlcg({"session", "get", "no-such-session"});
+  EXPECT_EQ(missing.status.exit_code, 2) << missing.err;
+  // An unreachable server is a runtime failure (1).
+  Run down = RunTool({Bin("ltlcg"), "health", "--target", "127.0.0.1:1", "--timeout", "1"});
+  EXPECT_EQ(down.status.exit_code, 1) << down.err;
+
+  Run deleted = Ltlcg({"session", "delete", id});
+  EXPECT_TRUE(deleted.status.success()) << deleted.err;
+  EXPECT_EQ(Ltlcg({"session", "get", id}).status.exit_code, 2);
+}
+
+TEST_F(RobotSim, RobotCompletesTheTask) {
+  const std::string id = ApartmentSession();
+  ASSERT_FALSE(id.empty());
+  Run robot = Robot(id, {});
+  EXPECT_TRUE(robot.status.success()) << robot.status.ToString() << "\n" << robot.err;
+  EXPECT_NE(robot.err.find("DONE: task accepted"), std::string::npos) << robot.err;
+  EXPECT_NE(robot.err.find("kitchen"), std::string::npos) << robot.err;
+}
+
+TEST_F(RobotSim, NoiseForcesAReplanAndTheTaskStillCompletes) {
+  const std::string id = ApartmentSession();
+  ASSERT_FALSE(id.empty());
+  Run robot = Robot(id, {"--noise", "0.03", "--seed", "5", "--deviation", "0.3"});
+  EXPECT_TRUE(robot.status.success()) << robot.status.ToString() << "\n" << robot.err;
+  EXPECT_NE(robot.err.find("replan #1"), std::string::npos) << robot.err;
+  EXPECT_NE(robot.err.find("DONE: task accepted"), std::string::npos) << robot.err;
+}
+
+TEST_F(RobotSim, UnknownSessionIsBadInput) {
+  Run robot = Robot("no-such-session", {});
+  EXPECT_EQ(robot.status.exit_code, 2) << robot.err;
+  EXPECT_NE(robot.err.find("NOT_FOUND"), std::string::npos) << robot.err;
+}
+
+}  // namespace
+}  // namespace ltlcg::server_test
