@@ -22,8 +22,7 @@ CancelToken CancelWatcher::Register(grpc::ServerContext* ctx) {
   if (deadline != std::chrono::system_clock::time_point::max()) {
     const auto left = deadline - std::chrono::system_clock::now();
     token = CancelToken::WithDeadline(
-        CancelToken::Clock::now() +
-        std::chrono::duration_cast<CancelToken::Clock::duration>(left));
+        CancelToken::Clock::now() + std::chrono::duration_cast<CancelToken::Clock::duration>(left));
   }
   std::lock_guard<std::mutex> lock(mu_);
   calls_[ctx] = token;

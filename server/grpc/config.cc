@@ -1,5 +1,5 @@
-#include "absl/strings/string_view.h"
 #include "server/grpc/config.h"
+#include "absl/strings/string_view.h"
 
 #include <cstdlib>
 #include <fstream>
@@ -37,8 +37,7 @@ ABSL_FLAG(std::string, prompt_dir, "",
 ABSL_FLAG(int, translate_retries, 3, "code-generation retries with the failure reason");
 ABSL_FLAG(int, max_concurrent_translations, 256,
           "translations in flight; more are RESOURCE_EXHAUSTED (Plan is never queued behind)");
-ABSL_FLAG(std::string, session_dir, "",
-          "directory for durable sessions (empty: in memory only)");
+ABSL_FLAG(std::string, session_dir, "", "directory for durable sessions (empty: in memory only)");
 ABSL_FLAG(absl::Duration, session_ttl, absl::InfiniteDuration(),
           "evict sessions idle this long (e.g. 24h; inf = never)");
 ABSL_FLAG(int, max_sessions, 1000, "maximum number of sessions");
@@ -62,16 +61,36 @@ namespace ltlcg::server {
 namespace {
 
 constexpr const char* kFlagNames[] = {
-    "listen",          "metrics_listen",      "llm_url",
-    "llm_model",       "llm_api_key_file",    "llm_azure",
-    "llm_max_attempts", "llm_initial_backoff", "llm_max_backoff",
-    "llm_connect_timeout", "llm_attempt_timeout", "llm_total_timeout",
-    "prompt_dir",      "translate_retries",   "max_concurrent_translations",
-    "session_dir",     "session_ttl",         "max_sessions",
-    "max_map_cells",   "max_total_cells",     "default_safety_margin",
-    "max_message_bytes", "max_instruction_bytes", "max_formula_bytes",
-    "max_formula_nodes", "max_threads",       "auth_token_file",
-    "tls_cert",        "tls_key",             "shutdown_grace",
+    "listen",
+    "metrics_listen",
+    "llm_url",
+    "llm_model",
+    "llm_api_key_file",
+    "llm_azure",
+    "llm_max_attempts",
+    "llm_initial_backoff",
+    "llm_max_backoff",
+    "llm_connect_timeout",
+    "llm_attempt_timeout",
+    "llm_total_timeout",
+    "prompt_dir",
+    "translate_retries",
+    "max_concurrent_translations",
+    "session_dir",
+    "session_ttl",
+    "max_sessions",
+    "max_map_cells",
+    "max_total_cells",
+    "default_safety_margin",
+    "max_message_bytes",
+    "max_instruction_bytes",
+    "max_formula_bytes",
+    "max_formula_nodes",
+    "max_threads",
+    "auth_token_file",
+    "tls_cert",
+    "tls_key",
+    "shutdown_grace",
 };
 
 std::string EnvName(absl::string_view flag) {
@@ -96,7 +115,8 @@ absl::StatusOr<ServerConfig> LoadConfig(int argc, char** argv) {
   std::string usage =
       "ltlcg-server: the LTLCodeGen gRPC planning service (ltlcodegen.v1.PlannerService).\n"
       "Every flag can also be set by an environment variable; a flag on the command line wins:\n";
-  for (const char* name : kFlagNames) absl::StrAppend(&usage, "  --", name, "  <- $", EnvName(name), "\n");
+  for (const char* name : kFlagNames)
+    absl::StrAppend(&usage, "  --", name, "  <- $", EnvName(name), "\n");
   absl::StrAppend(&usage, "The API key comes from --llm_api_key_file or $OPENAI_API_KEY.");
   absl::SetProgramUsageMessage(usage);
 
@@ -106,8 +126,7 @@ absl::StatusOr<ServerConfig> LoadConfig(int argc, char** argv) {
     absl::CommandLineFlag* flag = absl::FindCommandLineFlag(name);
     std::string error;
     if (flag == nullptr || !flag->ParseFrom(value, &error)) {
-      return absl::InvalidArgumentError(
-          absl::StrCat("$", EnvName(name), "=", value, ": ", error));
+      return absl::InvalidArgumentError(absl::StrCat("$", EnvName(name), "=", value, ": ", error));
     }
   }
   std::vector<char*> rest = absl::ParseCommandLine(argc, argv);

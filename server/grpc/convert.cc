@@ -35,8 +35,7 @@ void FillSession(const Session& session, pb::Session* out) {
   if (auto m = session.map()) FillMapInfo(*m, out->mutable_map());
 }
 
-void FillPlan(const plan::PlanResult& result, const ltl::Formula& formula,
-              pb::PlanResponse* out) {
+void FillPlan(const plan::PlanResult& result, const ltl::Formula& formula, pb::PlanResponse* out) {
   out->set_formula(ltl::ToSpot(formula));
   out->set_formula_lbt(ltl::ToLbt(formula));
   out->set_cost(result.cost);
@@ -124,7 +123,8 @@ absl::StatusOr<map::Cell> CellAtPoint(const map::SemanticGrid& grid, double x, d
   }
   auto cell = grid.CellAt(x, y);
   if (!cell) {
-    return absl::InvalidArgumentError(absl::StrCat("position (", x, ", ", y, ") is outside the map"));
+    return absl::InvalidArgumentError(
+        absl::StrCat("position (", x, ", ", y, ") is outside the map"));
   }
   return *cell;
 }

@@ -1,5 +1,5 @@
-#include "absl/strings/string_view.h"
 #include "server/grpc/durable_file.h"
+#include "absl/strings/string_view.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -88,7 +88,8 @@ absl::StatusOr<std::string> ReadRecord(const std::string& path) {
   const std::string data = buf.str();
   const auto eol = data.find('\n');
   if (eol == std::string::npos) return absl::DataLossError(absl::StrCat(path, ": no header"));
-  std::vector<absl::string_view> parts = absl::StrSplit(absl::string_view(data).substr(0, eol), ' ');
+  std::vector<absl::string_view> parts =
+      absl::StrSplit(absl::string_view(data).substr(0, eol), ' ');
   std::uint64_t size = 0, sum = 0;
   if (parts.size() != 4 || parts[0] != kMagic || parts[1] != kVersion ||
       !absl::SimpleAtoi(parts[2], &size) || !absl::SimpleHexAtoi(parts[3], &sum)) {

@@ -14,8 +14,8 @@
 #include <mutex>
 #include <thread>
 
-#include "absl/strings/string_view.h"
 #include "absl/strings/str_cat.h"
+#include "absl/strings/string_view.h"
 #include "absl/time/clock.h"
 #include "core/llm/openai_backend.h"
 #include "core/translate/prompt_library.h"
@@ -129,16 +129,19 @@ int Main(int argc, char** argv) {
     std::fprintf(stderr, "ltlcg-server: %s\n", std::string(loaded.message()).c_str());
     return 2;
   }
-  for (const auto& p : problems) LogJson("warn", "session record skipped", absl::StrCat(",\"problem\":\"", p, "\""));
+  for (const auto& p : problems)
+    LogJson("warn", "session record skipped", absl::StrCat(",\"problem\":\"", p, "\""));
   if (!env.config.session_dir.empty()) {
-    Info("sessions loaded", absl::StrCat(",\"count\":", store.size(), ",\"dir\":\"",
-                                         env.config.session_dir, "\""));
+    Info("sessions loaded",
+         absl::StrCat(",\"count\":", store.size(), ",\"dir\":\"", env.config.session_dir, "\""));
   }
   env.sessions = &store;
   CancelWatcher watcher;
   env.cancels = &watcher;
   SetUpLlm(env, metrics);
-  if (!env.translator) LogJson("warn", "translation disabled", absl::StrCat(",\"reason\":\"", env.llm_unavailable, "\""));
+  if (!env.translator)
+    LogJson("warn", "translation disabled",
+            absl::StrCat(",\"reason\":\"", env.llm_unavailable, "\""));
 
   PlannerServiceImpl planner(&env);
   HealthService health;
@@ -173,9 +176,9 @@ int Main(int argc, char** argv) {
                 metrics_port);
   }
   std::fflush(stdout);
-  Info("started", absl::StrCat(",\"port\":", port, ",\"tls\":",
-                               env.config.tls_cert_pem.empty() ? "false" : "true", ",\"auth\":",
-                               env.config.auth_token.empty() ? "false" : "true"));
+  Info("started", absl::StrCat(",\"port\":", port,
+                               ",\"tls\":", env.config.tls_cert_pem.empty() ? "false" : "true",
+                               ",\"auth\":", env.config.auth_token.empty() ? "false" : "true"));
 
   // TTL eviction, at a tenth of the TTL (at least every second, at most every minute).
   std::mutex stop_mu;

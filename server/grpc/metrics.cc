@@ -1,5 +1,5 @@
-#include "absl/strings/string_view.h"
 #include "server/grpc/metrics.h"
+#include "absl/strings/string_view.h"
 
 #include <exception>
 #include <string>
@@ -56,12 +56,12 @@ Metrics::Metrics()
                           .Help("Product nodes expanded over all searches")
                           .Register(*registry_)
                           .Add({})),
-      expanded_hist_(BuildHistogram()
-                         .Name("ltlcg_plan_expanded_nodes")
-                         .Help("Product nodes expanded per search")
-                         .Register(*registry_)
-                         .Add({}, Histogram::BucketBoundaries{10, 100, 1e3, 1e4, 1e5, 1e6, 1e7,
-                                                              1e8})),
+      expanded_hist_(
+          BuildHistogram()
+              .Name("ltlcg_plan_expanded_nodes")
+              .Help("Product nodes expanded per search")
+              .Register(*registry_)
+              .Add({}, Histogram::BucketBoundaries{10, 100, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8})),
       replans_(BuildCounter()
                    .Name("ltlcg_execute_replans_total")
                    .Help("Replans during Execute by cause")

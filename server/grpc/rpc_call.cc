@@ -1,5 +1,5 @@
-#include "absl/strings/string_view.h"
 #include "server/grpc/rpc_call.h"
+#include "absl/strings/string_view.h"
 
 #include <atomic>
 #include <cstdio>
@@ -20,8 +20,8 @@ namespace ltlcg::server {
 namespace {
 
 std::string JsonString(absl::string_view s) {
-  return nlohmann::json(std::string(s)).dump(-1, ' ', false,
-                                             nlohmann::json::error_handler_t::replace);
+  return nlohmann::json(std::string(s))
+      .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 std::string NewRequestId() {
@@ -35,8 +35,7 @@ std::string NewRequestId() {
 
 grpc::Status ToGrpc(const absl::Status& status) {
   if (status.ok()) return grpc::Status::OK;
-  return grpc::Status(static_cast<grpc::StatusCode>(status.code()),
-                      std::string(status.message()));
+  return grpc::Status(static_cast<grpc::StatusCode>(status.code()), std::string(status.message()));
 }
 
 grpc::Status InfeasibleStatus(const std::string& diagnosis, const std::string& formula) {
@@ -63,11 +62,10 @@ bool BearerMatches(absl::string_view header, absl::string_view token) {
 
 void LogJson(absl::string_view level, absl::string_view message, absl::string_view extra) {
   static std::mutex mu;
-  std::string line =
-      absl::StrCat("{\"ts\":", JsonString(absl::FormatTime(absl::RFC3339_full, absl::Now(),
-                                                            absl::UTCTimeZone())),
-                   ",\"level\":", JsonString(level), ",\"msg\":", JsonString(message), extra,
-                   "}\n");
+  std::string line = absl::StrCat(
+      "{\"ts\":",
+      JsonString(absl::FormatTime(absl::RFC3339_full, absl::Now(), absl::UTCTimeZone())),
+      ",\"level\":", JsonString(level), ",\"msg\":", JsonString(message), extra, "}\n");
   std::lock_guard<std::mutex> lock(mu);
   std::fwrite(line.data(), 1, line.size(), stderr);
   std::fflush(stderr);
@@ -132,13 +130,13 @@ grpc::Status RpcCall::Finish(grpc::Status status) {
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  const std::string code = absl::StatusCodeToString(static_cast<absl::StatusCode>(status.error_code()));
+  const std::string code =
+      absl::StatusCodeToString(static_cast<absl::StatusCode>(status.error_code()));
   if (metrics_ != nullptr) metrics_->RecordRequest(method_, code, seconds);
-  std::string fields = absl::StrCat(",\"request_id\":", JsonString(request_id_),
-                                    ",\"method\":", JsonString(method_),
-                                    ",\"code\":", JsonString(code),
-                                    absl::StrFormat(",\"latency_ms\":%.3f", seconds * 1000),
-                                    ",\"peer\":", JsonString(ctx_->peer()), notes_);
+  std::string fields = absl::StrCat(
+      ",\"request_id\":", JsonString(request_id_), ",\"method\":", JsonString(method_),
+      ",\"code\":", JsonString(code), absl::StrFormat(",\"latency_ms\":%.3f", seconds * 1000),
+      ",\"peer\":", JsonString(ctx_->peer()), notes_);
   if (!status.ok()) absl::StrAppend(&fields, ",\"error\":", JsonString(status.error_message()));
   LogJson(status.ok() ? "info" : "warn", "rpc", fields);
   return status;

@@ -7,8 +7,8 @@
 #include <string>
 #include <string_view>
 
-#include "absl/strings/string_view.h"
 #include "absl/status/status.h"
+#include "absl/strings/string_view.h"
 #include "core/util/cancel.h"
 #include "grpcpp/server_context.h"
 #include "grpcpp/support/status.h"

@@ -49,8 +49,7 @@ grpc::Status PlannerServiceImpl::Execute(grpc::ServerContext* ctx, Stream* strea
     auto start_cell = CellAtPoint(*map->prepared->grid, req.odometry().x(), req.odometry().y());
     if (!start_cell.ok()) return ToGrpc(start_cell.status());
 
-    const plan::Connectivity connectivity =
-        ConnectivityFromProto(start.options().connectivity());
+    const plan::Connectivity connectivity = ConnectivityFromProto(start.options().connectivity());
     plan::PlanRequest p;
     p.start = *start_cell;
     p.connectivity = connectivity;
@@ -61,8 +60,8 @@ grpc::Status PlannerServiceImpl::Execute(grpc::ServerContext* ctx, Stream* strea
     const std::string* instruction =
         start.task_case() == pb::ExecuteStart::kInstruction ? &start.instruction() : nullptr;
     if (grpc::Status s =
-            ResolveTask(*env_, call, *map, formula_text, instruction, start.options(),
-                        *start_cell, &p.formula, update.mutable_plan()->mutable_translation());
+            ResolveTask(*env_, call, *map, formula_text, instruction, start.options(), *start_cell,
+                        &p.formula, update.mutable_plan()->mutable_translation());
         !s.ok()) {
       return s;
     }
@@ -156,8 +155,7 @@ grpc::Status PlannerServiceImpl::Execute(grpc::ServerContext* ctx, Stream* strea
         call.Note("outcome", "done");
         return grpc::Status::OK;
       }
-      if (step.replan_reason &&
-          !monitor.map().safe[monitor.map().grid->Index(monitor.cell())]) {
+      if (step.replan_reason && !monitor.map().safe[monitor.map().grid->Index(monitor.cell())]) {
         // No plan starts on an unsafe cell: wait until the robot is back on a safe one.
         step.replan_reason = std::nullopt;
         update.Clear();

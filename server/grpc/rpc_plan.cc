@@ -25,9 +25,8 @@ grpc::Status PlannerServiceImpl::Plan(grpc::ServerContext* ctx, const pb::PlanRe
         req->task_case() == pb::PlanRequest::kFormula ? &req->formula() : nullptr;
     const std::string* instruction =
         req->task_case() == pb::PlanRequest::kInstruction ? &req->instruction() : nullptr;
-    if (grpc::Status s = ResolveTask(*env_, call, *map, formula_text, instruction,
-                                     req->options(), *start, &p.formula,
-                                     resp->mutable_translation());
+    if (grpc::Status s = ResolveTask(*env_, call, *map, formula_text, instruction, req->options(),
+                                     *start, &p.formula, resp->mutable_translation());
         !s.ok()) {
       return s;
     }

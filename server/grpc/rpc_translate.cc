@@ -29,8 +29,7 @@ grpc::Status PlannerServiceImpl::Translate(grpc::ServerContext* ctx,
       }
     } else {
       if (req->objects().empty()) {
-        return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
-                            "give a session_id or the objects");
+        return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, "give a session_id or the objects");
       }
       t.objects.assign(req->objects().begin(), req->objects().end());
     }

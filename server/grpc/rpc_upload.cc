@@ -143,8 +143,9 @@ std::string SourceName(pb::MapFormat format) {
 
 }  // namespace
 
-absl::StatusOr<std::shared_ptr<const plan::PreparedMap>> PrepareGridJson(
-    const ServiceEnv& env, const std::string& json, double safety_margin) {
+absl::StatusOr<std::shared_ptr<const plan::PreparedMap>> PrepareGridJson(const ServiceEnv& env,
+                                                                         const std::string& json,
+                                                                         double safety_margin) {
   auto grid = map::ParseMapJson(json, Limits(env));
   if (!grid.ok()) return grid.status();
   return plan::PrepareMap(std::make_shared<const map::SemanticGrid>(std::move(*grid)),
@@ -179,8 +180,8 @@ grpc::Status PlannerServiceImpl::UploadMap(grpc::ServerContext* ctx,
                             "no map given (set grid_json or octomap)");
     }
     if (!grid.ok()) return ToGrpc(grid.status());
-    return Publish(*env_, **session, std::move(*grid), req->safety_margin_m(),
-                   SourceName(format), t0, resp);
+    return Publish(*env_, **session, std::move(*grid), req->safety_margin_m(), SourceName(format),
+                   t0, resp);
   });
 }
 
@@ -270,15 +271,15 @@ grpc::Status PlannerServiceImpl::StreamPointCloud(grpc::ServerContext* ctx,
         std::vector<map::LabelledPoint> pts;
         pts.reserve(scan.points_size());
         for (const auto& p : scan.points()) pts.push_back({p.x(), p.y(), p.z(), p.class_id()});
-        absl::Status s = octree->InsertScan(
-            pts, {scan.origin().x(), scan.origin().y(), scan.origin().z()});
+        absl::Status s =
+            octree->InsertScan(pts, {scan.origin().x(), scan.origin().y(), scan.origin().z()});
         if (!s.ok()) return ToGrpc(s);
       }
       if (ctx->IsCancelled()) return grpc::Status(grpc::StatusCode::CANCELLED, "client cancelled");
     } while (reader->Read(&chunk));
     if (points == 0) return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, "no points");
-    auto grid =
-        LimitsAsResourceExhausted(octree->Project(ProjectionFromProto(opts.projection()), Limits(*env_)));
+    auto grid = LimitsAsResourceExhausted(
+        octree->Project(ProjectionFromProto(opts.projection()), Limits(*env_)));
     if (!grid.ok()) return ToGrpc(grid.status());
     return Publish(*env_, **session, std::move(*grid), opts.safety_margin_m(), "point_cloud", t0,
                    resp);

@@ -41,8 +41,9 @@ struct ServiceEnv {
 };
 
 // Parses, labels and inflates a grid JSON map (the interchange format) under the limits.
-absl::StatusOr<std::shared_ptr<const plan::PreparedMap>> PrepareGridJson(
-    const ServiceEnv& env, const std::string& json, double safety_margin);
+absl::StatusOr<std::shared_ptr<const plan::PreparedMap>> PrepareGridJson(const ServiceEnv& env,
+                                                                         const std::string& json,
+                                                                         double safety_margin);
 
 class PlannerServiceImpl final : public pb::PlannerService::Service {
  public:

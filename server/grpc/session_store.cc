@@ -1,5 +1,5 @@
-#include "absl/strings/string_view.h"
 #include "server/grpc/session_store.h"
+#include "absl/strings/string_view.h"
 
 #include <dirent.h>
 #include <sys/stat.h>
@@ -118,8 +118,7 @@ absl::Status SessionStore::Load(const MapLoader& loader, std::vector<std::string
           absl::FromUnixNanos(j.value("create_ns", std::int64_t{0})));
       session->Touch(absl::FromUnixNanos(j.value("access_ns", std::int64_t{0})));
       if (j.contains("map")) {
-        auto prepared =
-            loader(j["map"].get<std::string>(), j.value("map_safety_margin", 0.0));
+        auto prepared = loader(j["map"].get<std::string>(), j.value("map_safety_margin", 0.0));
         if (!prepared.ok()) {
           problems->push_back(absl::StrCat(path, ": ", prepared.status().message()));
           continue;
@@ -224,9 +223,9 @@ absl::Status SessionStore::SetMap(Session& session,
   {
     std::lock_guard<std::mutex> lock(mu_);
     if (total_cells_ - old_cells + cells > options_.max_total_cells) {
-      return absl::ResourceExhaustedError(absl::StrCat(
-          "map memory budget exhausted: ", total_cells_ - old_cells, " cells held, ", cells,
-          " more would exceed ", options_.max_total_cells));
+      return absl::ResourceExhaustedError(
+          absl::StrCat("map memory budget exhausted: ", total_cells_ - old_cells, " cells held, ",
+                       cells, " more would exceed ", options_.max_total_cells));
     }
     total_cells_ += cells - old_cells;  // reserved now, released below if the write fails
   }

@@ -76,7 +76,7 @@ class Session {
 };
 
 struct SessionStoreOptions {
-  std::string dir;                           // empty: in memory only
+  std::string dir;                                // empty: in memory only
   absl::Duration ttl = absl::InfiniteDuration();  // idle time before eviction
   int max_sessions = 1000;
   std::int64_t max_total_cells = 200'000'000;  // over all sessions' maps

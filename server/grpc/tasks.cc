@@ -62,10 +62,10 @@ grpc::Status RunTranslation(ServiceEnv& env, RpcCall& call,
     return grpc::Status(grpc::StatusCode::UNAVAILABLE, env.llm_unavailable);
   }
   if (static_cast<int>(request.instruction.size()) > env.config.max_instruction_bytes) {
-    return grpc::Status(grpc::StatusCode::RESOURCE_EXHAUSTED,
-                        absl::StrCat("instruction of ", request.instruction.size(),
-                                     " bytes exceeds the limit of ",
-                                     env.config.max_instruction_bytes));
+    return grpc::Status(
+        grpc::StatusCode::RESOURCE_EXHAUSTED,
+        absl::StrCat("instruction of ", request.instruction.size(), " bytes exceeds the limit of ",
+                     env.config.max_instruction_bytes));
   }
   if (request.instruction.empty()) {
     return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, "instruction is empty");
@@ -124,10 +124,10 @@ grpc::Status ResolveTask(ServiceEnv& env, RpcCall& call, const SessionMap& map,
     case S::kUnsatisfiable:
       return InfeasibleStatus(result.message, result.formula_spot);
     default:
-      return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
-                          absl::StrCat("instruction could not be translated (",
-                                       std::string(translate::StatusName(result.status)), "): ",
-                                       result.message));
+      return grpc::Status(
+          grpc::StatusCode::INVALID_ARGUMENT,
+          absl::StrCat("instruction could not be translated (",
+                       std::string(translate::StatusName(result.status)), "): ", result.message));
   }
 }
 

@@ -15,7 +15,7 @@ namespace {
 
 using Stream = grpc::ClientReaderWriter<pb::ExecuteRequest, pb::ExecuteUpdate>;
 
-struct Run {
+struct RunResult {
   std::vector<pb::ExecuteUpdate> updates;
   grpc::Status status;
 };
@@ -54,7 +54,7 @@ class Follower {
   // Pure pursuit at `speed` m per pose along the latest waypoints, or towards `override`
   // when given. Returns once the task ended or `max_poses` were sent.
   template <typename Disturb>
-  Run Drive(int max_poses, Disturb disturb, double speed = 0.2) {
+  RunResult Drive(int max_poses, Disturb disturb, double speed = 0.2) {
     SendPose();
     {
       // Wait for the first plan before moving.
@@ -76,7 +76,7 @@ class Follower {
     }
     stream_->WritesDone();
     reader_.join();
-    Run run;
+    RunResult run;
     run.status = stream_->Finish();
     run.updates = updates_;
     return run;
@@ -119,7 +119,7 @@ class Follower {
   double x_, y_, t_ = 0;
 };
 
-int Count(const Run& run, pb::ExecuteEvent e) {
+int Count(const RunResult& run, pb::ExecuteEvent e) {
   int n = 0;
   for (const auto& u : run.updates) n += u.event() == e;
   return n;
@@ -135,7 +135,9 @@ pb::ExecuteStart StartFor(const std::string& session, const std::string& formula
 
 class ServerExecute : public ::testing::Test {
  protected:
-  void SetUp() override { server_ = std::make_unique<Server>(dir_, ServerOptions{.with_llm = false}); }
+  void SetUp() override {
+    server_ = std::make_unique<Server>(dir_, ServerOptions{.with_llm = false});
+  }
   TempDir dir_;
   std::unique_ptr<Server> server_;
 };
@@ -143,7 +145,7 @@ class ServerExecute : public ::testing::Test {
 TEST_F(ServerExecute, FollowingThePlanCompletesTheTask) {
   const std::string id = NewRoomSession(server_->stub(), RoomMap());
   Follower robot(server_->stub(), StartFor(id, "F (dock & F goal) & G !hazard"), 2.5, 2.5);
-  Run run = robot.Drive(2000, [](int, double&, double&) { return false; });
+  RunResult run = robot.Drive(2000, [](int, double&, double&) { return false; });
   ASSERT_TRUE(run.status.ok()) << run.status.error_message();
   ASSERT_FALSE(run.updates.empty());
   EXPECT_EQ(run.updates.front().event(), pb::EXECUTE_EVENT_PLAN);
@@ -173,7 +175,7 @@ TEST_F(ServerExecute, ForcedDeviationTriggersAReplan) {
   const std::string id = NewRoomSession(server_->stub(), RoomMap());
   Follower robot(server_->stub(), StartFor(id, "F goal & G !hazard"), 2.5, 2.5);
   bool pushed = false;
-  Run run = robot.Drive(3000, [&](int step, double& x, double& y) {
+  RunResult run = robot.Drive(3000, [&](int step, double& x, double& y) {
     if (step == 10 && !pushed) {  // a shove: 4 m sideways, onto a safe cell
       pushed = true;
       x = 4.5;
@@ -199,7 +201,7 @@ TEST_F(ServerExecute, MapChangeMidRunReplansAroundTheNewObstacle) {
   const std::string id = NewRoomSession(server_->stub(), RoomMap({}));
   Follower robot(server_->stub(), StartFor(id, "F goal & G !hazard"), 2.5, 5.5);
   bool changed = false;
-  Run run = robot.Drive(3000, [&](int step, double&, double&) {
+  RunResult run = robot.Drive(3000, [&](int step, double&, double&) {
     if (step == 5 && !changed) {
       changed = true;
       pb::UploadMapRequest up;
@@ -227,7 +229,7 @@ TEST_F(ServerExecute, DrivingThroughTheForbiddenAreaIsAViolation) {
   const std::string id = NewRoomSession(server_->stub(), RoomMap());
   Follower robot(server_->stub(), StartFor(id, "F goal & G !hazard"), 2.5, 5.5);
   // Ignore the plan: straight east along y = 5.5, through the hazard cell (10, 5).
-  Run run = robot.Drive(3000, [](int, double& x, double&) {
+  RunResult run = robot.Drive(3000, [](int, double& x, double&) {
     x += 0.2;
     return true;
   });

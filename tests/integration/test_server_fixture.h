@@ -51,9 +51,8 @@ class TempDir {
 // A 20 x 10 room, 1 m cells. Classes: free, wall (the border), hazard (traversable, radius 0,
 // the cells of `hazard_cells`). Objects: goal at (17, 5), dock at (2, 7), radius 0.
 // Propositions in map order: hazard, goal, dock (so object_1 = hazard, object_2 = goal).
-inline std::string RoomMap(const std::vector<std::pair<int, int>>& hazard_cells = {{10, 4},
-                                                                                  {10, 5},
-                                                                                  {10, 6}}) {
+inline std::string RoomMap(const std::vector<std::pair<int, int>>& hazard_cells = {
+                               {10, 4}, {10, 5}, {10, 6}}) {
   const int w = 20, h = 10;
   std::vector<int> cells(w * h, 0);
   for (int r = 0; r < h; ++r) {
@@ -83,6 +82,9 @@ inline std::string RoomFixtures() {
 )";
 }
 
+// Tests write ServerOptions{.with_llm = false, .flags = {...}}; GCC 12 warns about the
+// designated fields left to their default member initializers, which is the intent here.
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
 struct ServerOptions {
   bool with_llm = true;
   std::vector<std::string> flags;  // extra ltlcg-server flags
@@ -95,9 +97,8 @@ class Server {
   explicit Server(const TempDir& dir, ServerOptions options = {}) : dir_(dir), options_(options) {
     if (options_.with_llm) {
       const std::string fixtures = dir.File("fixtures.jsonl", RoomFixtures());
-      auto llm = testing::Process::Start(
-          {{Bin("ltlcg-mock-llm"), "--port", "0", "--fixtures", fixtures, "--log",
-            dir.path() + "/llm-log.jsonl"}});
+      auto llm = testing::Process::Start({{Bin("ltlcg-mock-llm"), "--port", "0", "--fixtures",
+                                           fixtures, "--log", dir.path() + "/llm-log.jsonl"}});
       EXPECT_TRUE(llm.ok()) << llm.status();
       if (!llm.ok()) return;
       llm_ = std::move(*llm);
@@ -109,10 +110,17 @@ class Server {
   }
 
   void Start() {
-    std::vector<std::string> args = {Bin("ltlcg-server"), "--listen", "127.0.0.1:0",
-                                     "--metrics_listen", "127.0.0.1:0", "--prompt_dir",
+    std::vector<std::string> args = {Bin("ltlcg-server"),
+                                     "--listen",
+                                     "127.0.0.1:0",
+                                     "--metrics_listen",
+                                     "127.0.0.1:0",
+                                     "--prompt_dir",
                                      std::string(LTLCG_SOURCE_DIR) + "/prompts",
-                                     "--llm_max_attempts", "2", "--llm_initial_backoff", "10ms"};
+                                     "--llm_max_attempts",
+                                     "2",
+                                     "--llm_initial_backoff",
+                                     "10ms"};
     if (options_.with_llm) {
       args.push_back("--llm_url");
       args.push_back(absl::StrCat("http://127.0.0.1:", llm_port_, "/v1"));
@@ -132,8 +140,8 @@ class Server {
     auto m = server_->WaitForLine(R"(metrics listening on 127\.0\.0\.1:([0-9]+))", 10s);
     ASSERT_TRUE(m.ok()) << m.status();
     metrics_port_ = std::stoi((*m)[1]);
-    channel_ = grpc::CreateChannel(absl::StrCat("127.0.0.1:", port_),
-                                   grpc::InsecureChannelCredentials());
+    channel_ =
+        grpc::CreateChannel(absl::StrCat("127.0.0.1:", port_), grpc::InsecureChannelCredentials());
     stub_ = pb::PlannerService::NewStub(channel_);
   }
 

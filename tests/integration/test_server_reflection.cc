@@ -61,7 +61,8 @@ class ReflectionClient {
     grpc::ClientContext ctx;
     ctx.set_deadline(std::chrono::system_clock::now() + 10s);
     grpc::CompletionQueue cq;
-    auto call = stub_.PrepareCall(&ctx, "/grpc.reflection.v1alpha.ServerReflection/ServerReflectionInfo", &cq);
+    auto call = stub_.PrepareCall(
+        &ctx, "/grpc.reflection.v1alpha.ServerReflection/ServerReflectionInfo", &cq);
     call->StartCall(reinterpret_cast<void*>(1));
     EXPECT_TRUE(Await(cq, reinterpret_cast<void*>(1)));
     call->Write(FromBytes(Field(field, value)), reinterpret_cast<void*>(2));
@@ -186,10 +187,10 @@ TEST(ServerReflection, ListsDescribesAndCallsWithoutProtoFiles) {
   ASSERT_NE(planner, nullptr);
   std::vector<std::string> methods;
   for (int i = 0; i < planner->method_count(); ++i) methods.push_back(planner->method(i)->name());
-  EXPECT_EQ(methods, (std::vector<std::string>{"CreateSession", "GetSession", "ListSessions",
-                                               "DeleteSession", "UploadMap", "UploadMapStream",
-                                               "StreamPointCloud", "Translate", "Plan",
-                                               "Execute"}));
+  EXPECT_EQ(methods,
+            (std::vector<std::string>{"CreateSession", "GetSession", "ListSessions",
+                                      "DeleteSession", "UploadMap", "UploadMapStream",
+                                      "StreamPointCloud", "Translate", "Plan", "Execute"}));
   EXPECT_TRUE(planner->FindMethodByName("Execute")->client_streaming());
   EXPECT_TRUE(planner->FindMethodByName("Execute")->server_streaming());
   ASSERT_NE(pool.FindMessageTypeByName("ltlcodegen.v1.PlanDiagnosis"), nullptr);
@@ -202,10 +203,10 @@ TEST(ServerReflection, ListsDescribesAndCallsWithoutProtoFiles) {
   st = CallJson(server.channel(), pool, "grpc.health.v1.Health.Check",
                 R"({"service":"ltlcodegen.v1.PlannerService"})", &out);
   EXPECT_TRUE(st.ok());
-  EXPECT_EQ(CallJson(server.channel(), pool, "grpc.health.v1.Health.Check",
-                     R"({"service":"nope"})", &out)
-                .error_code(),
-            grpc::StatusCode::NOT_FOUND);
+  EXPECT_EQ(
+      CallJson(server.channel(), pool, "grpc.health.v1.Health.Check", R"({"service":"nope"})", &out)
+          .error_code(),
+      grpc::StatusCode::NOT_FOUND);
   // The planner needs the token: a JSON call without it is UNAUTHENTICATED.
   EXPECT_EQ(CallJson(server.channel(), pool, "ltlcodegen.v1.PlannerService.CreateSession",
                      R"({"name":"x"})", &out)

@@ -10,9 +10,9 @@ class ServerRpcs : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new TempDir();
-    server_ = new Server(*dir_, {.flags = {"--max_map_cells", "5000", "--max_formula_nodes", "50",
-                                           "--max_instruction_bytes", "200",
-                                           "--max_message_bytes", "1048576"}});
+    server_ = new Server(
+        *dir_, {.flags = {"--max_map_cells", "5000", "--max_formula_nodes", "50",
+                          "--max_instruction_bytes", "200", "--max_message_bytes", "1048576"}});
   }
   static void TearDownTestSuite() {
     delete server_;
@@ -53,8 +53,7 @@ TEST_F(ServerRpcs, SessionLifecycle) {
   pb::DeleteSessionResponse dr;
   ASSERT_TRUE(stub().DeleteSession(Ctx().get(), del, &dr).ok());
   EXPECT_EQ(stub().GetSession(Ctx().get(), get, &got).error_code(), grpc::StatusCode::NOT_FOUND);
-  EXPECT_EQ(stub().DeleteSession(Ctx().get(), del, &dr).error_code(),
-            grpc::StatusCode::NOT_FOUND);
+  EXPECT_EQ(stub().DeleteSession(Ctx().get(), del, &dr).error_code(), grpc::StatusCode::NOT_FOUND);
   create.set_safety_margin_m(-1);
   EXPECT_EQ(stub().CreateSession(Ctx().get(), create, &s).error_code(),
             grpc::StatusCode::INVALID_ARGUMENT);
@@ -78,7 +77,8 @@ TEST_F(ServerRpcs, UploadMapValidatesAndReportsTheMap) {
   pb::UploadMapRequest up;
   pb::UploadMapResponse resp;
   up.set_session_id(id);
-  up.set_grid_json(R"({"resolution":1,"width":2,"height":2,"classes":[{"id":0,"name":"free"}],"cells":[0,0,0]})");
+  up.set_grid_json(
+      R"({"resolution":1,"width":2,"height":2,"classes":[{"id":0,"name":"free"}],"cells":[0,0,0]})");
   grpc::Status st = stub().UploadMap(Ctx().get(), up, &resp);
   EXPECT_EQ(st.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
   EXPECT_NE(st.error_message().find("cells"), std::string::npos) << st.error_message();
@@ -86,7 +86,8 @@ TEST_F(ServerRpcs, UploadMapValidatesAndReportsTheMap) {
   EXPECT_EQ(stub().UploadMap(Ctx().get(), up, &resp).error_code(),
             grpc::StatusCode::INVALID_ARGUMENT);
   // Over --max_map_cells (5000).
-  up.set_grid_json(R"({"resolution":1,"width":100,"height":100,"classes":[{"id":0,"name":"free"}],"cells":[]})");
+  up.set_grid_json(
+      R"({"resolution":1,"width":100,"height":100,"classes":[{"id":0,"name":"free"}],"cells":[]})");
   EXPECT_EQ(stub().UploadMap(Ctx().get(), up, &resp).error_code(),
             grpc::StatusCode::RESOURCE_EXHAUSTED);
   // Nothing changed.
@@ -214,11 +215,9 @@ TEST_F(ServerRpcs, PlanErrors) {
 
   req.set_formula("F goal");
   req.mutable_start()->mutable_cell()->set_col(200);
-  EXPECT_EQ(stub().Plan(Ctx().get(), req, &resp).error_code(),
-            grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_EQ(stub().Plan(Ctx().get(), req, &resp).error_code(), grpc::StatusCode::INVALID_ARGUMENT);
   req.clear_start();
-  EXPECT_EQ(stub().Plan(Ctx().get(), req, &resp).error_code(),
-            grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_EQ(stub().Plan(Ctx().get(), req, &resp).error_code(), grpc::StatusCode::INVALID_ARGUMENT);
 
   pb::Session empty;
   ASSERT_TRUE(stub().CreateSession(Ctx().get(), {}, &empty).ok());

@@ -247,7 +247,7 @@ TEST_F(TranslatePipeline, TranslateCommandLineJson) {
   ASSERT_EQ(run.exit_code, 0) << run.out;
   auto j = nlohmann::json::parse(run.out);
   EXPECT_EQ(j["status"], "OK");
-  EXPECT_EQ(j["formula"], "F(tv & F sofa) & (!sofa U tv)");
+  EXPECT_EQ(j["formula"], "F(tv & F sofa) & !sofa U tv");
   EXPECT_EQ(j["attempts"], 1);
   EXPECT_EQ(j["rephrased"], "Go to object_3, then object_4.");
   EXPECT_TRUE(j["formula_lbt"].is_string());

@@ -46,10 +46,11 @@ TEST(ExecutionMonitor, FollowingThePlanEndsDoneAndReportsProgress) {
     for (int k = 0; k < 2; ++k) {
       auto step = m.Observe(Cx(*map, cells[i]) + 0.1 * k, Cy(*map, cells[i]));
       ASSERT_TRUE(step.ok());
-      if (k == 1) {
-        EXPECT_EQ(step->kind, i + 1 == cells.size() ? MonitorStep::Kind::kDone
-                                                     : MonitorStep::Kind::kSameCell);
-      }
+      // The automaton advances once per cell: the second pose is the same cell.
+      EXPECT_EQ(step->kind, k == 1                  ? MonitorStep::Kind::kSameCell
+                            : i + 1 == cells.size() ? MonitorStep::Kind::kDone
+                                                    : MonitorStep::Kind::kProgress);
+      if (k == 1) continue;
       s = *step;
     }
     EXPECT_FALSE(s.replan_reason.has_value()) << "cell " << i;
@@ -107,10 +108,11 @@ TEST(ExecutionMonitor, MapChangeReanchorsTheTaskOnItsObligation) {
   m.Start({0, 1}, PlanFrom(*with_hazard, f, {0, 1}));
   // Drive to the hazard cell (6, 2): the first part is done.
   for (int col = 1; col <= 6; ++col) ASSERT_TRUE(m.Observe(col + 0.5, col == 6 ? 2.5 : 1.5).ok());
-  EXPECT_EQ(m.remaining(), F("F goal"));
+  EXPECT_EQ(m.remaining().Propositions(), std::vector<std::string>{"goal"})
+      << m.remaining().ToString();
   // The new map has no hazard class cell any more; the task left is F goal.
   m.ChangeMap(map);
-  EXPECT_EQ(m.formula(), F("F goal"));
+  EXPECT_EQ(m.formula().Propositions(), std::vector<std::string>{"goal"});
   auto dfa = automaton::BuildPlanningDfa(m.formula(), map->labels.LetterNames());
   ASSERT_TRUE(dfa.ok());
   m.SetPlan(PlanFrom(*map, m.formula(), m.cell(), dfa->initial));

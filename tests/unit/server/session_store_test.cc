@@ -18,7 +18,7 @@ using testing::Prepare;
 using testing::RoomJson;
 
 absl::StatusOr<std::shared_ptr<const plan::PreparedMap>> Loader(const std::string& json,
-                                                                 double margin) {
+                                                                double margin) {
   auto grid = map::ParseMapJson(json);
   if (!grid.ok()) return grid.status();
   return plan::PrepareMap(std::make_shared<const map::SemanticGrid>(std::move(*grid)), margin);

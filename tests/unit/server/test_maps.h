@@ -20,19 +20,17 @@ inline std::string RoomJson(int width, int height, int goal_col, int goal_row, i
                             int hazard_row = -1) {
   std::vector<int> cells(width * height, 0);
   if (hazard_col >= 0) cells[hazard_row * width + hazard_col] = 2;
-  return absl::StrCat(
-      R"({"resolution":1,"origin":{"x":0,"y":0},"width":)", width, R"(,"height":)", height,
-      R"(,"classes":[{"id":0,"name":"free","traversable":true},)",
-      R"({"id":2,"name":"hazard","traversable":true,"radius":0}],"cells":[)",
-      absl::StrJoin(cells, ","), R"(],"objects":[{"name":"goal","cells":[{"col":)", goal_col,
-      R"(,"row":)", goal_row, R"(}],"radius":0}]})");
+  return absl::StrCat(R"({"resolution":1,"origin":{"x":0,"y":0},"width":)", width, R"(,"height":)",
+                      height, R"(,"classes":[{"id":0,"name":"free","traversable":true},)",
+                      R"({"id":2,"name":"hazard","traversable":true,"radius":0}],"cells":[)",
+                      absl::StrJoin(cells, ","), R"(],"objects":[{"name":"goal","cells":[{"col":)",
+                      goal_col, R"(,"row":)", goal_row, R"(}],"radius":0}]})");
 }
 
 inline std::shared_ptr<const plan::PreparedMap> Prepare(const std::string& json) {
   auto grid = map::ParseMapJson(json);
   EXPECT_TRUE(grid.ok()) << grid.status();
-  auto prepared =
-      plan::PrepareMap(std::make_shared<const map::SemanticGrid>(std::move(*grid)), 0);
+  auto prepared = plan::PrepareMap(std::make_shared<const map::SemanticGrid>(std::move(*grid)), 0);
   EXPECT_TRUE(prepared.ok()) << prepared.status();
   return *prepared;
 }
