@@ -51,20 +51,23 @@ TEST(TranslationScoring, MeanStdAndParallelFor) {
   EXPECT_NEAR(m.std, 1.118033988749895, 1e-12);
   std::vector<int> hit(50, 0);
   int last_done = 0;
-  ParallelFor(50, 4, [&](int i) { ++hit[i]; }, [&](int done) { last_done = done; });
+  ParallelFor(
+      50, 4, [&](int i) { ++hit[i]; }, [&](int done) { last_done = done; });
   for (int h : hit) EXPECT_EQ(h, 1);
   EXPECT_EQ(last_done, 50);
 }
 
 TEST(Tiers, LoadValidatesEveryLine) {
-  auto good = LoadTierCases(TempFile("good.jsonl",
-                                     "{\"tier\":1,\"instruction\":\"Visit the chair\","
-                                     "\"objects\":[\"chair\",\"tv\"],\"reference\":\"F chair\"}\n"));
+  auto good =
+      LoadTierCases(TempFile("good.jsonl",
+                             "{\"tier\":1,\"instruction\":\"Visit the chair\","
+                             "\"objects\":[\"chair\",\"tv\"],\"reference\":\"F chair\"}\n"));
   ASSERT_TRUE(good.ok()) << good.status();
   EXPECT_EQ((*good)[0].objects.size(), 2u);
-  auto bad_ref = LoadTierCases(TempFile(
-      "bad.jsonl", "\n{\"tier\":2,\"instruction\":\"x\",\"objects\":[\"chair\"],"
-                   "\"reference\":\"F lamp\"}\n"));
+  auto bad_ref =
+      LoadTierCases(TempFile("bad.jsonl",
+                             "\n{\"tier\":2,\"instruction\":\"x\",\"objects\":[\"chair\"],"
+                             "\"reference\":\"F lamp\"}\n"));
   ASSERT_FALSE(bad_ref.ok());
   EXPECT_THAT(bad_ref.status().message(), HasSubstr("bad.jsonl:2"));
   EXPECT_THAT(bad_ref.status().message(), HasSubstr("'lamp'"));
@@ -80,10 +83,11 @@ TEST(Tiers, ReportPerTier) {
     if (translate::testing::IsObjectPrompt(r)) {
       return translate::testing::Rephrase(translate::testing::InputText(p), objects);
     }
-    if (p.find("Visit object_1") != std::string::npos) {
+    const std::string question = p.substr(p.rfind("def question():"));
+    if (question.find("Visit object_1") != std::string::npos) {
       return std::string("def question():\n    return ltl_eventually(ap(\"object_1\"))\n");
     }
-    if (p.find("Avoid object_2") != std::string::npos) {
+    if (question.find("Avoid object_2") != std::string::npos) {
       return std::string("no code at all");  // syntactic failure after the retries
     }
     return std::string("def question():\n    return ltl_eventually(ap(\"object_2\"))\n");
@@ -127,11 +131,10 @@ TEST(Eng2Ltl, DatasetPropositionsMapToThePromptObjects) {
 }
 
 TEST(Eng2Ltl, ScoresAgainstRawLtlWithMappedPropositions) {
-  const fs::path golden = TempFile(
-      "data/cleanup/golden.jsonl",
-      "{\"natural\":\"go to the blue room\",\"raw_ltl\":\"F B\"}\n"
-      "{\"natural\":\"go to the chair room\",\"raw_ltl\":\"F X\"}\n"
-      "{\"natural\":\"go to the red room\",\"raw_ltl\":\"F R\"}\n");
+  const fs::path golden = TempFile("data/cleanup/golden.jsonl",
+                                   "{\"natural\":\"go to the blue room\",\"raw_ltl\":\"F B\"}\n"
+                                   "{\"natural\":\"go to the chair room\",\"raw_ltl\":\"F X\"}\n"
+                                   "{\"natural\":\"go to the red room\",\"raw_ltl\":\"F R\"}\n");
   auto backend = std::make_shared<llm::ScriptedBackend>();
   const auto objects = (*translate::testing::RepoPrompts()->Domain("cleanup"))->objects;
   backend->SetResponder([&](const llm::ChatRequest& r) -> absl::StatusOr<std::string> {
