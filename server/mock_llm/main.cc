@@ -2,7 +2,7 @@
 // It runs no model: it replays the canned replies and faults of a fixture file (fixtures.h) so
 // that integration tests and the offline demo exercise the real HTTP client path.
 //
-//   ltlcg-mock-llm --port P --fixtures FILE.jsonl [--log FILE.jsonl] [--threads N]
+//   ltlcg-mock-llm --port P --fixtures FILE.jsonl [--log FILE.jsonl] [--threads N] [--bind ADDR]
 //
 // Binds 127.0.0.1 only. Prints "listening on 127.0.0.1:PORT ..." on stdout once it accepts
 // connections (--port 0 picks a free port). SIGTERM / SIGINT: clean shutdown, exit 0.
@@ -35,7 +35,7 @@ using ltlcg::mock_llm::FixtureSet;
 constexpr const char* kUsage =
     R"(ltlcg-mock-llm: a TEST / OFFLINE-DEMO fake LLM server (no model; replays fixtures)
 
-usage: ltlcg-mock-llm --port P --fixtures FILE.jsonl [--log FILE.jsonl] [--threads N]
+usage: ltlcg-mock-llm --port P --fixtures FILE.jsonl [--log FILE.jsonl] [--threads N] [--bind ADDR]
 
 Serves POST /v1/chat/completions (OpenAI format; also Azure's
 /openai/deployments/NAME/chat/completions) on 127.0.0.1:P; --port 0 picks a free port.
@@ -54,6 +54,9 @@ Fixture lines: {"match":["substring",...],"responses":[...]}
 
 struct Flags {
   int port = -1;
+  // Loopback by default: the mock is a test tool. Containers (deploy/docker-compose.yml) need
+  // --bind 0.0.0.0 so the server container can reach it.
+  std::string bind = "127.0.0.1";
   std::string fixtures, log;
   int threads = 256;
 };
@@ -85,6 +88,8 @@ std::optional<Flags> ParseFlags(int argc, char** argv, int* exit_code) {
     } else if (arg == "--threads" && absl::SimpleAtoi(value, &number) && number >= 1 &&
                number <= 4096) {
       f.threads = number;
+    } else if (arg == "--bind") {
+      f.bind = value;
     } else if (arg == "--fixtures") {
       f.fixtures = value;
     } else if (arg == "--log") {
@@ -279,12 +284,12 @@ int main(int argc, char** argv) {
 
   int port = flags->port;
   if (port == 0) {
-    port = server.bind_to_any_port("127.0.0.1");
-  } else if (!server.bind_to_port("127.0.0.1", port)) {
+    port = server.bind_to_any_port(flags->bind);
+  } else if (!server.bind_to_port(flags->bind, port)) {
     port = -1;
   }
   if (port <= 0) {
-    std::cerr << "ltlcg-mock-llm: cannot bind 127.0.0.1:" << flags->port << "\n";
+    std::cerr << "ltlcg-mock-llm: cannot bind " << flags->bind << ":" << flags->port << "\n";
     return 1;
   }
   // httplib listens with a backlog of 5; a burst of 100+ clients needs more, and listen() on a
@@ -297,7 +302,7 @@ int main(int argc, char** argv) {
     shutdown.Begin();
     server.stop();
   });
-  std::cout << "listening on 127.0.0.1:" << port
+  std::cout << "listening on " << flags->bind << ":" << port
             << " (ltlcg-mock-llm: TEST/OFFLINE-DEMO fake LLM replaying " << fixtures->size()
             << " fixture lines from " << flags->fixtures << ")" << std::endl;
   const bool ok = server.listen_after_bind();

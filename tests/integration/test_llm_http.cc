@@ -391,7 +391,7 @@ TEST(MockLlmCli, SigtermExitsCleanlyEvenWithADelayedReplyInFlight) {
   std::ofstream(path) << R"({"match":[],"responses":[{"delay_ms":30000,"content":"x"}]})"
                       << "\n";
   auto p = Process::Start({.args = {std::string(LTLCG_BIN_DIR) + "/ltlcg-mock-llm", "--port", "0",
-                                    "--fixtures", path}});
+                                    "--fixtures", path, "--threads", "8"}});
   ASSERT_TRUE(p.ok()) << p.status();
   auto port = (*p)->WaitForListeningPort(std::chrono::seconds(10));
   ASSERT_TRUE(port.ok()) << port.status();
