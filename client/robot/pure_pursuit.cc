@@ -44,22 +44,20 @@ double PurePursuit::DistanceToPath(const Point2& p) const {
 
 Point2 PurePursuit::LookaheadPoint(const Point2& p) {
   if (path_.size() == 1) return path_[0];
-  // Advance the segment while the next one is at least as close: progress never goes back.
-  auto dist_to = [&](std::size_t i) {
-    return Dist(p, Lerp(path_[i], path_[i + 1], Project(p, path_[i], path_[i + 1])));
-  };
-  while (segment_ + 2 < path_.size() && dist_to(segment_ + 1) <= dist_to(segment_)) ++segment_;
-  // Walk `lookahead` metres from the projection.
-  const double t = Project(p, path_[segment_], path_[segment_ + 1]);
-  Point2 from = Lerp(path_[segment_], path_[segment_ + 1], t);
-  double left = params_.lookahead_m;
-  for (std::size_t i = segment_; i + 1 < path_.size(); ++i) {
-    const double len = Dist(from, path_[i + 1]);
-    if (len >= left) return Lerp(from, path_[i + 1], len > 0 ? left / len : 0);
-    left -= len;
-    from = path_[i + 1];
+  // Waypoints are reached in order and never skipped, and the look-ahead point never leaves the
+  // current segment: the planner checked safety and the task's word only along the segments,
+  // so cutting a corner (or jumping to a later segment that passes nearby, as at a reversal)
+  // could leave the safe corridor or miss the label the task needs.
+  while (segment_ + 2 < path_.size() && (Dist(p, path_[segment_ + 1]) <= params_.goal_tolerance_m ||
+                                         Project(p, path_[segment_], path_[segment_ + 1]) >= 1.0)) {
+    ++segment_;
   }
-  return path_.back();
+  const Point2& a = path_[segment_];
+  const Point2& b = path_[segment_ + 1];
+  const Point2 from = Lerp(a, b, Project(p, a, b));
+  const double left = Dist(from, b);
+  if (left <= params_.lookahead_m) return b;
+  return Lerp(from, b, params_.lookahead_m / left);
 }
 
 VelocityCommand PurePursuit::Step(const Pose2& pose) {
