@@ -9,7 +9,7 @@
 # LTLCG_LLM_MODEL, OPENAI_API_KEY) to use a real OpenAI-compatible endpoint instead.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-instruction=${LTLCG_DEMO_INSTRUCTION:-"Go to the kitchen, then watch tv, and always avoid the chairs."}
+instruction=${LTLCG_DEMO_INSTRUCTION:-"Go to the kitchen, then sit on the sofa, and never touch the chairs."}
 out=out/demo
 bin=build/bin
 
