@@ -82,7 +82,11 @@ VelocityCommand PurePursuit::Step(const Pose2& pose) {
   // Arc through the target: curvature = 2 sin(alpha) / L, L = distance to the target.
   const double l = std::max(std::hypot(dx, dy), 1e-6);
   const double curvature = 2 * std::sin(heading_error) / l;
-  double v = std::min(params_.max_v, params_.slowdown_gain * to_goal);
+  // Slow down for the goal only on the last segment: a path may pass its own goal earlier
+  // (e.g. a round trip), and the straight-line distance to it says nothing there.
+  const bool last_segment = segment_ + 2 >= path_.size();
+  double v =
+      last_segment ? std::min(params_.max_v, params_.slowdown_gain * to_goal) : params_.max_v;
   // Respect max_w by slowing down along the same arc (the curvature is kept).
   if (std::fabs(curvature * v) > w_max) v = w_max / std::fabs(curvature);
   return {v, curvature * v};
