@@ -12,41 +12,15 @@
 #include "core/ltl/random_formula.h"
 #include "gtest/gtest.h"
 #include "tests/unit/automaton/test_util.h"
+#include "tests/unit/common/semantics_examples.h"
 
 namespace ltlcg::automaton {
 namespace {
 
 using testing::Parse;
 
-struct Example {
-  const char* formula;
-  const char* word;
-  bool accept;
-};
-
-// The table of semantics.md, verbatim.
-constexpr Example kExamples[] = {
-    {"F a", "b;a", true},
-    {"F a", "b;b", false},
-    {"!b U a", "b;a", false},
-    {"!b U a", ";a", true},
-    {"F a & G !b", ";a", true},
-    {"F a & G !b", ";a;b", false},
-    {"F(a & F b)", "b;a", false},
-    {"F(a & F b)", "a,b", true},
-    {"F(a & F b)", "a;;b", true},
-    {"G F a", "b;a", true},
-    {"F G a", "a;b", false},
-    {"X a", "a", true},
-    {"X a", "b;a", true},
-    {"X X a", "b;a", true},
-    {"a U b", "a;a", false},
-    {"G(a -> F b)", "a;b;a", false},
-    {"F(a & X b)", "a;b", true},
-    {"F(a & X b)", "a", false},
-    {"(F a | F b) & G !c", "c;a", false},
-    {"b R a", "a;a", true},
-};
+using Example = ltlcg::testing::SemanticsExample;
+constexpr const auto& kExamples = ltlcg::testing::kSemanticsExamples;
 
 // `word` with every proposition outside `keep` removed (the letters of a full alphabet).
 std::vector<ltl::Letter> Project(const std::vector<ltl::Letter>& word,

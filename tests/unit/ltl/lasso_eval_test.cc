@@ -3,6 +3,7 @@
 #include "absl/strings/str_split.h"
 #include "core/ltl/parser.h"
 #include "gtest/gtest.h"
+#include "tests/unit/common/semantics_examples.h"
 
 namespace ltlcg::ltl {
 namespace {
@@ -28,33 +29,8 @@ std::vector<Letter> Word(std::string_view text) {
 
 // Every example of ../shared/docs/semantics.md.
 TEST(StutteredWord, SemanticsDocumentExamples) {
-  struct Case {
-    const char* formula;
-    const char* word;
-    bool accept;
-  };
-  const Case cases[] = {
-      {"F a", "b;a", true},
-      {"F a", "b;b", false},
-      {"!b U a", "b;a", false},
-      {"!b U a", ";a", true},
-      {"F a & G !b", ";a", true},
-      {"F a & G !b", ";a;b", false},
-      {"F(a & F b)", "b;a", false},
-      {"F(a & F b)", "a,b", true},
-      {"F(a & F b)", "a;;b", true},
-      {"G F a", "b;a", true},
-      {"F G a", "a;b", false},
-      {"X a", "a", true},
-      {"X a", "b;a", true},
-      {"X X a", "b;a", true},
-      {"a U b", "a;a", false},
-      {"G(a -> F b)", "a;b;a", false},
-      {"F(a & X b)", "a;b", true},
-      {"F(a & X b)", "a", false},
-      {"(F a | F b) & G !c", "c;a", false},
-      {"b R a", "a;a", true},
-  };
+  using Case = ltlcg::testing::SemanticsExample;
+  const auto& cases = ltlcg::testing::kSemanticsExamples;
   for (const Case& c : cases) {
     EXPECT_EQ(EvaluateOnStutteredWord(P(c.formula), Word(c.word)), c.accept)
         << c.formula << " on " << c.word;
