@@ -8,7 +8,7 @@ RUN /src/deploy/install-deps.sh
 COPY . /src
 RUN cmake -S /src -B /build -G Ninja -DCMAKE_BUILD_TYPE=Release \
       -DLTLCG_BUILD_TESTS=OFF -DLTLCG_BUILD_BENCHMARKS=OFF \
- && cmake --build /build -j "$(nproc)" \
+ && cmake --build /build -j "$(nproc)" --target ltlcg ltlcg-server ltlcg-mock-llm \
  && mkdir -p /out/bin \
  && cp /build/bin/ltlcg /build/bin/ltlcg-server /build/bin/ltlcg-mock-llm /out/bin/ \
  && strip /out/bin/*

@@ -16,7 +16,7 @@ runtime_packages=(
   ca-certificates
   libgrpc++1.51 libgrpc29 libprotobuf32 libabsl20220623
   liboctomap1.9 libcurl4 libprometheus-cpp-core1.0 libprometheus-cpp-pull1.0
-  libyaml-cpp0.7 zlib1g
+  libyaml-cpp0.7 libcpp-httplib0.11 zlib1g
 )
 build_packages=(
   build-essential cmake ninja-build pkg-config git
