@@ -155,12 +155,35 @@ std::string ToSpot(const Formula& root) {
 std::string ToLbt(const Formula& root) {
   std::string out;
   out.reserve(root.tree_size() * 3);
-  std::vector<const Formula*> stack{&root};
+  // A stack item is the formula f, or, for & and |, the operand range [begin, end) of f. An
+  // n-ary & or | prints as a balanced tree of binary operators (`& & a b & c d`), so the
+  // reader's pending-operator stack grows with log2(n), not n: a long conjunction printed
+  // here re-parses within the same depth limits as the formula it came from.
+  struct Item {
+    const Formula* f;
+    std::size_t begin, end;
+  };
+  std::vector<Item> stack{{&root, 0, root.num_children()}};
   while (!stack.empty()) {
-    const Formula& f = *stack.back();
+    const Item item = stack.back();
     stack.pop_back();
+    const Formula& f = *item.f;
     if (!out.empty()) out.push_back(' ');
     const Op op = f.op();
+    auto kids = f.children();
+    if (op == Op::kAnd || op == Op::kOr) {
+      out.push_back(op == Op::kAnd ? '&' : '|');
+      const std::size_t mid = item.begin + (item.end - item.begin) / 2;
+      const std::size_t halves[2][2] = {{mid, item.end}, {item.begin, mid}};
+      for (const auto& [b, e] : halves) {  // right half first: the stack pops the left first
+        if (e - b == 1) {
+          stack.push_back({&kids[b], 0, kids[b].num_children()});
+        } else {
+          stack.push_back({&f, b, e});
+        }
+      }
+      continue;
+    }
     switch (op) {
       case Op::kTrue:
         out.push_back('t');
@@ -170,14 +193,6 @@ std::string ToLbt(const Formula& root) {
         break;
       case Op::kAp:
         AppendName(f.ap_name(), LbtNeedsQuotes(f.ap_name()), &out);
-        break;
-      case Op::kAnd:
-      case Op::kOr:
-        // k operands: k-1 binary operators leaning left, `& & a b c` = (a & b) & c.
-        for (std::size_t i = 1; i < f.num_children(); ++i) {
-          if (i > 1) out.push_back(' ');
-          out.push_back(op == Op::kAnd ? '&' : '|');
-        }
         break;
       case Op::kImplies:
         out.push_back('i');
@@ -189,8 +204,8 @@ std::string ToLbt(const Formula& root) {
         out.append(OpName(op));
         break;  // ! X F G U R W
     }
-    auto kids = f.children();
-    for (std::size_t i = kids.size(); i-- > 0;) stack.push_back(&kids[i]);
+    for (std::size_t i = kids.size(); i-- > 0;)
+      stack.push_back({&kids[i], 0, kids[i].num_children()});
   }
   return out;
 }

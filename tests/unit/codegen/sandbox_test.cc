@@ -52,7 +52,7 @@ The formula requires object_1 before object_2 while avoiding object_3.)";
   ASSERT_TRUE(out.ok()) << out.status();
   EXPECT_EQ(out->formula, Spot("(!object_2 U object_1) & F object_2 & G !object_3"));
   EXPECT_EQ(out->code.rfind("from ltl_operators import ap # ap(obj)\n", 0), 0u);
-  EXPECT_EQ(ltl::ToLbt(out->formula), "& & U ! object_2 object_1 F object_2 G ! object_3");
+  EXPECT_EQ(ltl::ToLbt(out->formula), "& U ! object_2 object_1 & F object_2 G ! object_3");
 }
 
 TEST(Sandbox, ReversedLoopBuildsNestedSequence) {

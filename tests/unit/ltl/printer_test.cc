@@ -1,5 +1,8 @@
 #include "core/ltl/printer.h"
 
+#include <string>
+#include <vector>
+
 #include "core/ltl/parser.h"
 #include "gtest/gtest.h"
 
@@ -65,8 +68,8 @@ TEST(ToSpot, QuotesNamesThatAreNotPlainIdentifiers) {
 TEST(ToLbt, PrefixForms) {
   EXPECT_EQ(ToLbt(Spot("F(a & F b)")), "F & a F b");
   EXPECT_EQ(ToLbt(Spot("!a U b")), "U ! a b");
-  EXPECT_EQ(ToLbt(Spot("a & b & c")), "& & a b c");
-  EXPECT_EQ(ToLbt(Spot("(a | b | c | d)")), "| | | a b c d");
+  EXPECT_EQ(ToLbt(Spot("a & b & c")), "& a & b c");  // balanced: log2(n) pending operators
+  EXPECT_EQ(ToLbt(Spot("(a | b | c | d)")), "| | a b | c d");
   EXPECT_EQ(ToLbt(Spot("a -> b <-> c")), "i a e b c");
   EXPECT_EQ(ToLbt(Spot("a R b W X c")), "R a W b X c");
   EXPECT_EQ(ToLbt(Formula::True()), "t");
@@ -74,6 +77,30 @@ TEST(ToLbt, PrefixForms) {
   EXPECT_EQ(ToLbt(Formula::And(A("X"), A("t"))), "& \"X\" \"t\"");
   EXPECT_EQ(ToLbt(A("R")), "\"R\"");
   EXPECT_EQ(ToLbt(A("true")), "true");
+}
+
+// A flat conjunction of many more operands than the default depth limit (depth 2) prints, in
+// both syntaxes, to text that parses back under the default limits: the LBT form nests its
+// binary operators as a balanced tree (found by fuzz_ltl_parser: a 20-operand conjunction
+// printed as 19 leading `&` exceeded the formula's own depth + 16).
+TEST(Printers, WideConjunctionRoundTripsWithDefaultLimits) {
+  std::vector<Formula> atoms;
+  for (int i = 0; i < 5000; ++i) atoms.push_back(A("p" + std::to_string(i)));
+  const Formula wide = Formula::And(atoms);
+  ASSERT_EQ(wide.depth(), 2u);
+  ParseOptions lbt;
+  lbt.syntax = Syntax::kLbt;
+  absl::StatusOr<Formula> back = ParseFormula(ToLbt(wide), lbt);
+  ASSERT_TRUE(back.ok()) << back.status();
+  EXPECT_EQ(*back, wide);
+  ParseOptions tight = lbt;  // log2(5000) < 13 pending operators
+  tight.limits.max_depth = 16;
+  EXPECT_TRUE(ParseFormula(ToLbt(wide), tight).ok());
+  ParseOptions spot;
+  spot.syntax = Syntax::kSpot;
+  back = ParseFormula(ToSpot(wide), spot);
+  ASSERT_TRUE(back.ok()) << back.status();
+  EXPECT_EQ(*back, wide);
 }
 
 // A formula exactly at the default depth limit prints to text that parses back under the
