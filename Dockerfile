@@ -1,11 +1,19 @@
 # LTLCodeGen planning service image: a build stage with the full toolchain, and a slim runtime
 # stage with only the shared libraries, a non-root user and a gRPC health check.
 # Both stages install their packages with deploy/install-deps.sh, like the README and CI.
-#   podman build --isolation=chroot --pull=never -t ltlcodegen .   (see deploy/check-image.sh)
+#   podman build --isolation=chroot --pull=never --format docker -t ltlcodegen .
+#   (--format docker keeps the HEALTHCHECK, which OCI images cannot hold; deploy/check-image.sh
+#   builds and tries the image without a Docker engine)
 FROM docker.io/library/debian:bookworm AS build
 COPY deploy/install-deps.sh /src/deploy/install-deps.sh
 RUN /src/deploy/install-deps.sh
-COPY . /src
+# Only what the build reads: edits to docs, deploy scripts, prompts or tests reuse the compiled
+# layer (a full build takes 20-40 minutes on two cores).
+COPY CMakeLists.txt /src/
+COPY proto /src/proto
+COPY core /src/core
+COPY server /src/server
+COPY client /src/client
 RUN cmake -S /src -B /build -G Ninja -DCMAKE_BUILD_TYPE=Release \
       -DLTLCG_BUILD_TESTS=OFF -DLTLCG_BUILD_BENCHMARKS=OFF \
  && cmake --build /build -j "$(nproc)" --target ltlcg ltlcg-server ltlcg-mock-llm \

@@ -5,12 +5,17 @@
 #     docker compose -f deploy/docker-compose.yml --profile offline up
 name: ltlcodegen
 
+# The one image of this repo's Dockerfile. Every service that runs it can also build it, so
+# `--profile offline up` never tries to pull localhost/ltlcodegen from a registry.
+x-ltlcg-image: &ltlcg-image
+  build:
+    context: ..
+    dockerfile: Dockerfile
+  image: localhost/ltlcodegen:latest
+
 services:
   ltlcg-server:
-    build:
-      context: ..
-      dockerfile: Dockerfile
-    image: localhost/ltlcodegen:latest
+    <<: *ltlcg-image
     ports: ["50051:50051", "9464:9464"]
     volumes:
       - sessions:/var/lib/ltlcg/sessions
@@ -29,7 +34,7 @@ services:
     depends_on: [ltlcg-server]
 
   mock-llm:
-    image: localhost/ltlcodegen:latest
+    <<: *ltlcg-image
     profiles: ["offline"]
     entrypoint: ["ltlcg-mock-llm"]
     command: ["--bind", "0.0.0.0", "--port", "8080",
