@@ -77,6 +77,8 @@ class RpcError extends Error {
     this.code = status.code;
     this.codeName = Object.keys(grpc.status).find((k) => grpc.status[k] === status.code);
     this.details = status.details;
+    // google.rpc.Status bytes when the server sent rich error details.
+    this.statusDetails = status.metadata?.get('grpc-status-details-bin')?.[0];
   }
 }
 

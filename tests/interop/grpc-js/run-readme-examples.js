@@ -18,6 +18,8 @@ const { spawn, spawnSync } = require('child_process');
 const fs = require('fs');
 const os = require('os');
 const path = require('path');
+const { fromBinary } = require('@bufbuild/protobuf');
+const { anyUnpack } = require('@bufbuild/protobuf/wkt');
 const { ReflectionClient, RpcError, describe } = require('./reflection-client');
 
 const repo = path.resolve(__dirname, '../../..');
@@ -156,8 +158,31 @@ async function reflectionChecks(target) {
       await client.invoke(`${P}/UploadMap`, [{ sessionId: 'nope', gridJson: '{}' }]);
       check(false, 'UploadMap into an unknown session fails');
     } catch (e) { check(e.codeName === 'NOT_FOUND', `UploadMap into an unknown session: ${e.codeName} (${e.message})`); }
+    await diagnosisCheck(client);
     await executeCheck(client);
   } finally { client.close(); }
+}
+
+// FAILED_PRECONDITION for an infeasible task carries google.rpc.Status details with an
+// ltlcodegen.v1.PlanDiagnosis: both types must be obtainable through reflection alone.
+async function diagnosisCheck(client) {
+  const map = fs.readFileSync(path.join(repo, 'deploy/demo/apartment.json'), 'utf8');
+  const { sessionId } = (await client.invoke(`${P}/CreateSession`, [{ name: 'diagnosis' }]))[0];
+  await client.invoke(`${P}/UploadMap`, [{ sessionId, gridJson: map }]);
+  let err = null;
+  try {
+    await client.invoke(`${P}/Plan`, [{ sessionId, formula: 'F nosuch_object', start: { position: { x: 2, y: 2 } } }]);
+  } catch (e) { err = e; }
+  check(err?.codeName === 'FAILED_PRECONDITION', `Plan of 'F nosuch_object': ${err?.codeName} (${err?.message})`);
+  if (!err?.statusDetails) { check(false, 'FAILED_PRECONDITION carries grpc-status-details-bin'); return; }
+  try {
+    const reg = await client.loadSymbol('google.rpc.Status');
+    const status = fromBinary(reg.getMessage('google.rpc.Status'), err.statusDetails);
+    const unpacked = status.details.map((any) => anyUnpack(any, reg));
+    const diag = unpacked.find((m) => m?.$typeName === 'ltlcodegen.v1.PlanDiagnosis');
+    check(!!diag && /nosuch_object/.test(diag.diagnosis),
+      `status details: google.rpc.Status + ltlcodegen.v1.PlanDiagnosis via reflection ("${diag?.diagnosis?.slice(0, 60)}...")`);
+  } catch (e) { check(false, `status details decode: ${e.message}`); }
 }
 
 // Execute (bidi streaming) through reflection: a robot that drives through the centre of every
