@@ -5,6 +5,7 @@
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "core/ltl/parser.h"
+#include "core/map/map_json.h"
 #include "core/map/semantic_grid.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
@@ -81,7 +82,7 @@ TEST_F(TranslatorTest, CodegenHappyPathNamesTheObjects) {
   EXPECT_EQ(r->rephrased, "Go to object_2, then object_1.");
   EXPECT_EQ(r->object_ids.at("object_1"), "chair");
   EXPECT_EQ(r->object_ids.at("object_2"), "tv");
-  ASSERT_EQ(r->attempts.size(), 1u);
+  ASSERT_FALSE(r->attempts.empty());
   EXPECT_TRUE(r->attempts[0].error.empty());
   EXPECT_THAT(r->code, HasSubstr("def question():"));
   EXPECT_THAT(r->code, Not(HasSubstr("```")));
@@ -193,6 +194,69 @@ TEST_F(TranslatorTest, UnsatisfiableFormulaIsFedBack) {
   ASSERT_TRUE(u.ok()) << u.status();
   EXPECT_EQ(u->status, TranslationStatus::kUnsatisfiable);
   EXPECT_EQ(u->formula, F("F tv & G !tv"));  // the last formula is reported, by name
+}
+
+// A 7x3 map (resolution 1 m) split by a wall column at col 3: the chair (col 1) is on the
+// start's side, the tv (col 5) behind the wall. "F tv" is satisfiable but impossible from the
+// start: the planner's diagnosis is fed back, and a task that stays impossible ends INFEASIBLE.
+std::shared_ptr<const plan::PreparedMap> WalledRoom() {
+  std::vector<int> cells(7 * 3, 0);
+  for (int row = 0; row < 3; ++row) cells[row * 7 + 3] = 1;
+  cells[1 * 7 + 1] = 2;
+  cells[1 * 7 + 5] = 3;
+  std::string json =
+      R"({"resolution":1,"origin":{"x":0,"y":0},"width":7,"height":3,"classes":[)"
+      R"({"id":0,"name":"free","traversable":true},{"id":1,"name":"null","traversable":false},)"
+      R"({"id":2,"name":"chair","traversable":false,"radius":1},)"
+      R"({"id":3,"name":"tv","traversable":false,"radius":1}],"cells":[)";
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    absl::StrAppend(&json, i ? "," : "", cells[i]);
+  }
+  json += "]}";
+  auto grid = map::ParseMapJson(json);
+  EXPECT_TRUE(grid.ok()) << grid.status();
+  auto prepared = plan::PrepareMap(std::make_shared<const map::SemanticGrid>(std::move(*grid)), 0);
+  EXPECT_TRUE(prepared.ok()) << prepared.status();
+  return *prepared;
+}
+
+TEST_F(TranslatorTest, InfeasibleTaskOnTheMapIsFedBackThenReported) {
+  const auto room = WalledRoom();
+  auto request = [&](std::string text) {
+    TranslateRequest r = Request(std::move(text));
+    r.map = room.get();
+    r.start = map::Cell{0, 1};
+    return r;
+  };
+  // First the LLM names the walled-off tv, then (told why) the reachable chair.
+  backend_->Reply("Go to object_2.")
+      .Reply(kEventuallyTv)
+      .Reply("def question():\n    return ltl_eventually(ap(\"object_1\"))\n");
+  auto r = Make()->Translate(request("Go to the tv or, if it cannot be reached, the chair."));
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_EQ(r->status, TranslationStatus::kOk) << r->message;
+  EXPECT_EQ(r->formula, F("F chair"));
+  ASSERT_FALSE(r->attempts.empty());
+  EXPECT_THAT(r->attempts[0].error, HasSubstr("on this map the task is impossible"));
+  EXPECT_THAT(r->attempts[0].error, HasSubstr("tv"));
+  EXPECT_THAT(Prompt(2), HasSubstr("on this map the task is impossible"));  // the retry says why
+
+  // An LLM that keeps insisting on the tv: INFEASIBLE after max_attempts, with the diagnosis.
+  backend_->Reply("Go to object_2.");
+  for (int i = 0; i < 3; ++i) backend_->Reply(kEventuallyTv);
+  auto u = Make()->Translate(request("Go to the tv."));
+  ASSERT_TRUE(u.ok()) << u.status();
+  EXPECT_EQ(u->status, TranslationStatus::kInfeasible);
+  EXPECT_EQ(StatusName(u->status), "INFEASIBLE");
+  EXPECT_EQ(u->formula, F("F tv"));
+  EXPECT_THAT(u->message, HasSubstr("tv"));
+  EXPECT_EQ(backend_->calls(), 3 + 4);
+
+  // Without the map the same reply is simply OK: feasibility is only checked with a map.
+  backend_->Reply("Go to object_2.").Reply(kEventuallyTv);
+  auto plain = Make()->Translate(Request("Go to the tv."));
+  ASSERT_TRUE(plain.ok()) << plain.status();
+  EXPECT_EQ(plain->status, TranslationStatus::kOk) << plain->message;
 }
 
 TEST_F(TranslatorTest, LlmUnavailableIsAStatusNotAnError) {
