@@ -67,7 +67,8 @@ function(ltlcg_executable name)
 endfunction()
 
 add_subdirectory(core)
-if(LTLCG_BUILD_SERVICE AND EXISTS ${PROJECT_SOURCE_DIR}/proto/CMakeLists.txt)
+# The fuzz build needs the proto messages (not gRPC) for the request decoders.
+if((LTLCG_BUILD_SERVICE OR LTLCG_BUILD_FUZZERS) AND EXISTS ${PROJECT_SOURCE_DIR}/proto/CMakeLists.txt)
   add_subdirectory(proto)
 endif()
 add_subdirectory(server)  # always: the mock LLM is needed without the service too

@@ -4,17 +4,22 @@
 # is served from generated code and therefore visible to server reflection, and google.rpc.Status
 # for the error details of FAILED_PRECONDITION.
 #
+# The messages alone (protobuf, no gRPC) are ltlcg_proto_messages: the fuzz build
+# (LTLCG_BUILD_SERVICE=OFF) links only them, to fuzz the request decoders in server/grpc/convert.cc.
+#
 # Debian's gRPC ships no CMake config: gRPC comes from pkg-config (PkgConfig::GRPCPP, GLOBAL so
 # server/ and client/ can link it too).
-pkg_check_modules(GRPCPP REQUIRED IMPORTED_TARGET GLOBAL grpc++)
 pkg_check_modules(PROTOBUF_PC REQUIRED IMPORTED_TARGET GLOBAL protobuf)
 find_program(LTLCG_PROTOC protoc REQUIRED)
-find_program(LTLCG_GRPC_CPP_PLUGIN grpc_cpp_plugin REQUIRED)
-find_library(GRPCPP_REFLECTION_LIBRARY NAMES grpc++_reflection REQUIRED)
-if(NOT TARGET ltlcg::grpc_reflection)
-  add_library(ltlcg::grpc_reflection UNKNOWN IMPORTED GLOBAL)
-  set_target_properties(ltlcg::grpc_reflection PROPERTIES
-    IMPORTED_LOCATION ${GRPCPP_REFLECTION_LIBRARY})
+if(LTLCG_BUILD_SERVICE)
+  pkg_check_modules(GRPCPP REQUIRED IMPORTED_TARGET GLOBAL grpc++)
+  find_program(LTLCG_GRPC_CPP_PLUGIN grpc_cpp_plugin REQUIRED)
+  find_library(GRPCPP_REFLECTION_LIBRARY NAMES grpc++_reflection REQUIRED)
+  if(NOT TARGET ltlcg::grpc_reflection)
+    add_library(ltlcg::grpc_reflection UNKNOWN IMPORTED GLOBAL)
+    set_target_properties(ltlcg::grpc_reflection PROPERTIES
+      IMPORTED_LOCATION ${GRPCPP_REFLECTION_LIBRARY})
+  endif()
 endif()
 find_path(LTLCG_GRPC_PROTO_DIR grpc/health/v1/health.proto
   PATHS /usr/share/grpc-proto /usr/share/grpc /usr/include REQUIRED)
@@ -23,30 +28,41 @@ find_path(LTLCG_PROTOBUF_INCLUDE google/protobuf/timestamp.proto PATHS /usr/incl
 set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/gen)
 file(MAKE_DIRECTORY ${gen_dir})
 
-# ltlcg_generate(OUT_VAR ROOT PROTO_REL): .pb and .grpc.pb sources of ROOT/PROTO_REL.
-function(ltlcg_generate out_var root proto_rel)
+# ltlcg_generate(ROOT PROTO_REL): appends the .pb sources of ROOT/PROTO_REL to message_sources
+# and, with the service, its .grpc.pb sources to service_sources.
+function(ltlcg_generate root proto_rel)
   string(REGEX REPLACE "\\.proto$" "" stem ${proto_rel})
-  set(outputs ${gen_dir}/${stem}.pb.cc ${gen_dir}/${stem}.pb.h
-              ${gen_dir}/${stem}.grpc.pb.cc ${gen_dir}/${stem}.grpc.pb.h)
+  set(messages ${gen_dir}/${stem}.pb.cc ${gen_dir}/${stem}.pb.h)
+  set(outputs ${messages})
+  set(args --cpp_out=${gen_dir})
+  if(LTLCG_BUILD_SERVICE)
+    set(services ${gen_dir}/${stem}.grpc.pb.cc ${gen_dir}/${stem}.grpc.pb.h)
+    list(APPEND outputs ${services})
+    list(APPEND args --grpc_out=${gen_dir} --plugin=protoc-gen-grpc=${LTLCG_GRPC_CPP_PLUGIN})
+    set(service_sources ${service_sources} ${services} PARENT_SCOPE)
+  endif()
   add_custom_command(
     OUTPUT ${outputs}
     COMMAND ${LTLCG_PROTOC}
       -I${CMAKE_CURRENT_SOURCE_DIR} -I${LTLCG_GRPC_PROTO_DIR} -I${LTLCG_PROTOBUF_INCLUDE}
-      --cpp_out=${gen_dir} --grpc_out=${gen_dir}
-      --plugin=protoc-gen-grpc=${LTLCG_GRPC_CPP_PLUGIN}
-      ${root}/${proto_rel}
+      ${args} ${root}/${proto_rel}
     DEPENDS ${root}/${proto_rel}
     COMMENT "protoc ${proto_rel}"
     VERBATIM)
-  set(${out_var} ${${out_var}} ${outputs} PARENT_SCOPE)
+  set(message_sources ${message_sources} ${messages} PARENT_SCOPE)
 endfunction()
 
-set(proto_sources "")
-ltlcg_generate(proto_sources ${CMAKE_CURRENT_SOURCE_DIR} ltlcodegen/v1/planner.proto)
-ltlcg_generate(proto_sources ${CMAKE_CURRENT_SOURCE_DIR} google/rpc/status.proto)
-ltlcg_generate(proto_sources ${LTLCG_GRPC_PROTO_DIR} grpc/health/v1/health.proto)
+set(message_sources "")
+set(service_sources "")
+ltlcg_generate(${CMAKE_CURRENT_SOURCE_DIR} ltlcodegen/v1/planner.proto)
+ltlcg_generate(${CMAKE_CURRENT_SOURCE_DIR} google/rpc/status.proto)
+ltlcg_generate(${LTLCG_GRPC_PROTO_DIR} grpc/health/v1/health.proto)
 
 # Generated code: no -Werror (it is not ours), SYSTEM include so users stay warning-clean.
-add_library(ltlcg_service_proto STATIC ${proto_sources})
-target_include_directories(ltlcg_service_proto SYSTEM PUBLIC ${gen_dir})
-target_link_libraries(ltlcg_service_proto PUBLIC PkgConfig::GRPCPP PkgConfig::PROTOBUF_PC)
+add_library(ltlcg_proto_messages STATIC ${message_sources})
+target_include_directories(ltlcg_proto_messages SYSTEM PUBLIC ${gen_dir})
+target_link_libraries(ltlcg_proto_messages PUBLIC PkgConfig::PROTOBUF_PC)
+if(LTLCG_BUILD_SERVICE)
+  add_library(ltlcg_service_proto STATIC ${service_sources})
+  target_link_libraries(ltlcg_service_proto PUBLIC ltlcg_proto_messages PkgConfig::GRPCPP)
+endif()

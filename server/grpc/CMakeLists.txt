@@ -1,17 +1,28 @@
 # server/grpc: ltlcg-server. The service layer is a library (ltlcg_server_lib) so unit tests
 # link the same code; each RPC group is its own source file, so a change in one RPC recompiles
 # one file, and the generated proto code lives in ltlcg_service_proto (compiled once).
-find_package(prometheus-cpp CONFIG REQUIRED)
 get_property(core_libs GLOBAL PROPERTY LTLCG_CORE_LIBS)
 
+# Proto <-> core conversions: protobuf messages only, no gRPC, so the fuzz build can link them.
+add_library(ltlcg_server_convert STATIC convert.cc)
+target_include_directories(ltlcg_server_convert PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(ltlcg_server_convert PRIVATE ${LTLCG_WARNINGS})
+target_link_libraries(ltlcg_server_convert PUBLIC ltlcg_proto_messages ${core_libs}
+  absl::status absl::statusor absl::strings absl::time)
+if(NOT LTLCG_BUILD_SERVICE)
+  return()
+endif()
+
+find_package(prometheus-cpp CONFIG REQUIRED)
+
 add_library(ltlcg_server_lib STATIC
-  cancel_watcher.cc config.cc convert.cc durable_file.cc execute_monitor.cc health_service.cc
-  metrics.cc rpc_call.cc session_store.cc tasks.cc
+  cancel_watcher.cc config.cc durable_file.cc execute_monitor.cc health_service.cc
+  metrics.cc point_cloud_fusion.cc rpc_call.cc session_store.cc tasks.cc
   rpc_sessions.cc rpc_upload.cc rpc_translate.cc rpc_plan.cc rpc_execute.cc)
 target_include_directories(ltlcg_server_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(ltlcg_server_lib PRIVATE ${LTLCG_WARNINGS})
 target_link_libraries(ltlcg_server_lib PUBLIC
-  ltlcg_service_proto ${core_libs}
+  ltlcg_server_convert ltlcg_service_proto ${core_libs}
   prometheus-cpp::core prometheus-cpp::pull nlohmann_json::nlohmann_json
   absl::flags absl::flags_parse absl::flags_usage absl::flags_reflection absl::status
   absl::statusor absl::strings absl::str_format absl::time absl::synchronization)

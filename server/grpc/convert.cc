@@ -2,8 +2,14 @@
 
 #include <cmath>
 
+#include <algorithm>
+
+#include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
+#include "core/ltl/parser.h"
 #include "core/ltl/printer.h"
+#include "core/map/map_json.h"
+#include "core/map/octomap_import.h"
 #include "google/protobuf/util/time_util.h"
 
 namespace ltlcg::server {
@@ -115,6 +121,139 @@ pb::TranslationStatus StatusToProto(translate::TranslationStatus status) {
 
 plan::Connectivity ConnectivityFromProto(pb::Connectivity c) {
   return c == pb::CONNECTIVITY_4 ? plan::Connectivity::k4 : plan::Connectivity::k8;
+}
+
+namespace {
+
+// core/map reports a map over the cell limit as INVALID_ARGUMENT ("... over the limit of N");
+// the service contract calls limits RESOURCE_EXHAUSTED.
+absl::StatusOr<map::SemanticGrid> LimitsAsResourceExhausted(
+    absl::StatusOr<map::SemanticGrid> grid) {
+  if (!grid.ok() && grid.status().code() == absl::StatusCode::kInvalidArgument &&
+      absl::StrContains(grid.status().message(), "over the limit")) {
+    return absl::ResourceExhaustedError(grid.status().message());
+  }
+  return grid;
+}
+
+}  // namespace
+
+map::ProjectionOptions ProjectionFromProto(const pb::ProjectionOptions& p) {
+  map::ProjectionOptions o;
+  if (p.z_ground() != 0 || p.z_ceiling() != 0) {
+    o.z_ground = p.z_ground();
+    o.z_ceiling = p.z_ceiling();
+  }
+  if (p.resolution() > 0) o.resolution = p.resolution();
+  return o;
+}
+
+absl::StatusOr<map::ClassTable> ClassesFromProto(const pb::ProjectionOptions& p) {
+  map::ClassTable table;
+  for (const auto& c : p.classes()) {
+    map::ClassSpec spec;
+    spec.cls.id = c.id();
+    spec.cls.name = c.name();
+    spec.cls.traversable = c.traversable();
+    if (c.radius() > 0) spec.radius = c.radius();
+    table.specs.push_back(spec);
+  }
+  for (const auto& e : p.palette()) {
+    if (e.r() > 255 || e.g() > 255 || e.b() > 255) {
+      return absl::InvalidArgumentError("palette colours are 0..255");
+    }
+    const map::Rgb rgb{static_cast<std::uint8_t>(e.r()), static_cast<std::uint8_t>(e.g()),
+                       static_cast<std::uint8_t>(e.b())};
+    auto it = std::find_if(table.specs.begin(), table.specs.end(),
+                           [&](const map::ClassSpec& s) { return s.cls.id == e.class_id(); });
+    if (it == table.specs.end()) {
+      map::ClassSpec spec;
+      spec.cls.id = e.class_id();
+      spec.cls.name = absl::StrCat("class_", e.class_id());
+      spec.color = rgb;
+      table.specs.push_back(spec);
+    } else if (!it->color) {
+      it->color = rgb;
+    }
+  }
+  return table;
+}
+
+absl::StatusOr<map::SemanticGrid> DecodeMap(pb::MapFormat format, const std::string& data,
+                                            const pb::ProjectionOptions& projection,
+                                            const map::MapLimits& limits) {
+  switch (format) {
+    case pb::MAP_FORMAT_UNSPECIFIED:
+    case pb::MAP_FORMAT_GRID_JSON:
+      return LimitsAsResourceExhausted(map::ParseMapJson(data, limits));
+    case pb::MAP_FORMAT_OCTOMAP_BT:
+    case pb::MAP_FORMAT_OCTOMAP_OT: {
+      map::OctomapImportOptions options;
+      options.projection = ProjectionFromProto(projection);
+      auto classes = ClassesFromProto(projection);
+      if (!classes.ok()) return classes.status();
+      options.classes = *classes;
+      options.limits = limits;
+      return LimitsAsResourceExhausted(map::ImportOctomap(data, options));
+    }
+    default:
+      return absl::InvalidArgumentError(absl::StrCat("unknown map format ", format));
+  }
+}
+
+map::SemanticOctreeOptions OctreeOptionsFromProto(const pb::PointCloudOptions& opts) {
+  map::SemanticOctreeOptions o;
+  o.resolution = opts.voxel_size() > 0 ? opts.voxel_size() : 0.1;
+  o.max_range = opts.max_range() > 0 ? opts.max_range() : -1;
+  const double cell =
+      opts.projection().resolution() > 0 ? opts.projection().resolution() : o.resolution;
+  for (const auto& c : opts.projection().classes()) {
+    map::SemanticClass cls;
+    cls.id = c.id();
+    cls.name = c.name();
+    cls.traversable = c.traversable();
+    cls.radius = c.radius() > 0 ? c.radius() : 1.5 * cell;
+    o.classes.push_back(cls);
+  }
+  return o;
+}
+
+std::vector<map::LabelledPoint> ScanPoints(const pb::LabelledScan& scan) {
+  std::vector<map::LabelledPoint> points;
+  points.reserve(scan.points_size());
+  for (const auto& p : scan.points()) points.push_back({p.x(), p.y(), p.z(), p.class_id()});
+  return points;
+}
+
+std::array<double, 3> ScanOrigin(const pb::LabelledScan& scan) {
+  return {scan.origin().x(), scan.origin().y(), scan.origin().z()};
+}
+
+absl::StatusOr<map::SemanticGrid> ProjectPointCloud(const map::SemanticOctree& octree,
+                                                    const pb::PointCloudOptions& options,
+                                                    const map::MapLimits& limits) {
+  return LimitsAsResourceExhausted(
+      octree.Project(ProjectionFromProto(options.projection()), limits));
+}
+
+absl::StatusOr<ltl::Formula> ParseFormulaWithinLimits(const std::string& text, int max_bytes,
+                                                      int max_nodes) {
+  if (text.size() > static_cast<std::size_t>(std::max(max_bytes, 0))) {
+    return absl::ResourceExhaustedError(absl::StrCat(
+        "formula of ", text.size(), " bytes exceeds the limit of ", max_bytes));
+  }
+  ltl::ParseOptions options;
+  options.limits.max_length = max_bytes;
+  // Allow the parser a little more than the limit so an oversize formula is reported as
+  // RESOURCE_EXHAUSTED (by size) rather than as a parse error.
+  options.limits.max_nodes = static_cast<std::size_t>(std::max(max_nodes, 0)) * 2 + 16;
+  auto f = ltl::ParseFormula(text, options);
+  if (!f.ok()) return absl::InvalidArgumentError(absl::StrCat("formula: ", f.status().message()));
+  if (f->tree_size() > static_cast<std::size_t>(std::max(max_nodes, 0))) {
+    return absl::ResourceExhaustedError(absl::StrCat(
+        "formula of ", f->tree_size(), " nodes exceeds the limit of ", max_nodes));
+  }
+  return *f;
 }
 
 absl::StatusOr<map::Cell> CellAtPoint(const map::SemanticGrid& grid, double x, double y) {

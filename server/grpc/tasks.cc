@@ -3,7 +3,6 @@
 #include <chrono>
 
 #include "absl/strings/str_cat.h"
-#include "core/ltl/parser.h"
 #include "core/ltl/printer.h"
 #include "server/grpc/convert.h"
 
@@ -31,26 +30,9 @@ grpc::Status LookupMap(ServiceEnv& env, const std::string& session_id,
 
 grpc::Status ParseTaskFormula(const ServiceEnv& env, const std::string& text,
                               ltl::Formula* formula) {
-  if (static_cast<int>(text.size()) > env.config.max_formula_bytes) {
-    return grpc::Status(grpc::StatusCode::RESOURCE_EXHAUSTED,
-                        absl::StrCat("formula of ", text.size(), " bytes exceeds the limit of ",
-                                     env.config.max_formula_bytes));
-  }
-  ltl::ParseOptions options;
-  options.limits.max_length = env.config.max_formula_bytes;
-  // Allow the parser a little more than the limit so an oversize formula is reported as
-  // RESOURCE_EXHAUSTED (by size) rather than as a parse error.
-  options.limits.max_nodes = static_cast<std::size_t>(env.config.max_formula_nodes) * 2 + 16;
-  auto f = ltl::ParseFormula(text, options);
-  if (!f.ok()) {
-    return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
-                        absl::StrCat("formula: ", f.status().message()));
-  }
-  if (static_cast<int>(f->tree_size()) > env.config.max_formula_nodes) {
-    return grpc::Status(grpc::StatusCode::RESOURCE_EXHAUSTED,
-                        absl::StrCat("formula of ", f->tree_size(), " nodes exceeds the limit of ",
-                                     env.config.max_formula_nodes));
-  }
+  auto f = ParseFormulaWithinLimits(text, env.config.max_formula_bytes,
+                                    env.config.max_formula_nodes);
+  if (!f.ok()) return ToGrpc(f.status());
   *formula = *f;
   return grpc::Status::OK;
 }
