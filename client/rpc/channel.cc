@@ -44,6 +44,7 @@ absl::StatusOr<RpcClient> RpcClient::Create(const ChannelOptions& options) {
   grpc::ChannelArguments args;
   // Plans of large maps and whole sessions lists can exceed the 4 MiB default.
   args.SetMaxReceiveMessageSize(64 << 20);
+  if (options.private_connection) args.SetInt(GRPC_ARG_USE_LOCAL_SUBCHANNEL_POOL, 1);
   client.channel_ = grpc::CreateCustomChannel(options.target, creds, args);
   return client;
 }

@@ -18,6 +18,9 @@ struct ChannelOptions {
   std::string target = "127.0.0.1:50051";
   std::string token_file;  // empty: no authorization header
   std::string tls_ca;      // PEM file; empty: plaintext
+  // Its own TCP connection instead of the one gRPC shares between channels to the same target
+  // (load generators open several to spread the load like several clients).
+  bool private_connection = false;
 };
 
 class RpcClient {
