@@ -9,6 +9,20 @@
 #include "octomap/OcTree.h"
 
 namespace ltlcg::map {
+namespace {
+
+// OctoMap's coordToKeyChecked converts coordinate / resolution to int before its range check:
+// undefined behaviour for coordinates beyond INT_MAX voxels (found by fuzz_point_cloud). Points
+// are checked against the tree's addressable cube, [-32768, 32768) voxels per axis, first.
+bool Addressable(const octomap::OcTree& tree, double x, double y, double z) {
+  const double half = tree.getResolution() * 32768.0;
+  for (double v : {x, y, z}) {
+    if (!(v >= -half && v < half)) return false;  // also false for NaN
+  }
+  return true;
+}
+
+}  // namespace
 
 SemanticOctree::SemanticOctree(SemanticOctree&&) noexcept = default;
 SemanticOctree& SemanticOctree::operator=(SemanticOctree&&) noexcept = default;
@@ -46,8 +60,7 @@ absl::Status SemanticOctree::InsertScan(const std::vector<LabelledPoint>& points
   octomap::OcTreeKey key;
   const octomap::point3d o(static_cast<float>(origin[0]), static_cast<float>(origin[1]),
                            static_cast<float>(origin[2]));
-  if (!std::isfinite(origin[0]) || !std::isfinite(origin[1]) || !std::isfinite(origin[2]) ||
-      !tree_->coordToKeyChecked(o, key)) {
+  if (!Addressable(*tree_, o.x(), o.y(), o.z()) || !tree_->coordToKeyChecked(o, key)) {
     return absl::InvalidArgumentError(absl::StrCat("scan: sensor origin (", origin[0], ", ",
                                                    origin[1], ", ", origin[2],
                                                    ") is not finite or outside the octree"));
@@ -60,8 +73,7 @@ absl::Status SemanticOctree::InsertScan(const std::vector<LabelledPoint>& points
     const LabelledPoint& p = points[i];
     const octomap::point3d q(static_cast<float>(p.x), static_cast<float>(p.y),
                              static_cast<float>(p.z));
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z) ||
-        !tree_->coordToKeyChecked(q, key)) {
+    if (!Addressable(*tree_, q.x(), q.y(), q.z()) || !tree_->coordToKeyChecked(q, key)) {
       return absl::InvalidArgumentError(absl::StrCat("scan: point ", i, " (", p.x, ", ", p.y, ", ",
                                                      p.z, ") is not finite or outside the octree"));
     }
@@ -106,6 +118,7 @@ std::optional<std::int32_t> SemanticOctree::Winner(std::uint64_t key) const {
 }
 
 SemanticOctree::VoxelState SemanticOctree::StateAt(double x, double y, double z) const {
+  if (!Addressable(*tree_, x, y, z)) return VoxelState::kUnknown;
   const octomap::OcTreeNode* n = tree_->search(x, y, z);
   if (!n) return VoxelState::kUnknown;
   return tree_->isNodeOccupied(n) ? VoxelState::kOccupied : VoxelState::kFree;
@@ -113,7 +126,7 @@ SemanticOctree::VoxelState SemanticOctree::StateAt(double x, double y, double z)
 
 std::optional<std::int32_t> SemanticOctree::ClassAt(double x, double y, double z) const {
   octomap::OcTreeKey key;
-  if (!tree_->coordToKeyChecked(x, y, z, key)) return std::nullopt;
+  if (!Addressable(*tree_, x, y, z) || !tree_->coordToKeyChecked(x, y, z, key)) return std::nullopt;
   const octomap::OcTreeNode* n = tree_->search(key);
   if (!n || !tree_->isNodeOccupied(n)) return std::nullopt;
   return Winner(PackKey(key[0], key[1], key[2]));
@@ -122,7 +135,7 @@ std::optional<std::int32_t> SemanticOctree::ClassAt(double x, double y, double z
 std::vector<std::pair<std::int32_t, std::uint32_t>> SemanticOctree::VotesAt(double x, double y,
                                                                             double z) const {
   octomap::OcTreeKey key;
-  if (!tree_->coordToKeyChecked(x, y, z, key)) return {};
+  if (!Addressable(*tree_, x, y, z) || !tree_->coordToKeyChecked(x, y, z, key)) return {};
   auto it = votes_.find(PackKey(key[0], key[1], key[2]));
   if (it == votes_.end()) return {};
   return it->second;
