@@ -51,6 +51,11 @@ int RunEvalGtb(const std::vector<std::string>& argv) {
     translator = eval::ReferenceTranslator(sequencing_name == "strict" ? eval::Sequencing::kStrict
                                                                        : eval::Sequencing::kLoose);
   } else if (translator_name == "llm") {
+    if (args->Has("sequencing")) {
+      return BadInput(
+          "--sequencing applies to --translator reference only: the LLM writes its own "
+          "formula");
+    }
     // The translation pipeline with the GameTraversalBenchmark prompt examples; the LLM flags
     // are those of `ltlcg translate` (translator_flags.h). A failed translation is that map's
     // failure; the run goes on.
@@ -93,7 +98,7 @@ int RunEvalGtb(const std::vector<std::string>& argv) {
   nlohmann::ordered_json json = eval::GtbReportToJson(*report);
   json["connectivity"] = conn == "8" ? 8 : 4;
   json["translator"] = translator_name;
-  json["sequencing"] = sequencing_name;
+  if (translator_name == "reference") json["sequencing"] = sequencing_name;
   const std::string report_path = args->GetOr("report", "eval-gtb.json");
   std::ofstream out(report_path);
   if (!out) {
@@ -108,8 +113,8 @@ int RunEvalGtb(const std::vector<std::string>& argv) {
   }
   std::cout << std::fixed << std::setprecision(2);
   std::cout << "GameTraversalBenchmark, maps " << options.first_map << ".." << options.last_map
-            << ", " << conn << "-connected, translator " << translator_name << " ("
-            << sequencing_name << ")\n";
+            << ", " << conn << "-connected, translator " << translator_name
+            << (translator_name == "reference" ? " (" + sequencing_name + ")" : "") << "\n";
   std::cout << "accuracy " << report->accuracy << " % (" << report->reached << " / "
             << report->objectives << " objectives), mean path length " << report->mean_path_length
             << " over " << report->solved_maps << " of " << report->maps.size()

@@ -275,27 +275,45 @@ absl::StatusOr<GtbReport> RunGtb(const std::vector<GtbMap>& maps, const GtbTrans
       }
       absl::StatusOr<plan::PlanResult> partial = result;
       partial->status = plan::PlanStatus::kInfeasible;
+      // The objectives whose formula `partial` planned (and failed, unless it is OK).
+      const std::vector<std::string>* planned = &all;
+      std::string planned_formula = formula_text;
       if (!kept.empty() && kept.size() < all.size()) {
-        std::string partial_formula;
-        partial = plan_for(kept, &partial_formula, &problem);
-        if (partial.ok() && partial->status == plan::PlanStatus::kOk) {
-          r.formula = partial_formula;
-          r.explanation = absl::StrCat(r.explanation, "; planned the ", kept.size(), " of ",
-                                       all.size(), " objectives the map allows");
+        std::string partial_formula, partial_problem;
+        partial = plan_for(kept, &partial_formula, &partial_problem);
+        if (!partial.ok()) {
+          if (partial.status().code() == absl::StatusCode::kCancelled ||
+              partial.status().code() == absl::StatusCode::kDeadlineExceeded) {
+            return partial.status();
+          }
+          // Without a formula for the usable objectives nothing more can be said of them.
+          r.explanation =
+              absl::StrCat(r.explanation, "; the ", kept.size(), " of ", all.size(),
+                           " objectives the map allows were not planned: ", partial_problem);
+          r.status = "INFEASIBLE";
+        } else {
+          planned = &kept;
+          planned_formula = partial_formula;
+          if (partial->status == plan::PlanStatus::kOk) {
+            r.formula = partial_formula;
+            r.explanation = absl::StrCat(r.explanation, "; planned the ", kept.size(), " of ",
+                                         all.size(), " objectives the map allows");
+          }
         }
       }
       if (partial.ok() && partial->status == plan::PlanStatus::kOk) {
         r.status = "PARTIAL";
         result = std::move(partial);
-      } else {
-        // A sequencing conflict if the objectives can be visited, just not in this order.
+      } else if (partial.ok()) {
+        // A sequencing conflict if the objectives that were planned can be visited, just not
+        // in the order the planned formula demands.
         plan::PlanRequest loose;
-        loose.formula = SequenceFormula(kept.empty() ? all : kept, Sequencing::kLoose);
+        loose.formula = SequenceFormula(*planned, Sequencing::kLoose);
         loose.start = built->start;
         loose.connectivity = options.connectivity;
         absl::StatusOr<plan::PlanResult> lr = plan::PlanTask(*built->prepared, loose, cancel);
         if (lr.ok() && lr->status == plan::PlanStatus::kOk &&
-            formula_text != loose.formula.ToString()) {
+            planned_formula != loose.formula.ToString()) {
           r.explanation =
               "sequencing conflict: the objectives can all be visited, but not without passing a "
               "later objective before an earlier one (or two objectives share a cell in the "

@@ -60,6 +60,16 @@ bool BearerMatches(absl::string_view header, absl::string_view token) {
   return diff == 0;
 }
 
+std::string LogField(absl::string_view key, absl::string_view value) {
+  return absl::StrCat(",", JsonString(key), ":", JsonString(value));
+}
+std::string LogField(absl::string_view key, std::int64_t value) {
+  return absl::StrCat(",", JsonString(key), ":", value);
+}
+std::string LogField(absl::string_view key, bool value) {
+  return absl::StrCat(",", JsonString(key), ":", value ? "true" : "false");
+}
+
 void LogJson(absl::string_view level, absl::string_view message, absl::string_view extra) {
   static std::mutex mu;
   std::string line = absl::StrCat(
@@ -117,7 +127,7 @@ const CancelToken& RpcCall::token() {
 }
 
 void RpcCall::Note(absl::string_view key, absl::string_view value) {
-  absl::StrAppend(&notes_, ",", JsonString(key), ":", JsonString(value));
+  absl::StrAppend(&notes_, LogField(key, value));
 }
 
 grpc::Status RpcCall::Finish(grpc::Status status) {
@@ -134,10 +144,10 @@ grpc::Status RpcCall::Finish(grpc::Status status) {
       absl::StatusCodeToString(static_cast<absl::StatusCode>(status.error_code()));
   if (metrics_ != nullptr) metrics_->RecordRequest(method_, code, seconds);
   std::string fields = absl::StrCat(
-      ",\"request_id\":", JsonString(request_id_), ",\"method\":", JsonString(method_),
-      ",\"code\":", JsonString(code), absl::StrFormat(",\"latency_ms\":%.3f", seconds * 1000),
-      ",\"peer\":", JsonString(ctx_->peer()), notes_);
-  if (!status.ok()) absl::StrAppend(&fields, ",\"error\":", JsonString(status.error_message()));
+      LogField("request_id", request_id_), LogField("method", method_), LogField("code", code),
+      absl::StrFormat(",\"latency_ms\":%.3f", seconds * 1000), LogField("peer", ctx_->peer()),
+      notes_);
+  if (!status.ok()) absl::StrAppend(&fields, LogField("error", status.error_message()));
   LogJson(status.ok() ? "info" : "warn", "rpc", fields);
   return status;
 }

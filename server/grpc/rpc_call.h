@@ -4,6 +4,7 @@
 #pragma once
 
 #include <chrono>
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -61,7 +62,18 @@ class RpcCall {
   CancelToken token_;
 };
 
-// Writes one JSON log line to stderr (thread-safe, line-atomic).
+// Writes one JSON log line to stderr (thread-safe, line-atomic). `extra_fields` is a
+// concatenation of LogField()s.
 void LogJson(absl::string_view level, absl::string_view message, absl::string_view extra_fields);
+// One log field, `,"key":value`, with the string JSON-escaped (quotes, backslashes, control
+// characters; invalid UTF-8 replaced), so client- or disk-supplied text (paths, error messages,
+// names) can never break the line or inject fields.
+std::string LogField(absl::string_view key, absl::string_view value);
+// (A literal must not pick the bool overload.)
+inline std::string LogField(absl::string_view key, const char* value) {
+  return LogField(key, absl::string_view(value));
+}
+std::string LogField(absl::string_view key, std::int64_t value);
+std::string LogField(absl::string_view key, bool value);
 
 }  // namespace ltlcg::server

@@ -302,5 +302,53 @@ TEST_F(TranslatePipeline, EvalTiersAgainstTheDemoFixtures) {
   EXPECT_EQ(d["total"]["syntactic_failure"], 0);
 }
 
+// GameTraversalBenchmark through the whole translation pipeline (`--translator llm`), offline:
+// the mock replays what an LLM answers to the benchmark's instructions
+// (tests/data/gtb_mock_fixtures.jsonl: nested-eventually code with a loop; the first
+// 5-objective translation calls a function the library lacks and is fixed on the retry). The
+// planner and the scoring then agree map by map with the reference nested-F translation.
+TEST_F(TranslatePipeline, GtbThroughTheLlmPipelineMatchesTheReferenceTranslation) {
+  const std::string data = LTLCG_SHARED_DIR "/data/gtb/traversal_benchmark.json";
+  if (!fs::exists(data)) GTEST_SKIP() << "no " << data;
+  const fs::path log = *dir_ / "gtb-log.jsonl";
+  auto p = testing::Process::Start(
+      {.args = {LTLCG_BIN_DIR "/ltlcg-mock-llm", "--port", "0", "--fixtures",
+                LTLCG_SOURCE_DIR "/tests/data/gtb_mock_fixtures.jsonl", "--log", log.string()}});
+  ASSERT_TRUE(p.ok()) << p.status();
+  auto port = (*p)->WaitForListeningPort(std::chrono::seconds(20));
+  ASSERT_TRUE(port.ok()) << port.status();
+  auto llm = RunCli({"eval", "gtb", "--data", data, "--translator", "llm", "--llm-url",
+                     absl::StrCat("http://127.0.0.1:", *port, "/v1"), "--model", "mock-model",
+                     "--json", "--report", (*dir_ / "gtb-llm.json").string()});
+  ASSERT_EQ(llm.exit_code, 0) << llm.out;
+  auto ref = RunCli({"eval", "gtb", "--data", data, "--translator", "reference", "--sequencing",
+                     "loose", "--json", "--report", (*dir_ / "gtb-ref.json").string()});
+  ASSERT_EQ(ref.exit_code, 0) << ref.out;
+  const auto l = nlohmann::json::parse(llm.out), r = nlohmann::json::parse(ref.out);
+  EXPECT_EQ(l["translator"], "llm");
+  EXPECT_FALSE(l.contains("sequencing"));
+  EXPECT_EQ(l["reached"], r["reached"]);
+  EXPECT_EQ(l["objectives"], r["objectives"]);
+  EXPECT_EQ(l["solved_maps"], r["solved_maps"]);
+  EXPECT_DOUBLE_EQ(l["mean_path_length"].get<double>(), r["mean_path_length"].get<double>());
+  EXPECT_GT(l["accuracy"].get<double>(), 90.0);
+  ASSERT_EQ(l["maps"].size(), r["maps"].size());
+  for (std::size_t i = 0; i < l["maps"].size(); ++i) {
+    EXPECT_EQ(l["maps"][i]["status"], r["maps"][i]["status"]) << "map " << l["maps"][i]["index"];
+    EXPECT_EQ(l["maps"][i]["reached"], r["maps"][i]["reached"]) << "map " << l["maps"][i]["index"];
+  }
+  // The broken first 5-objective answer was fed back with the interpreter's reason.
+  std::ifstream in(log);
+  bool retried = false;
+  for (std::string line; std::getline(in, line);) {
+    retried |= absl::StrContains(line, "ltl_sequence") && absl::StrContains(line, "not defined");
+  }
+  EXPECT_TRUE(retried);
+  // --sequencing is the reference translator's option; the LLM writes its own formula.
+  auto bad = RunCli({"eval", "gtb", "--data", data, "--translator", "llm", "--sequencing", "loose",
+                     "--llm-url", "http://127.0.0.1:1/v1", "--model", "m"});
+  EXPECT_EQ(bad.exit_code, 2);
+}
+
 }  // namespace
 }  // namespace ltlcg

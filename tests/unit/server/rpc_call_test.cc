@@ -1,8 +1,10 @@
 #include "server/grpc/rpc_call.h"
 
+#include "absl/strings/str_cat.h"
 #include "google/rpc/status.pb.h"
 #include "gtest/gtest.h"
 #include "ltlcodegen/v1/planner.pb.h"
+#include "nlohmann/json.hpp"
 
 namespace ltlcg::server {
 namespace {
@@ -15,6 +17,22 @@ TEST(BearerMatches, ExactTokenOnly) {
   EXPECT_FALSE(BearerMatches("Bearer s3cre", "s3cret"));
   EXPECT_FALSE(BearerMatches("", "s3cret"));
   EXPECT_FALSE(BearerMatches("Basic s3cret", "s3cret"));
+}
+
+TEST(LogField, EscapesEveryStringSoTheLineStaysOneJsonObject) {
+  const std::string nasty = "dir \"x\"\\y\n\tz\x01 \xff";
+  const std::string line = absl::StrCat("{\"msg\":\"t\"", LogField("path", nasty),
+                                        LogField("n", std::int64_t{-3}), LogField("on", true),
+                                        LogField("lit", "text"), "}");
+  auto j = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
+  ASSERT_FALSE(j.is_discarded()) << line;
+  EXPECT_EQ(j.size(), 5u) << "no field injected: " << line;
+  // Valid UTF-8 survives exactly; the invalid byte becomes U+FFFD.
+  EXPECT_EQ(j["path"], "dir \"x\"\\y\n\tz\x01 \xef\xbf\xbd");
+  EXPECT_EQ(j["n"], -3);
+  EXPECT_EQ(j["on"], true);
+  EXPECT_EQ(j["lit"], "text") << "a literal must not turn into a bool";
+  EXPECT_EQ(line.find('\n'), std::string::npos);
 }
 
 TEST(StatusMapping, CodesAndMessagesTravel) {
