@@ -25,7 +25,7 @@ absl::StatusOr<std::string> ReadFileBytes(const std::string& path, std::int64_t 
   const std::streamoff size = in.tellg();
   if (size < 0) return absl::InvalidArgumentError(absl::StrCat(path, ": cannot read"));
   if (size > max_bytes) {
-    return absl::InvalidArgumentError(
+    return absl::ResourceExhaustedError(
         absl::StrCat(path, ": ", size, " bytes, over the limit of ", max_bytes));
   }
   std::string bytes(static_cast<std::size_t>(size), '\0');

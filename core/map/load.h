@@ -20,7 +20,8 @@ absl::StatusOr<SemanticGrid> LoadMapFile(const std::string& path, const MapLimit
 absl::StatusOr<SemanticGrid> LoadMapFile(const std::string& path,
                                          const OctomapImportOptions& options);
 
-// Reads a whole file, refusing files larger than max_bytes (NOT_FOUND / INVALID_ARGUMENT).
+// Reads a whole file: NOT_FOUND / INVALID_ARGUMENT when it cannot be read, RESOURCE_EXHAUSTED
+// when it is larger than max_bytes.
 absl::StatusOr<std::string> ReadFileBytes(const std::string& path,
                                           std::int64_t max_bytes = std::int64_t{1} << 31);
 

@@ -26,6 +26,11 @@ absl::Status FieldError(const std::string& field, const std::string& what) {
   return absl::InvalidArgumentError(absl::StrCat("map JSON: ", field, ": ", what));
 }
 
+// A well-formed field whose size is over a MapLimits bound.
+absl::Status LimitError(const std::string& field, const std::string& what) {
+  return absl::ResourceExhaustedError(absl::StrCat("map JSON: ", field, ": ", what));
+}
+
 absl::StatusOr<double> GetNumber(const Json& obj, const char* key, const std::string& where) {
   auto it = obj.find(key);
   if (it == obj.end()) return FieldError(absl::StrCat(where, key), "missing");
@@ -247,9 +252,9 @@ absl::StatusOr<SemanticGrid> ParseMapJson(std::string_view text, const MapLimits
   LTLCG_MAP_ASSIGN_OR_RETURN(auto width, GetInt(doc, "width", "", 1, kInt32Max));
   LTLCG_MAP_ASSIGN_OR_RETURN(auto height, GetInt(doc, "height", "", 1, kInt32Max));
   if (width * height > limits.max_cells) {
-    return absl::InvalidArgumentError(absl::StrCat("map JSON: ", width, " x ", height, " = ",
-                                                   width * height, " cells, over the limit of ",
-                                                   limits.max_cells));
+    return absl::ResourceExhaustedError(absl::StrCat("map JSON: ", width, " x ", height, " = ",
+                                                     width * height, " cells, over the limit of ",
+                                                     limits.max_cells));
   }
   const double default_radius = 1.5 * resolution;
 
@@ -259,7 +264,7 @@ absl::StatusOr<SemanticGrid> ParseMapJson(std::string_view text, const MapLimits
     return FieldError("classes", absl::StrCat("expected an array, got ", TypeName(*classes_it)));
   }
   if (static_cast<std::int64_t>(classes_it->size()) > limits.max_classes) {
-    return FieldError("classes", absl::StrCat(classes_it->size(), " classes, over the limit of ",
+    return LimitError("classes", absl::StrCat(classes_it->size(), " classes, over the limit of ",
                                               limits.max_classes));
   }
   std::vector<SemanticClass> classes;
@@ -309,7 +314,7 @@ absl::StatusOr<SemanticGrid> ParseMapJson(std::string_view text, const MapLimits
       return FieldError("objects", absl::StrCat("expected an array, got ", TypeName(*objects_it)));
     }
     if (static_cast<std::int64_t>(objects_it->size()) > limits.max_objects) {
-      return FieldError("objects", absl::StrCat(objects_it->size(), " objects, over the limit of ",
+      return LimitError("objects", absl::StrCat(objects_it->size(), " objects, over the limit of ",
                                                 limits.max_objects));
     }
     for (std::size_t i = 0; i < objects_it->size(); ++i) {

@@ -142,7 +142,7 @@ absl::StatusOr<std::int64_t> ValidateBinaryStream(std::string_view data, std::in
     }
     nodes += 1 + leaves;
     if (nodes > max_nodes) {
-      return OctreeError(absl::StrCat("more than ", max_nodes, " nodes"));
+      return absl::ResourceExhaustedError(absl::StrCat("octomap: more than ", max_nodes, " nodes"));
     }
     stack[++top] = {depth, inner};
     return absl::OkStatus();
@@ -182,7 +182,9 @@ absl::StatusOr<std::int64_t> ValidateFullStream(std::string_view data, std::size
     if (children != 0 && depth >= kTreeDepth) {
       return OctreeError(absl::StrCat("node data nests deeper than ", kTreeDepth, " levels"));
     }
-    if (++nodes > max_nodes) return OctreeError(absl::StrCat("more than ", max_nodes, " nodes"));
+    if (++nodes > max_nodes) {
+      return absl::ResourceExhaustedError(absl::StrCat("octomap: more than ", max_nodes, " nodes"));
+    }
     stack[++top] = {depth, children};
     return absl::OkStatus();
   };

@@ -84,7 +84,7 @@ absl::StatusOr<PnmImage> ParsePnm(std::string_view bytes, std::int64_t max_pixel
   if (*w == 0 || *h == 0) return absl::InvalidArgumentError("image: width and height must be > 0");
   if (*maxval == 0) return absl::InvalidArgumentError("image: maxval must be in 1..65535");
   if (*w * *h > max_pixels) {
-    return absl::InvalidArgumentError(
+    return absl::ResourceExhaustedError(
         absl::StrCat("image: ", *w, " x ", *h, " pixels, over the limit of ", max_pixels));
   }
   img.width = static_cast<std::int32_t>(*w);

@@ -63,8 +63,8 @@ absl::StatusOr<SemanticGrid> ProjectToGrid(const VoxelSource& src, const Project
   const double wf = std::max(1.0, std::ceil((src.max_x - src.min_x) / res - kEdgeEps));
   const double hf = std::max(1.0, std::ceil((src.max_y - src.min_y) / res - kEdgeEps));
   if (wf * hf > static_cast<double>(limits.max_cells)) {
-    return absl::InvalidArgumentError(absl::StrCat("projection: ", wf, " x ", hf,
-                                                   " cells, over the limit of ", limits.max_cells));
+    return absl::ResourceExhaustedError(absl::StrCat(
+        "projection: ", wf, " x ", hf, " cells, over the limit of ", limits.max_cells));
   }
   const auto w = static_cast<std::int32_t>(wf), h = static_cast<std::int32_t>(hf);
   const double ox = src.min_x, oy = src.min_y;

@@ -41,8 +41,9 @@ absl::StatusOr<SemanticGrid> SemanticGrid::Create(
   // Both factors are < 2^31, so the product fits in int64 without overflow.
   const std::int64_t n = static_cast<std::int64_t>(width) * height;
   if (n > limits.max_cells) {
-    return absl::InvalidArgumentError(absl::StrCat("map has ", width, " x ", height, " = ", n,
-                                                   " cells, over the limit of ", limits.max_cells));
+    return absl::ResourceExhaustedError(absl::StrCat("map has ", width, " x ", height, " = ", n,
+                                                     " cells, over the limit of ",
+                                                     limits.max_cells));
   }
   if (!std::isfinite(resolution) || resolution <= 0) {
     return absl::InvalidArgumentError(
@@ -58,11 +59,11 @@ absl::StatusOr<SemanticGrid> SemanticGrid::Create(
   }
   if (classes.empty()) return absl::InvalidArgumentError("class table is empty");
   if (static_cast<std::int64_t>(classes.size()) > limits.max_classes) {
-    return absl::InvalidArgumentError(absl::StrCat(
+    return absl::ResourceExhaustedError(absl::StrCat(
         "class table has ", classes.size(), " classes, over the limit of ", limits.max_classes));
   }
   if (static_cast<std::int64_t>(objects.size()) > limits.max_objects) {
-    return absl::InvalidArgumentError(absl::StrCat(
+    return absl::ResourceExhaustedError(absl::StrCat(
         "map has ", objects.size(), " objects, over the limit of ", limits.max_objects));
   }
 

@@ -40,6 +40,10 @@ struct ObjectInstance {
   double radius = 0;  // metres
 };
 
+// Size bounds of a map. Every loader, importer and projection reports a map over one of them as
+// RESOURCE_EXHAUSTED (the input may be well formed, it is just too big), and everything
+// malformed as INVALID_ARGUMENT, so callers (the gRPC service) map codes without reading
+// messages.
 struct MapLimits {
   std::int64_t max_cells = 16'000'000;
   std::int32_t max_classes = 4096;
@@ -50,10 +54,10 @@ class SemanticGrid {
  public:
   // Validates everything (dimensions, finite positive resolution, cell count, known class ids,
   // unique class ids and proposition names, object cells in range) and returns a clear error
-  // naming the first problem found. Also: class names non-empty and unique case-insensitively;
-  // class ids spanning at most 2^20 values (they index a dense table); object names not
-  // reserved; radii finite and >= 0. Objects may have no cells (a proposition that never
-  // holds). Each class's `reserved` is derived from its name.
+  // naming the first problem found (RESOURCE_EXHAUSTED past `limits`, else INVALID_ARGUMENT). Also:
+  // class names non-empty and unique case-insensitively; class ids spanning at most 2^20 values
+  // (they index a dense table); object names not reserved; radii finite and >= 0. Objects may have
+  // no cells (a proposition that never holds). Each class's `reserved` is derived from its name.
   static absl::StatusOr<SemanticGrid> Create(std::int32_t width, std::int32_t height,
                                              double resolution, double origin_x, double origin_y,
                                              std::vector<SemanticClass> classes,

@@ -28,6 +28,15 @@ SemanticOctree::SemanticOctree(SemanticOctree&&) noexcept = default;
 SemanticOctree& SemanticOctree::operator=(SemanticOctree&&) noexcept = default;
 SemanticOctree::~SemanticOctree() = default;
 
+SemanticOctree SemanticOctree::Clone() const {
+  SemanticOctree copy;
+  copy.options_ = options_;
+  copy.classes_ = classes_;
+  copy.tree_ = std::make_unique<octomap::OcTree>(*tree_);
+  copy.votes_ = votes_;
+  return copy;
+}
+
 absl::StatusOr<SemanticOctree> SemanticOctree::Create(const SemanticOctreeOptions& options) {
   if (!std::isfinite(options.resolution) || options.resolution < 1e-4 || options.resolution > 1e3) {
     return absl::InvalidArgumentError(absl::StrCat(
@@ -54,7 +63,7 @@ absl::StatusOr<SemanticOctree> SemanticOctree::Create(const SemanticOctreeOption
 absl::Status SemanticOctree::InsertScan(const std::vector<LabelledPoint>& points,
                                         const std::array<double, 3>& origin) {
   if (static_cast<std::int64_t>(points.size()) > options_.max_points_per_scan) {
-    return absl::InvalidArgumentError(absl::StrCat(
+    return absl::ResourceExhaustedError(absl::StrCat(
         "scan has ", points.size(), " points, over the limit of ", options_.max_points_per_scan));
   }
   octomap::OcTreeKey key;

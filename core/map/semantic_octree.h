@@ -46,6 +46,9 @@ class SemanticOctree {
   SemanticOctree(SemanticOctree&&) noexcept;
   SemanticOctree& operator=(SemanticOctree&&) noexcept;
   ~SemanticOctree();
+  // A deep copy (occupancy tree and votes): fuse into the copy, publish it when every scan was
+  // accepted, so a failed stream leaves the original untouched. O(voxels).
+  SemanticOctree Clone() const;
 
   // Fuses one scan taken from `origin`.
   absl::Status InsertScan(const std::vector<LabelledPoint>& points,

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 
-#include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "core/ltl/parser.h"
 #include "core/ltl/printer.h"
@@ -123,21 +122,6 @@ plan::Connectivity ConnectivityFromProto(pb::Connectivity c) {
   return c == pb::CONNECTIVITY_4 ? plan::Connectivity::k4 : plan::Connectivity::k8;
 }
 
-namespace {
-
-// core/map reports a map over the cell limit as INVALID_ARGUMENT ("... over the limit of N");
-// the service contract calls limits RESOURCE_EXHAUSTED.
-absl::StatusOr<map::SemanticGrid> LimitsAsResourceExhausted(
-    absl::StatusOr<map::SemanticGrid> grid) {
-  if (!grid.ok() && grid.status().code() == absl::StatusCode::kInvalidArgument &&
-      absl::StrContains(grid.status().message(), "over the limit")) {
-    return absl::ResourceExhaustedError(grid.status().message());
-  }
-  return grid;
-}
-
-}  // namespace
-
 map::ProjectionOptions ProjectionFromProto(const pb::ProjectionOptions& p) {
   map::ProjectionOptions o;
   if (p.z_ground() != 0 || p.z_ceiling() != 0) {
@@ -185,7 +169,7 @@ absl::StatusOr<map::SemanticGrid> DecodeMap(pb::MapFormat format, const std::str
   switch (format) {
     case pb::MAP_FORMAT_UNSPECIFIED:
     case pb::MAP_FORMAT_GRID_JSON:
-      return LimitsAsResourceExhausted(map::ParseMapJson(data, limits));
+      return map::ParseMapJson(data, limits);
     case pb::MAP_FORMAT_OCTOMAP_BT:
     case pb::MAP_FORMAT_OCTOMAP_OT: {
       map::OctomapImportOptions options;
@@ -194,7 +178,7 @@ absl::StatusOr<map::SemanticGrid> DecodeMap(pb::MapFormat format, const std::str
       if (!classes.ok()) return classes.status();
       options.classes = *classes;
       options.limits = limits;
-      return LimitsAsResourceExhausted(map::ImportOctomap(data, options));
+      return map::ImportOctomap(data, options);
     }
     default:
       return absl::InvalidArgumentError(absl::StrCat("unknown map format ", format));
@@ -232,8 +216,7 @@ std::array<double, 3> ScanOrigin(const pb::LabelledScan& scan) {
 absl::StatusOr<map::SemanticGrid> ProjectPointCloud(const map::SemanticOctree& octree,
                                                     const pb::PointCloudOptions& options,
                                                     const map::MapLimits& limits) {
-  return LimitsAsResourceExhausted(
-      octree.Project(ProjectionFromProto(options.projection()), limits));
+  return octree.Project(ProjectionFromProto(options.projection()), limits);
 }
 
 absl::StatusOr<ltl::Formula> ParseFormulaWithinLimits(const std::string& text, int max_bytes,

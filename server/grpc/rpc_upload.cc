@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <mutex>
+#include <vector>
 
 #include "absl/strings/str_cat.h"
 #include "core/map/map_json.h"
 #include "core/map/semantic_octree.h"
 #include "server/grpc/convert.h"
+#include "server/grpc/point_cloud_fusion.h"
 #include "server/grpc/service.h"
 
 namespace ltlcg::server {
@@ -23,7 +26,8 @@ map::MapLimits Limits(const ServiceEnv& env) {
   return limits;
 }
 
-// Prepares `grid` and publishes it into the session; fills the response.
+// Prepares `grid` and publishes it into the session; fills the response. The caller holds the
+// session's point_cloud().mu: map replacements and fusions of one session are serialised.
 grpc::Status Publish(ServiceEnv& env, Session& session, map::SemanticGrid grid,
                      double margin_override, const std::string& source,
                      std::chrono::steady_clock::time_point t0, pb::UploadMapResponse* resp) {
@@ -38,6 +42,18 @@ grpc::Status Publish(ServiceEnv& env, Session& session, map::SemanticGrid grid,
   FillMapInfo(*session.map(), resp->mutable_map());
   resp->set_prepare_ms(MsSince(t0));
   return grpc::Status::OK;
+}
+
+// A whole new map (not a fusion): replaces the map and drops the fused octree it supersedes,
+// so a later point-cloud stream cannot bring the old 3D map back.
+grpc::Status PublishWholeMap(ServiceEnv& env, Session& session, map::SemanticGrid grid,
+                             double margin_override, const std::string& source,
+                             std::chrono::steady_clock::time_point t0,
+                             pb::UploadMapResponse* resp) {
+  std::lock_guard<std::mutex> lock(session.point_cloud().mu);
+  grpc::Status s = Publish(env, session, std::move(grid), margin_override, source, t0, resp);
+  if (s.ok()) session.point_cloud().octree.reset();
+  return s;
 }
 
 grpc::Status CheckMargin(double margin) {
@@ -91,16 +107,15 @@ grpc::Status PlannerServiceImpl::UploadMap(grpc::ServerContext* ctx,
           return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
                               "octomap.format must be MAP_FORMAT_OCTOMAP_BT or _OT");
         }
-        grid = DecodeMap(format, req->octomap().data(), req->octomap().projection(),
-                         Limits(*env_));
+        grid = DecodeMap(format, req->octomap().data(), req->octomap().projection(), Limits(*env_));
         break;
       default:
         return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
                             "no map given (set grid_json or octomap)");
     }
     if (!grid.ok()) return ToGrpc(grid.status());
-    return Publish(*env_, **session, std::move(*grid), req->safety_margin_m(), SourceName(format),
-                   t0, resp);
+    return PublishWholeMap(*env_, **session, std::move(*grid), req->safety_margin_m(),
+                           SourceName(format), t0, resp);
   });
 }
 
@@ -141,8 +156,8 @@ grpc::Status PlannerServiceImpl::UploadMapStream(grpc::ServerContext* ctx,
     }
     auto grid = DecodeMap(header.format(), data, header.projection(), Limits(*env_));
     if (!grid.ok()) return ToGrpc(grid.status());
-    return Publish(*env_, **session, std::move(*grid), header.safety_margin_m(),
-                   SourceName(header.format()), t0, resp);
+    return PublishWholeMap(*env_, **session, std::move(*grid), header.safety_margin_m(),
+                           SourceName(header.format()), t0, resp);
   });
 }
 
@@ -161,29 +176,43 @@ grpc::Status PlannerServiceImpl::StreamPointCloud(grpc::ServerContext* ctx,
     if (!session.ok()) return ToGrpc(session.status());
     const pb::PointCloudOptions opts = chunk.options();
     if (grpc::Status s = CheckMargin(opts.safety_margin_m()); !s.ok()) return s;
-    // Each stream fuses its scans into a fresh octree; the projected grid replaces the map.
-    auto octree = map::SemanticOctree::Create(OctreeOptionsFromProto(opts));
-    if (!octree.ok()) return ToGrpc(octree.status());
+    // The whole stream is read first (bounded by the point limit), so the session's fusion
+    // lock is held for the computation only, never while waiting on a slow client.
     // Ray casting costs O(points x range / voxel): bound the points per stream.
     const std::int64_t max_points = std::max<std::int64_t>(env_->config.max_map_cells, 1 << 20);
     std::int64_t points = 0;
+    std::vector<Scan> scans;
+    bool first = true;
     do {
+      if (!first && (chunk.has_options() || !chunk.session_id().empty())) {
+        return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
+                            "session_id and options belong to the first chunk only");
+      }
+      first = false;
       for (const auto& scan : chunk.scans()) {
         points += scan.points_size();
         if (points > max_points) {
           return grpc::Status(grpc::StatusCode::RESOURCE_EXHAUSTED,
                               absl::StrCat("more than ", max_points, " points in one stream"));
         }
-        absl::Status s = octree->InsertScan(ScanPoints(scan), ScanOrigin(scan));
-        if (!s.ok()) return ToGrpc(s);
+        scans.push_back({ScanPoints(scan), ScanOrigin(scan)});
       }
       if (ctx->IsCancelled()) return grpc::Status(grpc::StatusCode::CANCELLED, "client cancelled");
     } while (reader->Read(&chunk));
     if (points == 0) return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, "no points");
-    auto grid = ProjectPointCloud(*octree, opts, Limits(*env_));
+    call.Note("scans", absl::StrCat(scans.size()));
+
+    FusedPointCloud& fused = (*session)->point_cloud();
+    std::lock_guard<std::mutex> lock(fused.mu);
+    auto octree = FuseScans(fused.octree.get(), opts, scans, call.token());
+    if (!octree.ok()) return ToGrpc(octree.status());
+    auto grid = ProjectPointCloud(**octree, opts, Limits(*env_));
     if (!grid.ok()) return ToGrpc(grid.status());
-    return Publish(*env_, **session, std::move(*grid), opts.safety_margin_m(), "point_cloud", t0,
-                   resp);
+    grpc::Status published = Publish(*env_, **session, std::move(*grid), opts.safety_margin_m(),
+                                     "point_cloud", t0, resp);
+    // Only a published fusion becomes the session's octree.
+    if (published.ok()) fused.octree = std::move(*octree);
+    return published;
   });
 }
 

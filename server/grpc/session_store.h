@@ -22,6 +22,7 @@
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
 #include "absl/time/time.h"
+#include "core/map/semantic_octree.h"
 #include "core/plan/task_planner.h"
 
 namespace ltlcg::server {
@@ -33,6 +34,16 @@ struct SessionMap {
   std::string source;        // "grid_json" | "octomap_bt" | "octomap_ot" | "point_cloud"
   std::int64_t version = 0;  // 1 for the first upload into the session
   std::int32_t num_safe = 0;
+};
+
+// The 3D side of a session's point-cloud mapping: the semantic octree that successive
+// StreamPointCloud calls fuse into (its 2D projection is the session's map). `mu` serialises
+// fusions and map replacements of the session so that scans accumulate in order and an upload
+// of a whole map drops the octree it replaces. In memory only: what persists is the projected
+// map, so after a restart the next stream starts a new octree.
+struct FusedPointCloud {
+  std::mutex mu;
+  std::unique_ptr<map::SemanticOctree> octree;  // guarded by mu; null before the first stream
 };
 
 class Session {
@@ -59,6 +70,8 @@ class Session {
   // Cheap change detection for Execute (0 = no map).
   std::int64_t map_version() const { return version_.load(); }
 
+  FusedPointCloud& point_cloud() { return point_cloud_; }
+
  private:
   friend class SessionStore;
   const std::string id_, name_;
@@ -73,6 +86,7 @@ class Session {
   mutable std::mutex mu_;  // guards map_ and deleted_ (held briefly)
   std::shared_ptr<const SessionMap> map_;
   bool deleted_ = false;
+  FusedPointCloud point_cloud_;
 };
 
 struct SessionStoreOptions {

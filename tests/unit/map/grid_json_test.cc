@@ -41,6 +41,11 @@ TEST(SemanticGridTest, CreateRejectsEachInvariant) {
   small.max_cells = 3;
   EXPECT_THAT(CreateStatus(2, 2, 1, Classes(), {0, 0, 0, 0}, {}, small).message(),
               HasSubstr("over the limit of 3"));
+  // Limits are RESOURCE_EXHAUSTED (the map may be well formed, just too big); defects are
+  // INVALID_ARGUMENT. Callers map codes, never messages.
+  EXPECT_EQ(CreateStatus(2, 2, 1, Classes(), {0, 0, 0, 0}, {}, small).code(),
+            absl::StatusCode::kResourceExhausted);
+  EXPECT_EQ(CreateStatus(0, 2, 1, Classes(), {}).code(), absl::StatusCode::kInvalidArgument);
   EXPECT_THAT(CreateStatus(1, 1, nan, Classes(), {0}).message(), HasSubstr("resolution"));
   EXPECT_THAT(CreateStatus(1, 1, 0, Classes(), {0}).message(), HasSubstr("resolution"));
   EXPECT_THAT(CreateStatus(1, 1, -1, Classes(), {0}).message(), HasSubstr("resolution"));
@@ -188,6 +193,11 @@ TEST(MapJsonTest, EveryErrorNamesItsField) {
   EXPECT_THAT(
       ErrorOf(R"({"resolution":1,"width":100,"height":100,)" + cls + R"(,"cells":[0]})", small),
       HasSubstr("10000 cells, over the limit of 100"));
+  EXPECT_EQ(
+      ParseMapJson(R"({"resolution":1,"width":100,"height":100,)" + cls + R"(,"cells":[0]})", small)
+          .status()
+          .code(),
+      absl::StatusCode::kResourceExhausted);
   EXPECT_THAT(ErrorOf(R"({"resolution":1,"width":1,"height":1,"cells":[0]})"),
               HasSubstr("classes: missing"));
   EXPECT_THAT(ErrorOf(R"({"resolution":1,"width":1,"height":1,"classes":{},"cells":[0]})"),

@@ -113,6 +113,8 @@ TEST(ProjectionTest, PrunedVoxelsAndCoarserResolution) {
   small.max_cells = 10;
   EXPECT_THAT(ProjectToGrid(FromVoxels({}, 0.01, 100, 100), {}, small).status().message(),
               HasSubstr("over the limit"));
+  EXPECT_EQ(ProjectToGrid(FromVoxels({}, 0.01, 100, 100), {}, small).status().code(),
+            absl::StatusCode::kResourceExhausted);
 }
 
 // A 2 x 1 column pair: occupied voxel over x in [0, 0.5), free voxel over [0.5, 1) at z 0.75.

@@ -74,6 +74,8 @@ TEST(PnmTest, ParsesAllVariantsAndRejectsBadHeaders) {
   EXPECT_THAT(ParsePnm("P5\n2 2\n255\nabc", 100).status().message(), HasSubstr("truncated"));
   EXPECT_THAT(ParsePnm("P5\n100000 100000\n255\n", 100).status().message(),
               HasSubstr("over the limit"));
+  EXPECT_EQ(ParsePnm("P5\n100000 100000\n255\n", 100).status().code(),
+            absl::StatusCode::kResourceExhausted);
   EXPECT_THAT(ParsePnm("P5\n99999999999999999999 1\n255\n", 100).status().message(),
               HasSubstr("larger"));
   EXPECT_THAT(ParsePnm("P2\n2 1\n10\n3 11\n", 100).status().message(), HasSubstr("larger"));
