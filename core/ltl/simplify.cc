@@ -72,6 +72,99 @@ std::vector<Formula> MergeOperands(const std::vector<Formula>& kids, bool is_and
   return out;
 }
 
+// Syntactic implication: true only when a -> b is valid in LTL (false: not shown). The rules of
+// Somenzi & Bloem (CAV 2000) as Spot uses them: structure of & and |, a -> F a, G a -> a (and G a
+// -> G b, X b when G a -> b, because G a holds at every later position), X a -> X b, a U b -> c
+// when a -> c and b -> c, F a -> F b when a -> F b. `budget` bounds the recursion (each call
+// spends one) so the check stays cheap on wide formulas; running out answers false.
+bool Implies(const Formula& a, const Formula& b, int& budget) {
+  if (a == b || a.is_false() || b.is_true()) return true;
+  if (--budget < 0) return false;
+  // Splitting the disjunctions of b or the conjunctions of a first is incomplete only in
+  // combination with the rules below, never unsound.
+  if (a.op() == Op::kOr) {
+    for (const Formula& c : a.children()) {
+      if (!Implies(c, b, budget)) return false;
+    }
+    return true;
+  }
+  if (b.op() == Op::kAnd) {
+    for (const Formula& c : b.children()) {
+      if (!Implies(a, c, budget)) return false;
+    }
+    return true;
+  }
+  if (b.op() == Op::kOr) {
+    for (const Formula& c : b.children()) {
+      if (Implies(a, c, budget)) return true;
+    }
+  }
+  if (a.op() == Op::kAnd) {
+    for (const Formula& c : a.children()) {
+      if (Implies(c, b, budget)) return true;
+    }
+  }
+  switch (b.op()) {
+    case Op::kFinally:
+      if (Implies(a, b.child(0), budget)) return true;  // a -> b1 -> F b1
+      break;
+    case Op::kUntil:
+    case Op::kWeakUntil:
+      if (Implies(a, b.child(1), budget)) return true;  // a -> b2 -> b1 U b2
+      break;
+    case Op::kGlobally:
+      if (a.op() == Op::kGlobally && Implies(a, b.child(0), budget)) return true;
+      break;
+    case Op::kNext:
+      if (a.op() == Op::kGlobally && Implies(a, b.child(0), budget)) return true;
+      if (a.op() == Op::kNext && Implies(a.child(0), b.child(0), budget)) return true;
+      break;
+    default:
+      break;
+  }
+  switch (a.op()) {
+    case Op::kGlobally:
+      return Implies(a.child(0), b, budget);  // G a1 -> a1
+    case Op::kFinally:
+      // F a1 -> F b1 when a1 -> F b1 (F b1 at a later position holds now).
+      return b.op() == Op::kFinally && Implies(a.child(0), b, budget);
+    case Op::kNext:
+      return b.op() == Op::kFinally && Implies(a.child(0), b, budget);
+    case Op::kUntil:
+      // At the first position a1 U a2 gives a1 or a2; and it eventually gives a2.
+      if (Implies(a.child(0), b, budget) && Implies(a.child(1), b, budget)) return true;
+      return b.op() == Op::kFinally && Implies(a.child(1), b, budget);
+    default:
+      return false;
+  }
+}
+
+// Operands of an n-ary & (| when is_and is false) without the ones another operand makes
+// redundant: in a | b, a goes when a -> b; in a & b, b goes when a -> b. Of two equivalent
+// operands the first stays. O(n^2) implication checks of bounded cost.
+std::vector<Formula> DropImpliedOperands(const std::vector<Formula>& kids, bool is_and) {
+  std::vector<bool> dropped(kids.size(), false);
+  for (std::size_t i = 0; i < kids.size(); ++i) {
+    for (std::size_t j = 0; j < kids.size() && !dropped[i]; ++j) {
+      if (i == j || dropped[j]) continue;
+      int budget = 64;
+      const bool redundant =
+          is_and ? Implies(kids[j], kids[i], budget) : Implies(kids[i], kids[j], budget);
+      if (!redundant) continue;
+      // Equivalent operands: keep the earlier one.
+      int back = 64;
+      const bool equivalent =
+          is_and ? Implies(kids[i], kids[j], back) : Implies(kids[j], kids[i], back);
+      if (!equivalent || j < i) dropped[i] = true;
+    }
+  }
+  std::vector<Formula> out;
+  for (std::size_t i = 0; i < kids.size(); ++i) {
+    if (!dropped[i]) out.push_back(kids[i]);
+  }
+  return out;
+}
+
 Formula SimplifyNode(const Formula& g, const std::vector<Formula>& k) {
   switch (g.op()) {
     case Op::kTrue:
@@ -121,7 +214,8 @@ Formula SimplifyNode(const Formula& g, const std::vector<Formula>& k) {
     case Op::kOr: {
       const bool is_and = g.op() == Op::kAnd;
       bool complementary = false;
-      std::vector<Formula> merged = MergeOperands(k, is_and, &complementary);
+      std::vector<Formula> merged =
+          MergeOperands(DropImpliedOperands(k, is_and), is_and, &complementary);
       if (complementary) return Formula::Constant(!is_and);
       return is_and ? Formula::And(std::move(merged)) : Formula::Or(std::move(merged));
     }

@@ -12,8 +12,11 @@
 // GG a = G a, F(a U b) = F b, G(a R b) = G b, a U F b = F b, a R G b = G b, true U b = F b,
 // false R b = G b, a W false = G a, true W b = true, X/F/G of a suffix-invariant formula
 // (G F a, F G a) is that formula, F a | F b = F(a | b), G a & G b = G(a & b),
-// X a & X b = X(a & b), X a | X b = X(a | b), a & !a = false, a | !a = true. The result is
-// never larger than the input. O(|DAG| * max arity) per pass.
+// X a & X b = X(a & b), X a | X b = X(a | b), a & !a = false, a | !a = true, and absorption
+// by syntactic implication (Somenzi & Bloem): a | b = b and a & b = a when a -> b is shown by
+// structural rules (e.g. F b | F(a & F b) = F b, the shape formula progression leaves behind).
+// The result is never larger than the input. O(|DAG| * arity^2) per pass (each implication
+// check has a fixed budget).
 #pragma once
 
 #include "core/ltl/formula.h"

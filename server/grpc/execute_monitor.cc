@@ -7,6 +7,8 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
+#include "core/automaton/progression.h"
+#include "core/ltl/simplify.h"
 
 namespace ltlcg::server {
 namespace {
@@ -24,7 +26,8 @@ double SegmentDistance(double px, double py, double ax, double ay, double bx, do
 ExecutionMonitor::ExecutionMonitor(std::shared_ptr<const plan::PreparedMap> map,
                                    ltl::Formula formula, double deviation_threshold)
     : map_(std::move(map)),
-      formula_(std::move(formula)),
+      formula_(formula),
+      residual_(std::move(formula)),
       threshold_(deviation_threshold > 0 ? deviation_threshold : 2 * map_->grid->resolution()) {}
 
 MonitorStep ExecutionMonitor::Start(map::Cell start, plan::PlanResult plan) {
@@ -32,7 +35,7 @@ MonitorStep ExecutionMonitor::Start(map::Cell start, plan::PlanResult plan) {
   label_ = map_->labels.cell_label[map_->grid->Index(start)];
   SetPlan(std::move(plan));
   if (plan_.states.empty()) state_ = dfa_->Next(dfa_->initial, label_);
-  NoteVisited(label_);
+  Read(label_);
   MonitorStep step;
   step.cell = cell_;
   step.state = state_;
@@ -51,14 +54,9 @@ void ExecutionMonitor::SetPlan(plan::PlanResult plan) {
 }
 
 void ExecutionMonitor::ChangeMap(std::shared_ptr<const plan::PreparedMap> map) {
-  formula_ = remaining();
+  formula_ = residual_;
   map_ = std::move(map);
   label_ = map_->grid->InBounds(cell_) ? map_->labels.cell_label[map_->grid->Index(cell_)] : 0;
-}
-
-ltl::Formula ExecutionMonitor::remaining() const {
-  return dfa_ && state_ < static_cast<int>(dfa_->obligations.size()) ? dfa_->obligations[state_]
-                                                                     : formula_;
 }
 
 std::vector<std::string> ExecutionMonitor::label() const {
@@ -67,10 +65,12 @@ std::vector<std::string> ExecutionMonitor::label() const {
   return out;
 }
 
-void ExecutionMonitor::NoteVisited(std::uint32_t label) {
+void ExecutionMonitor::Read(std::uint32_t label) {
+  std::vector<std::string> letter;
+  for (auto p : map_->labels.label_sets[label]) letter.push_back(map_->labels.propositions[p]);
+  residual_ = ltl::Simplify(automaton::Progress(residual_, letter));
   const auto task_props = formula_.Propositions();
-  for (auto p : map_->labels.label_sets[label]) {
-    const std::string& name = map_->labels.propositions[p];
+  for (const std::string& name : letter) {
     if (std::find(task_props.begin(), task_props.end(), name) != task_props.end() &&
         std::find(visited_.begin(), visited_.end(), name) == visited_.end()) {
       visited_.push_back(name);
@@ -111,11 +111,11 @@ absl::StatusOr<MonitorStep> ExecutionMonitor::Observe(double x, double y) {
     step.deviation = DistanceToPath(x, y);
     return step;
   }
-  const automaton::StateId before = state_;
   cell_ = *cell;
   label_ = map_->labels.cell_label[map_->grid->Index(cell_)];
   state_ = dfa_->Next(state_, static_cast<automaton::LetterId>(label_));
-  NoteVisited(label_);
+  const ltl::Formula left_before = residual_;
+  Read(label_);
   step.state = state_;
   step.accepting = dfa_->StopAccepts(state_, label_);
   if (dfa_->IsSink(state_)) {
@@ -123,7 +123,7 @@ absl::StatusOr<MonitorStep> ExecutionMonitor::Observe(double x, double y) {
     step.violation = absl::StrFormat(
         "entering cell (%d, %d) labelled {%s} violates the task: what was left, %s, can no "
         "longer be satisfied",
-        cell_.col, cell_.row, absl::StrJoin(label(), ", "), dfa_->obligations[before].ToString());
+        cell_.col, cell_.row, absl::StrJoin(label(), ", "), left_before.ToString());
     return step;
   }
   if (step.accepting) {

@@ -6,6 +6,14 @@
 // or the automaton state differs from the one the plan expected at this cell (the robot's
 // word left the plan's word).
 //
+// What is left of the task is tracked twice, for two purposes. The automaton state (of the
+// current plan's DFA) drives the verdicts and same-map replans (PlanRequest::start_state). The
+// residual obligation, the task formula progressed along every label read so far and
+// simplified, is exact in LTL on any map; it is what remaining() reports and what a map change
+// re-anchors the task on. A DFA state's own obligation cannot serve there: the DFA is minimised
+// over the current map's letters only, so a merged state's obligation is one member's and may
+// differ, on another map, from what this robot actually has left.
+//
 // The automaton reads only the cells the robot is observed in: a robot that crosses a cell
 // between two poses does not read it. Poses should come at least once per cell.
 // Cost per pose: O(1) for the label and the automaton, O(remaining path) for the deviation.
@@ -49,7 +57,7 @@ class ExecutionMonitor {
   MonitorStep Start(map::Cell start, plan::PlanResult plan);
   // A new plan from the current cell (after a replan).
   void SetPlan(plan::PlanResult plan);
-  // A new map: the task continues with the current obligation as its formula, so the caller
+  // A new map: the task continues with the residual obligation as its formula, so the caller
   // replans with formula() and start_state = the initial state of its automaton on the new
   // map's letters (the obligation before the next cell is read), then calls SetPlan.
   void ChangeMap(std::shared_ptr<const plan::PreparedMap> map);
@@ -60,8 +68,8 @@ class ExecutionMonitor {
   const ltl::Formula& formula() const { return formula_; }
   automaton::StateId state() const { return state_; }
   map::Cell cell() const { return cell_; }
-  // The automaton state's obligation: what is left to do.
-  ltl::Formula remaining() const;
+  // What is left to do: the residual obligation ("true" once the task is done).
+  const ltl::Formula& remaining() const { return residual_; }
   // Propositions at the current cell.
   std::vector<std::string> label() const;
   // Propositions of the task seen so far, in visit order.
@@ -72,11 +80,13 @@ class ExecutionMonitor {
   double threshold() const { return threshold_; }
 
  private:
-  void NoteVisited(std::uint32_t label);
+  // Reads `label` (the cell just entered): residual and visited propositions.
+  void Read(std::uint32_t label);
   double DistanceToPath(double x, double y) const;
 
   std::shared_ptr<const plan::PreparedMap> map_;
   ltl::Formula formula_;
+  ltl::Formula residual_;
   double threshold_;
   plan::PlanResult plan_;
   std::shared_ptr<const automaton::PlanningDfa> dfa_;

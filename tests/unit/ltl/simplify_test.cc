@@ -59,6 +59,20 @@ TEST(Simplify, Rules) {
       {"b | a | !a", "true"},
       {"G a & G !a", "false"},
       {"F(F a | F b)", "F(a | b)"},
+      // Absorption by syntactic implication: what progression of F(h & F g) leaves after h.
+      {"F g | F(h & F g)", "F g"},
+      {"F(h & F g) | F g", "F g"},
+      {"a | (a & b)", "a"},
+      {"(a | b) & a", "a"},
+      {"G a & a", "G a"},
+      {"F a | a", "F a"},
+      {"X a | G a", "X a"},
+      {"a U b | b", "a U b"},
+      {"G a & F a", "G a"},
+      {"F(a U b) | F b", "F b"},
+      {"G(a & b) & G a", "G(a & b)"},
+      // Neither implies the other: only the F-merge applies.
+      {"F a | F(b & F c)", "F(a | (b & F c))"},
       // Not rewritten: X F a is not F a, F X a stays, F G a is not G F a.
       {"X F a", "X F a"},
       {"F X a", "F X a"},

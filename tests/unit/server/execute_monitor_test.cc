@@ -100,9 +100,10 @@ TEST(ExecutionMonitor, EnteringAForbiddenCellIsAViolation) {
   EXPECT_NE(s->violation.find("hazard"), std::string::npos) << s->violation;
 }
 
-// DISABLED: fails (the obligation reported after reaching `hazard` still names it); unresolved
-// whether the drive sequence or the monitor's re-anchoring is wrong. Tracked in the issue note.
-TEST(ExecutionMonitor, DISABLED_MapChangeReanchorsTheTaskOnItsObligation) {
+// Reaching `hazard` in F(hazard & F goal) leaves F goal: progression alone leaves
+// F goal | F(hazard & F goal), which still names the hazard; the residual is simplified by
+// syntactic implication. After the map change the task continues as F goal.
+TEST(ExecutionMonitor, MapChangeReanchorsTheTaskOnItsObligation) {
   auto map = Prepare(RoomJson(12, 3, 10, 1));
   const ltl::Formula f = F("F (hazard & F goal)");
   auto with_hazard = Prepare(RoomJson(12, 3, 10, 1, 6, 2));
