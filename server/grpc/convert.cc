@@ -222,8 +222,8 @@ absl::StatusOr<map::SemanticGrid> ProjectPointCloud(const map::SemanticOctree& o
 absl::StatusOr<ltl::Formula> ParseFormulaWithinLimits(const std::string& text, int max_bytes,
                                                       int max_nodes) {
   if (text.size() > static_cast<std::size_t>(std::max(max_bytes, 0))) {
-    return absl::ResourceExhaustedError(absl::StrCat(
-        "formula of ", text.size(), " bytes exceeds the limit of ", max_bytes));
+    return absl::ResourceExhaustedError(
+        absl::StrCat("formula of ", text.size(), " bytes exceeds the limit of ", max_bytes));
   }
   ltl::ParseOptions options;
   options.limits.max_length = max_bytes;
@@ -233,8 +233,8 @@ absl::StatusOr<ltl::Formula> ParseFormulaWithinLimits(const std::string& text, i
   auto f = ltl::ParseFormula(text, options);
   if (!f.ok()) return absl::InvalidArgumentError(absl::StrCat("formula: ", f.status().message()));
   if (f->tree_size() > static_cast<std::size_t>(std::max(max_nodes, 0))) {
-    return absl::ResourceExhaustedError(absl::StrCat(
-        "formula of ", f->tree_size(), " nodes exceeds the limit of ", max_nodes));
+    return absl::ResourceExhaustedError(
+        absl::StrCat("formula of ", f->tree_size(), " nodes exceeds the limit of ", max_nodes));
   }
   return *f;
 }

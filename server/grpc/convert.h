@@ -33,7 +33,8 @@ translate::PromptVariant VariantFromProto(pb::PromptVariant variant);
 pb::TranslationStatus StatusToProto(translate::TranslationStatus status);
 plan::Connectivity ConnectivityFromProto(pb::Connectivity c);
 
-// --- Requests -> core (every decoder of a client's bytes; fuzzed by tests/fuzz/fuzz_proto_handlers)
+// --- Requests -> core (every decoder of a client's bytes; fuzzed by
+// tests/fuzz/fuzz_proto_handlers)
 
 // The projection band; both bounds 0 (unset) keep core's defaults (0.1 m, 2.0 m).
 map::ProjectionOptions ProjectionFromProto(const pb::ProjectionOptions& p);
