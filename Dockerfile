@@ -23,13 +23,17 @@ RUN cmake -S /src -B /build -G Ninja -DCMAKE_BUILD_TYPE=Release \
 
 FROM docker.io/library/debian:bookworm AS runtime
 COPY deploy/install-deps.sh /tmp/install-deps.sh
-RUN /tmp/install-deps.sh --runtime && rm -rf /var/lib/apt/lists/* /tmp/install-deps.sh \
- && useradd --system --uid 10001 --home-dir /var/lib/ltlcg --create-home ltlcg \
- && mkdir -p /var/lib/ltlcg/sessions && chown -R ltlcg:ltlcg /var/lib/ltlcg
+RUN /tmp/install-deps.sh --runtime \
+ && apt-get clean && rm -rf /var/lib/apt/lists/* /tmp/install-deps.sh \
+ && groupadd --system --gid 10001 ltlcg \
+ && useradd --system --uid 10001 --gid 10001 --home-dir /var/lib/ltlcg --create-home \
+      --shell /usr/sbin/nologin ltlcg \
+ && mkdir -p /var/lib/ltlcg/sessions && chown -R 10001:10001 /var/lib/ltlcg
 COPY --from=build /out/bin/ /usr/local/bin/
 COPY prompts /usr/share/ltlcg/prompts
 COPY deploy/demo /usr/share/ltlcg/demo
-USER ltlcg
+# Numeric, so orchestrators can verify runAsNonRoot without reading /etc/passwd.
+USER 10001:10001
 WORKDIR /var/lib/ltlcg
 EXPOSE 50051 9464
 VOLUME /var/lib/ltlcg/sessions
