@@ -3,8 +3,9 @@
 # one file, and the generated proto code lives in ltlcg_service_proto (compiled once).
 get_property(core_libs GLOBAL PROPERTY LTLCG_CORE_LIBS)
 
-# Proto <-> core conversions: protobuf messages only, no gRPC, so the fuzz build can link them.
-add_library(ltlcg_server_convert STATIC convert.cc)
+# Proto <-> core conversions and the point-cloud fusion step: protobuf messages only, no gRPC,
+# so the fuzz build can link them (tests/fuzz/fuzz_proto_handlers.cc).
+add_library(ltlcg_server_convert STATIC convert.cc point_cloud_fusion.cc)
 target_include_directories(ltlcg_server_convert PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(ltlcg_server_convert PRIVATE ${LTLCG_WARNINGS})
 target_link_libraries(ltlcg_server_convert PUBLIC ltlcg_proto_messages ${core_libs}
@@ -17,7 +18,7 @@ find_package(prometheus-cpp CONFIG REQUIRED)
 
 add_library(ltlcg_server_lib STATIC
   cancel_watcher.cc config.cc durable_file.cc execute_monitor.cc health_service.cc
-  metrics.cc point_cloud_fusion.cc rpc_call.cc session_store.cc tasks.cc
+  metrics.cc rpc_call.cc session_store.cc tasks.cc
   rpc_sessions.cc rpc_upload.cc rpc_translate.cc rpc_plan.cc rpc_execute.cc)
 target_include_directories(ltlcg_server_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(ltlcg_server_lib PRIVATE ${LTLCG_WARNINGS})

@@ -1,8 +1,9 @@
 // libFuzzer target for the service's request decoders without a running server: bytes ->
 // one request proto (the wire format exactly as gRPC hands it over) -> the conversions into
 // core types the handlers run (server/grpc/convert.h): map uploads (grid JSON and OctoMap with
-// palette and projection), point-cloud streams (octree options, scans, projection), plan and
-// execute tasks (formula under the size limits, start pose, options), translate requests.
+// palette and projection), point-cloud streams (FuseScans into the session's octree, twice, and
+// the projection), plan and execute tasks (formula under the size limits, start pose, options),
+// translate requests.
 // An accepted map is prepared and its JSON (what the session store persists) must read back to
 // the same bytes; an accepted formula must respect the node limit; a resolved cell must lie in
 // the map. Any violation aborts.
@@ -19,11 +20,14 @@
 #include <cstdlib>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/map/map_json.h"
 #include "core/plan/task_planner.h"
 #include "google/protobuf/stubs/logging.h"
+#include "octomap/OcTree.h"
 #include "server/grpc/convert.h"
+#include "server/grpc/point_cloud_fusion.h"
 
 namespace {
 
@@ -132,19 +136,41 @@ void UploadMapChunk(const std::string& bytes) {
                 h.safety_margin_m());
 }
 
+// StreamPointCloud as the server runs it: the scans fused (FuseScans) into the session's
+// octree. The chunk's scans are split into two streams: the first makes the session's octree,
+// the second fuses into it (a copy; the session's must stay as it was if the stream fails).
 void PointCloud(const std::string& bytes) {
   pb::PointCloudChunk chunk;
   if (!chunk.ParseFromString(bytes)) return;
   int points = 0;
-  for (const auto& scan : chunk.scans()) points += scan.points_size();
-  if (points > kMaxPointsPerInput) return;  // ray casting cost; the server bounds it per stream
-  auto octree = map::SemanticOctree::Create(server::OctreeOptionsFromProto(chunk.options()));
-  if (!octree.ok()) return;
+  std::vector<server::Scan> scans;
   for (const auto& scan : chunk.scans()) {
-    const absl::Status s = octree->InsertScan(server::ScanPoints(scan), server::ScanOrigin(scan));
-    if (!s.ok()) return;  // the handler ends the stream with this status
+    points += scan.points_size();
+    scans.push_back({server::ScanPoints(scan), server::ScanOrigin(scan)});
   }
-  PublishChecks(server::ProjectPointCloud(*octree, chunk.options(), Limits()),
+  if (points > kMaxPointsPerInput) return;  // ray casting cost; the server bounds it per stream
+  const CancelToken never;
+  const std::size_t half = scans.size() / 2;
+  const std::vector<server::Scan> first(scans.begin(), scans.begin() + half);
+  const std::vector<server::Scan> second(scans.begin() + half, scans.end());
+  auto session = server::FuseScans(nullptr, chunk.options(), first, never);
+  if (!session.ok()) return;  // the handler ends the stream with this status
+  if (!first.empty()) {
+    PublishChecks(server::ProjectPointCloud(**session, chunk.options(), Limits()),
+                  chunk.options().safety_margin_m());
+  }
+  const std::size_t nodes = (*session)->octree().size();
+  const std::string before = map::MapToJson(
+      server::ProjectPointCloud(**session, chunk.options(), Limits()).value_or(PoseGrid()));
+  auto fused = server::FuseScans(session->get(), chunk.options(), second, never);
+  if ((*session)->octree().size() != nodes ||
+      map::MapToJson(
+          server::ProjectPointCloud(**session, chunk.options(), Limits()).value_or(PoseGrid())) !=
+          before) {
+    Fail("a second stream changed the session's octree in place", "");
+  }
+  if (!fused.ok()) return;
+  PublishChecks(server::ProjectPointCloud(**fused, chunk.options(), Limits()),
                 chunk.options().safety_margin_m());
 }
 
