@@ -4,11 +4,13 @@
 //   ltlcg bench plan [--sizes 100,500,1000,2000] [--bench-dir ../shared/bench] [--no-shared]
 //                    [--json]
 //
-// One line per case: product A* total (map prepare + task prepare + search) and expansions,
+// One line per case: product A* total (map prepare + task prepare + search), expansions (and
+// those of the heuristic's lazy reverse searches, part of search time),
 // product Dijkstra (time, expansions, same cost?), the chained 2D bound (time, cost), the
 // plain 8-connected Dijkstra flood, and the ratios the targets are stated in: total / flood
 // (target <= 1 on the bench maps), A* / Dijkstra expansions (target <= 0.2 on open maps) and
-// A* search / chained 2D time (target <= 3). --json prints one JSON array instead.
+// A* search / chained 2D time (target <= 3; also with the task preparation added).
+// --json prints one JSON array instead.
 #include <iomanip>
 #include <iostream>
 #include <string>
@@ -35,7 +37,7 @@ void PrintRow(const plan::BenchRow& r) {
   std::cout << std::left << std::setw(44) << r.name << std::right << " " << r.status
             << " Q=" << r.automaton_states << "  A* " << r.total_ms() << " ms (map "
             << r.map_prepare_ms << " + task " << r.task_prepare_ms << " + search " << r.search_ms
-            << "), " << r.expanded << " exp";
+            << "), " << r.expanded << " exp + " << r.heuristic_expanded << " h-exp";
   if (r.dijkstra_run) {
     std::cout << " | Dijkstra " << r.dijkstra_ms << " ms, " << r.dijkstra_expanded << " exp, "
               << (r.dijkstra_cost == r.cost ? "same cost" : "COST DIFFERS");
@@ -48,7 +50,10 @@ void PrintRow(const plan::BenchRow& r) {
   if (r.dijkstra_run && r.dijkstra_expanded > 0) {
     std::cout << ", exp A*/Dij " << static_cast<double>(r.expanded) / r.dijkstra_expanded;
   }
-  if (r.chained_ms > 0) std::cout << ", search/chained " << r.search_ms / r.chained_ms;
+  if (r.chained_ms > 0) {
+    std::cout << ", search/chained " << r.search_ms / r.chained_ms << ", (task+search)/chained "
+              << r.plan_ms() / r.chained_ms;
+  }
   std::cout << "\n" << std::flush;
 }
 

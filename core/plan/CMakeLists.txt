@@ -8,6 +8,7 @@ ltlcg_library(ltlcg_plan
     letter_classes.cc
     product_problem.cc
     octile_distance.cc
+    cost_to_go_field.cc
     ltl_heuristic.cc
     product_search.cc
     grid_search.cc

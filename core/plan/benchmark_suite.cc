@@ -161,6 +161,7 @@ absl::StatusOr<BenchRow> RunBenchCase(const BenchCase& c, std::int64_t max_dijks
   row.task_prepare_ms = astar->timings.prepare_ms;
   row.search_ms = astar->timings.search_ms;
   row.expanded = astar->expanded;
+  row.heuristic_expanded = astar->heuristic_expanded;
   row.cost = astar->cost;
 
   if (row.cells * row.automaton_states <= max_dijkstra_nodes) {
@@ -204,6 +205,7 @@ nlohmann::ordered_json BenchRowToJson(const BenchRow& r) {
                 {"search_ms", r.search_ms},
                 {"total_ms", r.total_ms()},
                 {"expanded", r.expanded},
+                {"heuristic_expanded", r.heuristic_expanded},
                 {"cost", r.cost}};
   if (r.dijkstra_run) {
     j["product_dijkstra"] = {{"ms", r.dijkstra_ms},
@@ -215,6 +217,15 @@ nlohmann::ordered_json BenchRowToJson(const BenchRow& r) {
       {"ms", r.chained_ms}, {"expanded", r.chained_expanded}, {"cost", r.chained_cost}};
   j["flood"] = {{"ms", r.flood_ms}, {"settled", r.flood_settled}};
   j["total_over_flood"] = r.flood_ms > 0 ? r.total_ms() / r.flood_ms : 0;
+  if (r.dijkstra_run && r.dijkstra_expanded > 0) {
+    j["expanded_over_dijkstra"] = static_cast<double>(r.expanded) / r.dijkstra_expanded;
+    j["expanded_with_heuristic_over_dijkstra"] =
+        static_cast<double>(r.expanded + r.heuristic_expanded) / r.dijkstra_expanded;
+  }
+  if (r.chained_ms > 0) {
+    j["search_over_chained"] = r.search_ms / r.chained_ms;
+    j["plan_over_chained"] = r.plan_ms() / r.chained_ms;
+  }
   return j;
 }
 

@@ -51,6 +51,7 @@ struct BenchRow {
   std::int32_t automaton_states = 0;
   double map_prepare_ms = 0, task_prepare_ms = 0, search_ms = 0;
   std::int64_t expanded = 0;
+  std::int64_t heuristic_expanded = 0;  // cells expanded by the heuristic's reverse searches
   double cost = 0;
   bool dijkstra_run = false;
   double dijkstra_ms = 0, dijkstra_cost = 0;
@@ -61,12 +62,15 @@ struct BenchRow {
   std::int64_t flood_settled = 0;
 
   double total_ms() const { return map_prepare_ms + task_prepare_ms + search_ms; }
+  // The planner's own work once the map is prepared (automaton, heuristic, search), the
+  // figure compared with the chained 2D searches.
+  double plan_ms() const { return task_prepare_ms + search_ms; }
 };
 
 // Product Dijkstra is skipped (dijkstra_run = false) when cells x automaton states exceeds
 // max_dijkstra_nodes, as its memory would dominate the machine.
 absl::StatusOr<BenchRow> RunBenchCase(const BenchCase& c,
-                                      std::int64_t max_dijkstra_nodes = std::int64_t{1} << 25);
+                                      std::int64_t max_dijkstra_nodes = std::int64_t{1} << 26);
 
 nlohmann::ordered_json BenchRowToJson(const BenchRow& row);
 

@@ -23,14 +23,13 @@ bool IsEvent(const LetterClasses& lc, StateId q, std::int32_t k) {
   return !lc.IsSink(q2) && (q2 != q || lc.Stop(q2, k));
 }
 
-// Float copy rounded towards -inf, so the stored bound never exceeds the exact one.
-float RoundDown(double v) {
+}  // namespace
+
+float LtlHeuristic::RoundDown(double v) {
   float f = static_cast<float>(v);
   if (static_cast<double>(f) > v) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
   return f;
 }
-
-}  // namespace
 
 absl::StatusOr<LtlHeuristic> LtlHeuristic::Build(const ProductProblem& problem,
                                                  const CancelToken& cancel) {
@@ -76,12 +75,16 @@ absl::StatusOr<LtlHeuristic> LtlHeuristic::Build(const ProductProblem& problem,
   // only by ending the task where the robot is (T(q, k) = q, Stop) have potential 0 there, so
   // one region per class loses nothing and keeps free space a single region.
   std::vector<std::uint8_t> progress(lc.num_classes, 0);
+  h.entered_by_change_.assign(static_cast<std::size_t>(lc.num_states) * lc.num_classes, 0);
   for (StateId q = 0; q < lc.num_states; ++q) {
     if (!h.reachable_[q]) continue;
     for (std::int32_t k = 0; k < lc.num_classes; ++k) {
       if (!IsEvent(lc, q, k)) continue;
       h.is_event_[k] = 1;
       progress[k] |= lc.Next(q, k) != q;
+      if (lc.Next(q, k) != q) {
+        h.entered_by_change_[static_cast<std::size_t>(lc.Next(q, k)) * lc.num_classes + k] = 1;
+      }
     }
   }
   std::vector<std::int32_t> class_region(lc.num_classes, -1);
@@ -165,11 +168,27 @@ absl::StatusOr<LtlHeuristic> LtlHeuristic::Build(const ProductProblem& problem,
       }
     }
   }
+  // Each region's cells (the seeds of the per-state fields), in one pass.
+  const std::size_t num_regions = h.region_class_.size();
+  h.region_start_.assign(num_regions + 1, 0);
+  for (std::int32_t r : h.region_of_) {
+    if (r >= 0) ++h.region_start_[r + 1];
+  }
+  for (std::size_t r = 0; r < num_regions; ++r) h.region_start_[r + 1] += h.region_start_[r];
+  h.region_cells_.resize(h.region_start_[num_regions]);
+  {
+    std::vector<std::uint32_t> fill(h.region_start_.begin(), h.region_start_.end() - 1);
+    for (PaddedIndex p = 0; p < graph.padded_size(); ++p) {
+      if (h.region_of_[p] >= 0) h.region_cells_[fill[h.region_of_[p]]++] = p;
+    }
+  }
   h.ComputeLabelCosts(region_boundary);
   if (absl::Status s = cancel.Check(); !s.ok()) return s;
   h.ComputePotentials();
   h.state_.assign(lc.num_states, kUnknown);
   h.fields_.resize(lc.num_states);
+  h.kinds_.resize(lc.num_states);
+  h.seeds_.resize(lc.num_states);
   h.build_ms_ = MsSince(t0);
   return h;
 }
@@ -265,36 +284,75 @@ double LtlHeuristic::Potential(PaddedIndex p, StateId q) const {
   return potential_[static_cast<std::size_t>(r) * classes_->num_states + q];
 }
 
-void LtlHeuristic::ComputeField(StateId q) {
-  const auto t0 = std::chrono::steady_clock::now();
+void LtlHeuristic::StartState(StateId q) {
   const LetterClasses& lc = *classes_;
-  const GridGraph& graph = *problem_->graph;
-  // Seed value per region: g(r, T(q, k(r))) for regions whose class is an event of q.
-  const std::size_t num_regions = region_class_.size();
-  std::vector<double> seed(num_regions, kInf);
-  bool any = false;
-  for (std::size_t r = 0; r < num_regions; ++r) {
+  state_[q] = kDead;
+  if (lc.IsSink(q)) return;
+  // Classes of q: into a sink (blocked), events (terminal, seeded with g after the change, 0
+  // where the task ends), the rest keep the state (pass-through).
+  std::vector<CostToGoField::Kind>& kind = kinds_[q];
+  kind.assign(lc.num_classes, CostToGoField::Kind::kPass);
+  for (std::int32_t k = 0; k < lc.num_classes; ++k) {
+    if (lc.IsSink(lc.Next(q, k))) {
+      kind[k] = CostToGoField::Kind::kBlocked;
+    } else if (IsEvent(lc, q, k)) {
+      kind[k] = CostToGoField::Kind::kTerminal;
+    }
+  }
+  std::vector<CostToGoField::Seed>& seeds = seeds_[q];
+  for (std::size_t r = 0; r < region_class_.size(); ++r) {
     const std::int32_t k = region_class_[r];
-    if (!IsEvent(lc, q, k)) continue;
-    seed[r] = potential_[r * lc.num_states + lc.Next(q, k)];
-    any |= std::isfinite(seed[r]);
+    if (kind[k] != CostToGoField::Kind::kTerminal) continue;
+    const double v = potential_[r * lc.num_states + lc.Next(q, k)];
+    if (!std::isfinite(v)) continue;
+    for (std::uint32_t i = region_start_[r]; i < region_start_[r + 1]; ++i) {
+      seeds.push_back({region_cells_[i], v});
+    }
   }
-  if (!any) {
-    state_[q] = kDead;
-    field_ms_ += MsSince(t0);
-    return;
+  if (!seeds.empty()) state_[q] = kReady;
+}
+
+double LtlHeuristic::FieldValue(PaddedIndex p, StateId q, std::int32_t k) {
+  if (state_[q] == kUnknown) StartState(q);
+  if (state_[q] == kDead) return kInf;
+  std::vector<std::unique_ptr<CostToGoField>>& fields = fields_[q];
+  auto start_field = [&](PaddedIndex target) -> CostToGoField& {
+    fields.push_back(std::make_unique<CostToGoField>(*problem_->graph, problem_->connectivity,
+                                                     problem_->cell_class, kinds_[q], seeds_[q],
+                                                     target));
+    ++fields_computed_;
+    return *fields.back();
+  };
+  if (fields.empty()) start_field(p);
+  if (entered_by_change_[static_cast<std::size_t>(q) * classes_->num_classes + k]) {
+    // Exact, from a search where p is settled, else from the search steered nearest to p, or
+    // if that is far, from a new search steered at p (one steered elsewhere would flood the
+    // area between: entering another chair than the first one the search met).
+    CostToGoField* best = nullptr;
+    for (const auto& f : fields) {
+      if (f->Settled(p)) return f->Exact(p);
+      if (best == nullptr || f->TargetDistance(p) < best->TargetDistance(p)) best = f.get();
+    }
+    if (best->TargetDistance(p) > kNewFieldDistance && fields.size() < kMaxFieldsPerState) {
+      best = &start_field(p);
+    }
+    return best->Exact(p);
   }
-  scratch_.assign(graph.padded_size(), kInf);
-  for (std::size_t p = 0; p < scratch_.size(); ++p) {
-    if (region_of_[p] >= 0) scratch_[p] = seed[region_of_[p]];
+  // The largest of the searches' lower bounds (a max of consistent, growing bounds is one);
+  // only the newest, steered at the latest entry, is resumed.
+  double v = fields.back()->LowerBound(p, kFieldBudget);
+  for (std::size_t i = 0; i + 1 < fields.size() && std::isfinite(v); ++i) {
+    v = std::max(v, fields[i]->LowerBound(p, 0));
   }
-  OctileDistanceTransform(scratch_, graph.width(), graph.height());
-  auto field = std::make_unique_for_overwrite<float[]>(scratch_.size());
-  for (std::size_t p = 0; p < scratch_.size(); ++p) field[p] = RoundDown(scratch_[p]);
-  fields_[q] = std::move(field);
-  state_[q] = kReady;
-  ++fields_computed_;
-  field_ms_ += MsSince(t0);
+  return v;
+}
+
+std::int64_t LtlHeuristic::field_expanded() const {
+  std::int64_t n = 0;
+  for (const auto& state_fields : fields_) {
+    for (const auto& f : state_fields) n += f->expanded();
+  }
+  return n;
 }
 
 }  // namespace ltlcg::plan

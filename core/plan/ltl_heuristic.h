@@ -17,35 +17,46 @@
 //                c(r, r') + g(r', T(q, k(r')))                                 (eq. 5)
 //                one backward Dijkstra over regions x Q.
 //   h(x, q)    = 0 if Stop(q, class(x)) (a goal), else
-//                min over event cells y of q (cells of regions r with event(q, k(r))) of
-//                oct(x, y) + g(r(y), T(q, class(y)))                            (eq. 3)
-//                one weighted octile distance transform per state (octile_distance.h),
-//                computed the first time the search touches the state.
+//                F_q(x) = min over legal moves x -> y of step(x, y) + V_q(y), with
+//                V_q(y) = g(r(y), T(q, class(y))) for an event cell y of q (0 if it ends the
+//                task), F_q(y) for a cell that keeps the state, +inf for one into a sink:
+//                eq. 3 with d the true obstacle-aware grid distance through the cells the
+//                task allows in state q, instead of the paper's d over all cells; lazy,
+//                resumable reverse A* searches per state touched (cost_to_go_field.h), one
+//                per distant entry point (up to kMaxFieldsPerState). A cell of a class that
+//                enters q by a state change gets the exact F_q; any other cell the largest of
+//                the searches' current lower bounds of F_q (exact once settled), which are
+//                consistent at any moment and only grow, so a value read earlier is never
+//                above d + a value read later.
 // Restricting eq. 3 and eq. 5 to event cells is what keeps the bound informative: with every
 // label allowed, the ubiquitous empty label would be a free stepping stone between any two
 // regions and g would collapse to a few cells.
 //
 // Consistency, h(x, q) <= d(x, x') + h(x', q') for every edge (x, q) -> (x', q'),
-// q' = T(q, class(x')), d = oct(x, x') for a single move:
+// q' = T(q, class(x')), d = step(x, x'):
 //  - (x, q) a goal: h(x, q) = 0.
-//  - q' = q: if (x', q) is a goal, x' is an event cell of q with seed g(r(x'), q) = 0, so
-//    h(x, q) <= d. Otherwise h(., q) is one distance field with fixed seeds, and a distance
-//    field obeys the triangle inequality: h(x, q) <= oct(x, x') + h(x', q).
-//  - q' != q: x' is an event cell of q, so h(x, q) <= d + g(r(x'), q'). If (x', q') is a
-//    goal, g(r(x'), q') = 0 = h(x', q'). Otherwise h(x', q') = oct(x', y) +
-//    g(r(y), T(q', class(y))) for some event cell y of q', and by eq. 5 (k(r(y)) is an event
-//    of q') g(r(x'), q') <= c(r(x'), r(y)) + g(r(y), T(q', class(y))) <= oct(x', y) + ...,
-//    since c is the exact minimum over the cells of both regions.
-// Consistency with h(goal) = 0 gives admissibility, so A* returns optimal paths. Fields are
-// stored as float rounded DOWN (admissible); the rounding can break consistency by one float
+//  - q' = q: if (x', q) is a goal, x' is an event cell of q with V_q(x') = 0, so
+//    h(x, q) <= d. Otherwise x' keeps the state and F_q(x) <= d + F_q(x') by definition;
+//    the values read are the reverse searches' lower bounds, which are consistent among
+//    themselves at any moment and only grow (cost_to_go_field.h), so h(x, q) read before
+//    h(x', q) is at most d + h(x', q).
+//  - q' != q: x' is an event cell of q, so h(x, q) <= F_q(x) <= d + g(r(x'), q'). If (x', q')
+//    is a goal, g(r(x'), q') = 0 = h(x', q'). Otherwise class(x') enters q' by a state change,
+//    so h(x', q') is the exact F_q'(x'): the cost of a path from x' to an event cell y of q'
+//    plus g(r(y), T(q', class(y))), and by eq. 5 (k(r(y)) is an event of q')
+//    g(r(x'), q') <= c(r(x'), r(y)) + g(r(y), T(q', class(y))) <= that, since c is at most the
+//    octile distance of the closest cells of both regions, at most any grid path between them.
+// Consistency with h(goal) = 0 gives admissibility, so A* returns optimal paths. Values are
+// returned as float rounded DOWN (admissible); the rounding can break consistency by one float
 // ulp, which the search absorbs by reopening (product_search.h).
-// h = +inf (no event cell with a finite potential) proves that no accepting path exists from
-// the node, so the search prunes it.
+// h = +inf (no event cell with a finite potential reachable in q) proves that no accepting
+// path exists from the node, so the search prunes it.
 //
 // Complexity: O(cells) for the regions, O(boundary^2) (or a distance transform per region when
 // cheaper) for c, O(R^2 * Q) for g over R regions (R is capped: beyond kMaxRegions the regions
-// are whole classes, as in the paper), O(cells) per state touched for h; memory 4 bytes per
-// cell per touched state. Never 2^|AP|.
+// are whole classes, as in the paper); h costs what its reverse searches expand (at most
+// kMaxFieldsPerState Dijkstra floods per state touched, in practice a corridor per task
+// segment), with memory proportional to the cells they touched. Never 2^|AP|.
 #pragma once
 
 #include <cstdint>
@@ -54,6 +65,7 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "core/plan/cost_to_go_field.h"
 #include "core/plan/product_problem.h"
 #include "core/util/cancel.h"
 
@@ -67,10 +79,15 @@ class LtlHeuristic {
   // h(p, q) for a node whose cell p has class k; +inf if no accepting path can exist.
   float Value(PaddedIndex p, StateId q, std::int32_t k) {
     if (classes_->Stop(q, k)) return 0.0f;
-    if (state_[q] == kUnknown) ComputeField(q);
-    if (state_[q] == kDead) return std::numeric_limits<float>::infinity();
-    return fields_[q][p];
+    return RoundDown(FieldValue(p, q, k));
   }
+
+  // Reverse expansions a single question may trigger away from entry cells; the most reverse
+  // searches (each steered at its own entry cell) per state, and how far (cells) an entry
+  // must be from every existing search's target to get a search of its own.
+  static constexpr std::int64_t kFieldBudget = 16;
+  static constexpr std::size_t kMaxFieldsPerState = 8;
+  static constexpr double kNewFieldDistance = 32;
 
   static constexpr std::int32_t kMaxRegions = 1024;
 
@@ -80,29 +97,42 @@ class LtlHeuristic {
   double Potential(PaddedIndex p, StateId q) const;
 
   double build_ms() const { return build_ms_; }
-  // Time spent in the lazily computed per-state fields so far (belongs to preparation).
-  double field_ms() const { return field_ms_; }
+  // Per-state fields started so far, and the cells their reverse searches expanded.
   std::int32_t fields_computed() const { return fields_computed_; }
+  std::int64_t field_expanded() const;
+
+  // Float copy rounded towards -inf, so the stored bound never exceeds the exact one.
+  static float RoundDown(double v);
 
  private:
   enum : std::uint8_t { kUnknown, kReady, kDead };
   LtlHeuristic() = default;
   void ComputeLabelCosts(const std::vector<std::vector<PaddedIndex>>& boundary);
   void ComputePotentials();
-  void ComputeField(StateId q);
+  double FieldValue(PaddedIndex p, StateId q, std::int32_t k);
+  void StartState(StateId q);
 
   const ProductProblem* problem_ = nullptr;
   const LetterClasses* classes_ = nullptr;
-  std::vector<std::uint8_t> reachable_;     // per state, from the problem's start state
-  std::vector<std::uint8_t> is_event_;      // per class
+  std::vector<std::uint8_t> reachable_;  // per state, from the problem's start state
+  std::vector<std::uint8_t> is_event_;   // per class
+  // [q * classes + k]: some reachable state other than q moves to q on class k, so a node
+  // (x, q) of class k can be entered by a state change and needs the exact value.
+  std::vector<std::uint8_t> entered_by_change_;
   std::vector<std::int32_t> region_of_;     // padded cell -> region, -1 if none
   std::vector<std::int32_t> region_class_;  // region -> class
-  std::vector<double> label_cost_;          // R x R
-  std::vector<double> potential_;           // R x Q, potential_[r * Q + q]
-  std::vector<std::uint8_t> state_;         // per state: kUnknown / kReady / kDead
-  std::vector<std::unique_ptr<float[]>> fields_;
+  std::vector<std::uint32_t>
+      region_start_;  // region r's cells: region_cells_[start[r], start[r+1])
+  std::vector<PaddedIndex> region_cells_;
+  std::vector<double> label_cost_;   // R x R
+  std::vector<double> potential_;    // R x Q, potential_[r * Q + q]
+  std::vector<std::uint8_t> state_;  // per state: kUnknown / kReady / kDead
+  // Per state: the cell kinds and seeds of its fields, and the fields started so far.
+  std::vector<std::vector<CostToGoField::Kind>> kinds_;
+  std::vector<std::vector<CostToGoField::Seed>> seeds_;
+  std::vector<std::vector<std::unique_ptr<CostToGoField>>> fields_;
   std::vector<double> scratch_;
-  double build_ms_ = 0, field_ms_ = 0;
+  double build_ms_ = 0;
   std::int32_t fields_computed_ = 0;
 };
 

@@ -94,11 +94,11 @@ absl::StatusOr<ProductPath> Search(const ProductProblem& problem, Heuristic& heu
   const PaddedIndex start = problem.start;
   const StateId q0 = problem.start_state;
   if (graph.Safe(start) && !lc.IsSink(q0)) {
+    out.reached[q0] = 1;
     const float h0 = heuristic.Value(start, q0, cls[start]);
     if (h0 != std::numeric_limits<float>::infinity()) {
       table.Get(q0, start).g = 0;
       open.push_back({h0, 0.0, start, q0});
-      out.reached[q0] = 1;
     }
   }
 
@@ -131,6 +131,7 @@ absl::StatusOr<ProductPath> Search(const ProductProblem& problem, Heuristic& heu
       const double g2 = e.g + GridGraph::StepCost(dir);
       NodeRecord& r2 = table.Get(q2, n);
       if (g2 >= r2.g) return;
+      out.reached[q2] = 1;  // generated, even if the heuristic proves it hopeless
       const float h2 = heuristic.Value(n, q2, k);
       if (h2 == std::numeric_limits<float>::infinity()) return;
       if (r2.closed) {
@@ -140,7 +141,6 @@ absl::StatusOr<ProductPath> Search(const ProductProblem& problem, Heuristic& heu
       r2.g = g2;
       r2.parent_state = e.q;
       r2.parent_dir = static_cast<std::uint8_t>(dir);
-      out.reached[q2] = 1;
       ++out.stats.generated;
       open.push_back({g2 + h2, g2, n, q2});
       std::push_heap(open.begin(), open.end(), after);

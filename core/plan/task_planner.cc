@@ -103,18 +103,19 @@ absl::StatusOr<PlanResult> PlanTask(const PreparedMap& map, const PlanRequest& r
   absl::StatusOr<ProductPath> path = astar ? SearchProductAStar(problem, *heuristic, {}, cancel)
                                            : SearchProductDijkstra(problem, {}, cancel);
   if (!path.ok()) return path.status();
-  const double field_ms = astar ? heuristic->field_ms() : 0.0;
 
   PlanResult out;
   out.dfa = shared_dfa;
   out.expanded = path->stats.expanded;
   out.heuristic_fields = astar ? heuristic->fields_computed() : 0;
+  out.heuristic_expanded = astar ? heuristic->field_expanded() : 0;
   out.states_per_cell = path->stats.distinct_cells > 0
                             ? static_cast<double>(path->stats.expanded) / path->stats.distinct_cells
                             : 0;
-  // Lazily built heuristic fields are preparation, whenever the search asked for them.
-  out.timings.prepare_ms = prepare_ms + field_ms;
-  out.timings.search_ms = std::max(0.0, path->stats.search_ms - field_ms);
+  // The per-state heuristic fields are reverse searches resumed by the forward search as it
+  // needs them (cost_to_go_field.h); their time is part of search_ms.
+  out.timings.prepare_ms = prepare_ms;
+  out.timings.search_ms = path->stats.search_ms;
   if (!path->found) {
     DiagnosisInput d;
     d.formula = &request.formula;

@@ -67,14 +67,17 @@ struct PlanResult {
   std::int64_t expanded = 0;
   std::shared_ptr<const automaton::PlanningDfa> dfa;
   struct {
-    // This request's preparation (automaton, letter classes, heuristic tables including the
-    // lazily built per-state fields); the map's own preparation is PreparedMap::prepare_ms.
+    // This request's preparation (automaton, letter classes, heuristic tables); the map's own
+    // preparation is PreparedMap::prepare_ms. The heuristic's per-state fields are computed
+    // lazily during the search, so they count in search_ms.
     double prepare_ms = 0;
     double search_ms = 0;
   } timings;
-  // Additions: average automaton states per expanded cell, heuristic fields built.
+  // Additions: average automaton states per expanded cell, heuristic fields built and the
+  // cells their reverse searches expanded (cost_to_go_field.h).
   double states_per_cell = 0;
   std::int32_t heuristic_fields = 0;
+  std::int64_t heuristic_expanded = 0;
 };
 
 // INVALID_ARGUMENT for a start outside the map or a start_state out of range; automaton

@@ -1,0 +1,90 @@
+#include "core/plan/cost_to_go_field.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ltlcg::plan {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Min-heap order on key; on equal keys the larger value (farther from the terminals, nearer
+// the target) first, which walks straight to the target on open maps.
+struct EntryAfter {
+  template <typename E>
+  bool operator()(const E& a, const E& b) const {
+    return a.key > b.key || (a.key == b.key && a.value < b.value);
+  }
+};
+
+}  // namespace
+
+CostToGoField::CostToGoField(const GridGraph& graph, Connectivity connectivity,
+                             std::span<const std::int32_t> cell_class, std::vector<Kind> class_kind,
+                             std::span<const Seed> seeds, PaddedIndex target)
+    : graph_(&graph),
+      connectivity_(connectivity),
+      cell_class_(cell_class),
+      class_kind_(std::move(class_kind)),
+      pages_((graph.padded_size() >> kPageBits) + 1) {
+  const map::Cell t = graph.Unpad(target);
+  target_col_ = t.col;
+  target_row_ = t.row;
+  open_.reserve(seeds.size());
+  for (const Seed& s : seeds) {
+    if (std::isfinite(s.value))
+      open_.push_back({s.value + TargetDistance(s.cell), s.value, s.cell});
+  }
+  std::make_heap(open_.begin(), open_.end(), EntryAfter{});
+}
+
+void CostToGoField::NewPage(std::unique_ptr<Page>& page) {
+  page = std::make_unique_for_overwrite<Page>();
+  std::fill(std::begin(page->f), std::end(page->f), kInf);
+  std::fill(std::begin(page->closed), std::end(page->closed), std::uint8_t{0});
+  ++pages_allocated_;
+}
+
+double CostToGoField::TargetDistance(PaddedIndex p) const {
+  const std::int32_t stride = graph_->stride();
+  const double dx = std::abs(static_cast<std::int32_t>(p % stride) - 1 - target_col_);
+  const double dy = std::abs(static_cast<std::int32_t>(p / stride) - 1 - target_row_);
+  return connectivity_ == Connectivity::k4 ? dx + dy
+                                           : std::max(dx, dy) + (kSqrt2 - 1) * std::min(dx, dy);
+}
+
+void CostToGoField::Push(PaddedIndex p, double value) {
+  open_.push_back({value + TargetDistance(p), value, p});
+  std::push_heap(open_.begin(), open_.end(), EntryAfter{});
+}
+
+void CostToGoField::Resume(PaddedIndex query, std::int64_t budget) {
+  const double query_h = TargetDistance(query);
+  const EntryAfter after;
+  const std::int64_t stop_at = budget < 0 ? -1 : expanded_ + budget;
+  while (!open_.empty() && expanded_ != stop_at) {
+    if (open_.front().key >= F(query) + query_h) return;  // F(query) can no longer improve
+    std::pop_heap(open_.begin(), open_.end(), after);
+    const Entry e = open_.back();
+    open_.pop_back();
+    Page& page = PageOf(e.cell);
+    const std::uint32_t off = e.cell & kPageMask;
+    // Entries of pass-through cells carry F, superseded when F improved since; terminal
+    // entries carry the seed and are pushed once.
+    if (page.closed[off]) continue;
+    const Kind kind = class_kind_[cell_class_[e.cell]];
+    if (kind == Kind::kPass && e.value > page.f[off]) continue;
+    page.closed[off] = 1;
+    ++expanded_;
+    // Moves are symmetric (grid_graph.h), so the predecessors of e.cell are its neighbours.
+    graph_->ForEachMove(e.cell, connectivity_, [&](PaddedIndex x, int dir) {
+      const double fx = e.value + GridGraph::StepCost(dir);
+      double& cur = F(x);
+      if (fx >= cur) return;
+      cur = fx;
+      if (class_kind_[cell_class_[x]] == Kind::kPass) Push(x, fx);
+    });
+  }
+}
+
+}  // namespace ltlcg::plan

@@ -1,0 +1,125 @@
+// The obstacle-aware cost-to-go of ONE automaton state q, computed lazily by a resumable
+// reverse A* (Silver's "reverse resumable A*"): the per-state field h(., q) of the LTL
+// heuristic (ltl_heuristic.h), exact within the current task segment.
+//
+// Every cell y has an entering value V(y), the cost still to pay once the robot steps onto y
+// while in state q:
+//   blocked      (T(q, class(y)) is a sink):              V(y) = +inf
+//   terminal     (class(y) changes the state or ends the task from q; the caller's seeds):
+//                                                         V(y) = seed(y), fixed
+//   pass-through (T(q, class(y)) = q and stopping on y is not accepted):  V(y) = F(y)
+// and the field is
+//   F(x) = min over legal moves x -> y (grid_graph.h) of step(x, y) + V(y),
+// the cost of the cheapest path that stays in q from x until it enters a terminal cell y,
+// plus seed(y). With seeds that are lower bounds of the cost-to-go after the state change
+// (eq. 5's g), F(x) is a lower bound of every product path from (x, q), and by construction
+// F(x) <= step(x, y) + V(y) on every move: the heuristic's consistency (ltl_heuristic.h).
+//
+// The search runs backwards from all terminal cells at once (key = V + octile distance to a
+// target cell, the first cell asked for; octile is consistent for reverse moves too, so values
+// settle exactly), and only as far as the questions need: Exact(p) resumes it until F(p)
+// can no longer improve (F(p) + octile(p, target) <= smallest open key); LowerBound(p) resumes
+// it for a bounded number of expansions and otherwise answers with the frontier's bound. On an
+// open map the frontier bound is exact on every cell of an optimal path to the target, so a
+// forward A* that follows those paths pays little more than one 2D A* per task segment.
+//
+// Complexity: O(S + E log E) for S seeds and E cells expanded (at most the reachable cells,
+// one full Dijkstra flood); memory: 9 bytes per cell in pages of 1024 cells allocated on first
+// touch, so proportional to what the questions explored.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "core/plan/grid_graph.h"
+
+namespace ltlcg::plan {
+
+class CostToGoField {
+ public:
+  enum class Kind : std::uint8_t { kPass, kTerminal, kBlocked };
+  struct Seed {
+    PaddedIndex cell;
+    double value;  // V of a terminal cell (finite; terminal cells without a seed are blocked)
+  };
+
+  // class_kind[k] classifies the cells of class k; terminal cells not listed in `seeds` act as
+  // blocked. `target` steers the search (the cell the first question will be about).
+  CostToGoField(const GridGraph& graph, Connectivity connectivity,
+                std::span<const std::int32_t> cell_class, std::vector<Kind> class_kind,
+                std::span<const Seed> seeds, PaddedIndex target);
+
+  // Exact F(p) for a cell p of the grid (+inf: no terminal cell is reachable through
+  // pass-through cells).
+  double Exact(PaddedIndex p) {
+    if (!graph_->Safe(p)) return std::numeric_limits<double>::infinity();
+    double& f = F(p);
+    if (!open_.empty() && open_.front().key < f + TargetDistance(p)) Resume(p, -1);
+    return f;
+  }
+
+  // A lower bound of F(p) after at most `budget` more expansions: F(p) once settled, else
+  // the A* frontier bound smallest open key - octile(p, target), which every unsettled cell
+  // obeys. At any moment these values form a consistent heuristic over the moves that keep
+  // the state (settled neighbours: exact; settled next to unsettled: F(p) + octile(p, target)
+  // <= smallest key; unsettled pairs: octile is 1-Lipschitz), and each cell's value only
+  // grows as the search goes on (the smallest key never decreases, an unsettled cell's bound
+  // stays below its exact value), so a value read earlier never exceeds one read later plus
+  // the move between them.
+  double LowerBound(PaddedIndex p, std::int64_t budget) {
+    if (!graph_->Safe(p)) return std::numeric_limits<double>::infinity();
+    const double h = TargetDistance(p);
+    double& f = F(p);
+    if (open_.empty() || open_.front().key >= f + h) return f;
+    Resume(p, budget);
+    if (open_.empty()) return f;
+    return std::max(0.0, std::min(f, open_.front().key - h));
+  }
+
+  // F(p) can no longer change (Exact(p) would return at once).
+  bool Settled(PaddedIndex p) {
+    return open_.empty() || open_.front().key >= F(p) + TargetDistance(p);
+  }
+  // Octile (4-connected: Manhattan) distance from p to the target cell.
+  double TargetDistance(PaddedIndex p) const;
+
+  std::int64_t expanded() const { return expanded_; }
+  std::int64_t pages() const { return pages_allocated_; }
+
+ private:
+  static constexpr int kPageBits = 10;
+  static constexpr std::uint32_t kPageMask = (1u << kPageBits) - 1;
+  struct Page {
+    double f[1u << kPageBits];
+    std::uint8_t closed[1u << kPageBits];
+  };
+  struct Entry {
+    double key, value;
+    PaddedIndex cell;
+  };
+
+  double& F(PaddedIndex p) { return PageOf(p).f[p & kPageMask]; }
+  Page& PageOf(PaddedIndex p) {
+    std::unique_ptr<Page>& page = pages_[p >> kPageBits];
+    if (!page) NewPage(page);
+    return *page;
+  }
+  void NewPage(std::unique_ptr<Page>& page);
+  void Push(PaddedIndex p, double value);
+  // Expands until F(p) is settled or `budget` cells were expanded (budget < 0: no limit).
+  void Resume(PaddedIndex p, std::int64_t budget);
+
+  const GridGraph* graph_;
+  Connectivity connectivity_;
+  std::span<const std::int32_t> cell_class_;
+  std::vector<Kind> class_kind_;
+  std::int32_t target_col_ = 0, target_row_ = 0;
+  std::vector<std::unique_ptr<Page>> pages_;
+  std::vector<Entry> open_;  // binary min-heap on key, ties: larger value first
+  std::int64_t expanded_ = 0, pages_allocated_ = 0;
+};
+
+}  // namespace ltlcg::plan

@@ -1,0 +1,175 @@
+// The resumable reverse search of cost_to_go_field.h: exact against a brute-force Bellman
+// fixed point on random grids, whatever order the questions come in, and lazy (a question
+// near the target does not flood the map).
+#include "core/plan/cost_to_go_field.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+
+#include "gtest/gtest.h"
+
+namespace ltlcg::plan {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+using Kind = CostToGoField::Kind;
+
+// F(x) = min over moves step + V(y) by repeated relaxation until nothing changes.
+std::vector<double> BruteForce(const GridGraph& g, Connectivity conn,
+                               const std::vector<std::int32_t>& cls, const std::vector<Kind>& kind,
+                               const std::vector<CostToGoField::Seed>& seeds) {
+  std::vector<double> seed(g.padded_size(), kInf), f(g.padded_size(), kInf);
+  for (const auto& s : seeds) seed[s.cell] = s.value;
+  bool changed = true;
+  while (changed) {
+    changed = false;
+    for (PaddedIndex x = 0; x < g.padded_size(); ++x) {
+      if (!g.Safe(x)) continue;
+      g.ForEachMove(x, conn, [&](PaddedIndex y, int dir) {
+        const Kind k = kind[cls[y]];
+        const double v = k == Kind::kPass ? f[y] : k == Kind::kTerminal ? seed[y] : kInf;
+        const double c = GridGraph::StepCost(dir) + v;
+        if (c < f[x] - 1e-12) {
+          f[x] = c;
+          changed = true;
+        }
+      });
+    }
+  }
+  return f;
+}
+
+TEST(CostToGoField, ExactOnRandomGridsInAnyQuestionOrder) {
+  std::mt19937_64 rng(7);
+  int finite = 0, infinite = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int w = 2 + static_cast<int>(rng() % 14), h = 2 + static_cast<int>(rng() % 14);
+    std::vector<std::uint8_t> safe(static_cast<std::size_t>(w) * h);
+    for (auto& s : safe) s = rng() % 5 != 0;
+    auto graph = GridGraph::Create(w, h, safe);
+    ASSERT_TRUE(graph.ok());
+    const Connectivity conn = trial % 3 == 0 ? Connectivity::k4 : Connectivity::k8;
+    // Four classes: pass, terminal, blocked, and a second terminal class without seeds.
+    const std::vector<Kind> kind = {Kind::kPass, Kind::kTerminal, Kind::kBlocked, Kind::kTerminal};
+    std::vector<std::int32_t> cls(graph->padded_size(), 0);
+    std::vector<CostToGoField::Seed> seeds;
+    std::vector<PaddedIndex> cells;
+    for (int r = 0; r < h; ++r) {
+      for (int c = 0; c < w; ++c) {
+        const PaddedIndex p = graph->Pad({c, r});
+        const int u = static_cast<int>(rng() % 20);
+        cls[p] = u < 14 ? 0 : u < 17 ? 1 : u < 19 ? 2 : 3;
+        if (cls[p] == 1 && graph->Safe(p)) {
+          seeds.push_back({p, static_cast<double>(rng() % 4) + (rng() % 2) * kSqrt2});
+        }
+        if (graph->Safe(p)) cells.push_back(p);
+      }
+    }
+    if (cells.empty()) continue;
+    const std::vector<double> want = BruteForce(*graph, conn, cls, kind, seeds);
+    std::shuffle(cells.begin(), cells.end(), rng);
+    CostToGoField field(*graph, conn, cls, kind, seeds, cells.front());
+    for (PaddedIndex p : cells) {
+      const double got = field.Exact(p);
+      if (std::isinf(want[p])) {
+        EXPECT_TRUE(std::isinf(got)) << "trial " << trial;
+        ++infinite;
+      } else {
+        EXPECT_NEAR(got, want[p], 1e-9) << "trial " << trial;
+        ++finite;
+      }
+    }
+    // Asking again changes nothing.
+    for (PaddedIndex p : cells) {
+      if (std::isfinite(want[p])) {
+        EXPECT_NEAR(field.Exact(p), want[p], 1e-9);
+      }
+    }
+  }
+  EXPECT_GT(finite, 5000);
+  EXPECT_GT(infinite, 100);
+}
+
+TEST(CostToGoField, LowerBoundsAreAdmissibleConsistentAndGrow) {
+  std::mt19937_64 rng(99);
+  int checked = 0, inexact = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int w = 3 + static_cast<int>(rng() % 20), h = 3 + static_cast<int>(rng() % 20);
+    std::vector<std::uint8_t> safe(static_cast<std::size_t>(w) * h);
+    for (auto& s : safe) s = rng() % 6 != 0;
+    auto graph = GridGraph::Create(w, h, safe);
+    ASSERT_TRUE(graph.ok());
+    const Connectivity conn = trial % 3 == 0 ? Connectivity::k4 : Connectivity::k8;
+    const std::vector<Kind> kind = {Kind::kPass, Kind::kTerminal, Kind::kBlocked};
+    std::vector<std::int32_t> cls(graph->padded_size(), 0);
+    std::vector<CostToGoField::Seed> seeds;
+    std::vector<PaddedIndex> cells;
+    for (int r = 0; r < h; ++r) {
+      for (int c = 0; c < w; ++c) {
+        const PaddedIndex p = graph->Pad({c, r});
+        const int u = static_cast<int>(rng() % 40);
+        cls[p] = u < 37 ? 0 : u < 39 ? 1 : 2;
+        if (cls[p] == 1 && graph->Safe(p)) seeds.push_back({p, static_cast<double>(rng() % 3)});
+        if (graph->Safe(p)) cells.push_back(p);
+      }
+    }
+    if (cells.empty()) continue;
+    const std::vector<double> exact = BruteForce(*graph, conn, cls, kind, seeds);
+    CostToGoField field(*graph, conn, cls, kind, seeds, cells[rng() % cells.size()]);
+    // Values as read so far; a later read of a neighbour must not be below an earlier read
+    // minus the move (the forward search compares values read at different times).
+    std::vector<double> read(graph->padded_size(), -1);
+    for (int q = 0; q < 4 * static_cast<int>(cells.size()); ++q) {
+      const PaddedIndex p = cells[rng() % cells.size()];
+      const double v = field.LowerBound(p, static_cast<std::int64_t>(rng() % 4));
+      ASSERT_LE(v, exact[p] + 1e-9) << "trial " << trial;
+      EXPECT_GE(v, read[p] - 1e-9) << "values only grow";
+      inexact += v < exact[p] - 1e-9;
+      read[p] = v;
+      if (cls[p] != 0) continue;
+      graph->ForEachMove(p, conn, [&](PaddedIndex n, int dir) {
+        if (cls[n] != 0 || read[n] < 0) return;
+        // n was read earlier: read[n] <= step + v. (Both unsettled-infinite is fine.)
+        if (std::isfinite(read[n])) {
+          EXPECT_LE(read[n], GridGraph::StepCost(dir) + v + 1e-9) << "trial " << trial;
+        }
+        ++checked;
+      });
+    }
+  }
+  EXPECT_GT(checked, 20000);
+  EXPECT_GT(inexact, 100);  // the budget really leaves cells unsettled
+}
+
+TEST(CostToGoField, SeesWallsAndStaysLocal) {
+  // 200 x 200 open grid, one terminal cell at (100, 100) with value 5; a wall from (50, 0)
+  // to (50, 150) separates the question at (40, 10) from it.
+  const int n = 200;
+  std::vector<std::uint8_t> safe(n * n, 1);
+  for (int r = 0; r <= 150; ++r) safe[r * n + 50] = 0;
+  auto graph = GridGraph::Create(n, n, safe);
+  ASSERT_TRUE(graph.ok());
+  std::vector<std::int32_t> cls(graph->padded_size(), 0);
+  const PaddedIndex goal = graph->Pad({100, 100});
+  cls[goal] = 1;
+  const std::vector<CostToGoField::Seed> seeds = {{goal, 5.0}};
+  const std::vector<Kind> kind = {Kind::kPass, Kind::kTerminal};
+  {
+    // Near and in the open: exact octile, and only a corridor is expanded.
+    CostToGoField field(*graph, Connectivity::k8, cls, kind, seeds, graph->Pad({160, 130}));
+    EXPECT_NEAR(field.Exact(graph->Pad({160, 130})), 5.0 + 30 + 30 * kSqrt2, 1e-9);
+    EXPECT_LT(field.expanded(), 400);
+  }
+  CostToGoField field(*graph, Connectivity::k8, cls, kind, seeds, graph->Pad({40, 10}));
+  const double v = field.Exact(graph->Pad({40, 10}));
+  // Around the wall's end at row 150 (about 5 + 145 + 72): the octile bound 5 + 30 + 60 sqrt 2
+  // would be far off.
+  const double octile = 5.0 + 30 + 60 * kSqrt2;
+  EXPECT_GT(v, octile + 80);
+  EXPECT_LT(field.expanded(), static_cast<std::int64_t>(n) * n);
+}
+
+}  // namespace
+}  // namespace ltlcg::plan
