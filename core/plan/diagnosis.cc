@@ -32,6 +32,31 @@ bool NothingAccepted(const automaton::PlanningDfa& dfa) {
   return true;
 }
 
+// True iff some nonempty word of allowed letters, read from state `from`, ends where stopping
+// is accepted. Breadth-first over states: O(states x letters).
+template <typename Allowed>
+bool AcceptsSomeContinuation(const automaton::PlanningDfa& dfa, automaton::StateId from,
+                             Allowed&& allowed) {
+  std::vector<std::uint8_t> seen(dfa.num_states, 0);
+  std::vector<automaton::StateId> todo = {from};
+  seen[from] = 1;
+  while (!todo.empty()) {
+    const automaton::StateId q = todo.back();
+    todo.pop_back();
+    for (std::size_t a = 0; a < dfa.num_letters(); ++a) {
+      const auto letter = static_cast<automaton::LetterId>(a);
+      if (!allowed(letter)) continue;
+      const automaton::StateId q2 = dfa.Next(q, letter);
+      if (dfa.StopAccepts(q2, letter)) return true;
+      if (!seen[q2] && !dfa.IsSink(q2)) {
+        seen[q2] = 1;
+        todo.push_back(q2);
+      }
+    }
+  }
+  return false;
+}
+
 }  // namespace
 
 std::string DiagnoseInfeasible(const DiagnosisInput& in, const CancelToken& cancel) {
@@ -65,15 +90,67 @@ std::string DiagnoseInfeasible(const DiagnosisInput& in, const CancelToken& canc
       reachable[p] |= label_reached[l];
     }
   }
+  // A proposition is blamed only if the task needs it: every accepted continuation from the
+  // start reads it, even if every other label set of the map were reachable. With nothing
+  // accepted over the map's label sets at all (a proposition missing, or never together with
+  // another), the test is asked of the formula over all its letters instead; an unsatisfiable
+  // formula needs nothing in particular (it is reported as such below).
+  absl::StatusOr<automaton::PlanningDfa> full =
+      automaton::BuildPlanningDfaFullAlphabet(*in.formula, {}, &cancel);
+  const bool unsatisfiable = full.ok() && NothingAccepted(*full);
+  const bool map_accepts =
+      in.dfa != nullptr &&
+      AcceptsSomeContinuation(*in.dfa, in.start_state, [](automaton::LetterId) { return true; });
+  auto needed = [&](const std::string& ap) {
+    if (unsatisfiable) return false;
+    if (map_accepts) {
+      return !AcceptsSomeContinuation(*in.dfa, in.start_state, [&](automaton::LetterId a) {
+        const auto& letter = in.dfa->letters[a];
+        return std::find(letter.begin(), letter.end(), ap) == letter.end();
+      });
+    }
+    if (!full.ok()) return true;  // too many propositions to tell: keep the finding
+    const auto it = std::find(full->propositions.begin(), full->propositions.end(), ap);
+    if (it == full->propositions.end()) return false;
+    const auto bit = static_cast<std::size_t>(it - full->propositions.begin());
+    return !AcceptsSomeContinuation(*full, full->initial, [&](automaton::LetterId a) {
+      return ((static_cast<std::size_t>(a) >> bit) & 1) == 0;
+    });
+  };
   std::vector<std::string> missing, unreachable;
   for (const std::string& ap : in.formula->Propositions()) {
     const auto it = std::find(labels.propositions.begin(), labels.propositions.end(), ap);
     const std::size_t p = static_cast<std::size_t>(it - labels.propositions.begin());
     if (it == labels.propositions.end() || !on_map[p]) {
-      missing.push_back(ap);
-    } else if (start_ok && !reachable[p]) {
+      if (needed(ap)) missing.push_back(ap);
+    } else if (start_ok && !reachable[p] && needed(ap)) {
       unreachable.push_back(ap);
     }
+  }
+  // Alternatives: no single proposition is needed, yet the reachable label sets cannot do the
+  // task; name the unreachable propositions each of which would complete it.
+  std::vector<std::string> alternatives;
+  if (start_ok && map_accepts && missing.empty() && unreachable.empty() &&
+      !AcceptsSomeContinuation(*in.dfa, in.start_state,
+                               [&](automaton::LetterId a) { return label_reached[a] != 0; })) {
+    for (const std::string& ap : in.formula->Propositions()) {
+      const auto it = std::find(labels.propositions.begin(), labels.propositions.end(), ap);
+      const std::size_t p = static_cast<std::size_t>(it - labels.propositions.begin());
+      if (it == labels.propositions.end() || reachable[p]) continue;
+      const bool completes =
+          AcceptsSomeContinuation(*in.dfa, in.start_state, [&](automaton::LetterId a) {
+            const auto& set = labels.label_sets[a];
+            return label_reached[a] != 0 ||
+                   std::find(set.begin(), set.end(), static_cast<std::uint32_t>(p)) != set.end();
+          });
+      if (completes) alternatives.push_back(ap);
+    }
+  }
+  if (!alternatives.empty()) {
+    findings.push_back(absl::StrCat("the task needs ", alternatives.size() == 1 ? "" : "one of ",
+                                    Quoted(alternatives), ", on the map but on no safe cell ",
+                                    "reachable from the start (", in.start.col, ",", in.start.row,
+                                    ")"));
   }
   if (!missing.empty()) {
     findings.push_back(
@@ -93,9 +170,7 @@ std::string DiagnoseInfeasible(const DiagnosisInput& in, const CancelToken& canc
 
   // The formula itself.
   bool formula_blamed = false;
-  absl::StatusOr<automaton::PlanningDfa> full =
-      automaton::BuildPlanningDfaFullAlphabet(*in.formula, {}, &cancel);
-  if (full.ok() && NothingAccepted(*full)) {
+  if (unsatisfiable) {
     findings.push_back(absl::StrCat("the formula ", in.formula->ToString(),
                                     " is unsatisfiable: no path, on any map, satisfies it"));
     formula_blamed = true;
@@ -125,7 +200,8 @@ std::string DiagnoseInfeasible(const DiagnosisInput& in, const CancelToken& canc
     formula_blamed = true;
   }
 
-  if (findings.empty() || (!formula_blamed && missing.empty() && unreachable.empty() && start_ok)) {
+  if (findings.empty() || (!formula_blamed && missing.empty() && unreachable.empty() &&
+                           alternatives.empty() && start_ok)) {
     std::vector<std::string> obligations;
     if (in.reached != nullptr && in.dfa != nullptr) {
       for (std::size_t q = 0; q < in.reached->size() && obligations.size() < 4; ++q) {

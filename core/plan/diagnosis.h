@@ -1,10 +1,15 @@
 // Why a task has no accepting path, in words a person can act on (issue 3 section 2).
 //
 // Checked in order, every finding reported:
-//  1. propositions the formula mentions that no cell of the map carries ("the map has no
+//  1. propositions the task needs that no cell of the map carries ("the map has no
 //     'chair'");
-//  2. propositions the map has, but on no safe cell reachable from the start (walls, the
-//     safety margin, or another component of the map);
+//  2. propositions the task needs that the map has, but on no safe cell reachable from the
+//     start (walls, the safety margin, or another component of the map).
+//     "Needs": every accepted continuation from the start state reads the proposition, even
+//     with every other label set of the map reachable (if no word over the map's label sets
+//     is accepted at all, over all letters of the formula instead). An avoided proposition
+//     (`G !c`), or one alternative of a disjunction whose other side is available, is never
+//     blamed;
 //  3. the formula itself: unsatisfiable under the planning semantics (over all 2^|AP|
 //     letters), or over the label sets this map has (e.g. two propositions that never occur
 //     together);

@@ -40,6 +40,45 @@ TEST(Diagnosis, PropositionUnreachableFromTheStart) {
   EXPECT_THAT(r.diagnosis, HasSubstr("'b' is on the map but on no safe cell reachable"));
 }
 
+TEST(Diagnosis, OnlyNeededUnreachablePropositionsAreNamed) {
+  // Behind the wall: a, c and d. `G !c` avoids c, so c is never needed, however unreachable.
+  auto m = Prepare({"b..#a", "...#c", "...#d"});
+  PlanResult r = PlanOrDie(*m, "F a & G !c", {0, 0});
+  EXPECT_EQ(r.status, PlanStatus::kInfeasible);
+  EXPECT_THAT(r.diagnosis, HasSubstr("'a' is on the map but on no safe cell reachable"));
+  EXPECT_THAT(r.diagnosis, Not(HasSubstr("'c'")));
+  // One side of a disjunction is enough: b is reachable, so a is not needed; d is.
+  r = PlanOrDie(*m, "(F a | F b) & F d", {0, 0});
+  EXPECT_EQ(r.status, PlanStatus::kInfeasible);
+  EXPECT_THAT(r.diagnosis, HasSubstr("'d' is on the map but on no safe cell reachable"));
+  EXPECT_THAT(r.diagnosis, Not(HasSubstr("'a'")));
+  // Both needed: both named.
+  r = PlanOrDie(*m, "F a & F (d & X c)", {0, 0});
+  EXPECT_EQ(r.status, PlanStatus::kInfeasible);
+  EXPECT_THAT(r.diagnosis, HasSubstr("'a', 'd', 'c' are on the map"));
+  // Two alternatives, both unreachable: neither alone is needed, either would do; the avoided
+  // c would not.
+  r = PlanOrDie(*m, "(F a | F d) & G !c", {0, 0});
+  EXPECT_EQ(r.status, PlanStatus::kInfeasible);
+  EXPECT_THAT(r.diagnosis, HasSubstr("the task needs one of 'a', 'd', on the map but on no safe"));
+  EXPECT_THAT(r.diagnosis, Not(HasSubstr("'c'")));
+  EXPECT_THAT(r.diagnosis, Not(HasSubstr("every safe path")));
+}
+
+TEST(Diagnosis, MissingPropositionThatIsOnlyAvoidedIsNotBlamed) {
+  auto m = Prepare({"..#a"});
+  PlanResult r = PlanOrDie(*m, "F a & G !chair", {0, 0});
+  EXPECT_EQ(r.status, PlanStatus::kInfeasible);
+  EXPECT_THAT(r.diagnosis, HasSubstr("'a' is on the map"));
+  EXPECT_THAT(r.diagnosis, Not(HasSubstr("chair")));
+  // Missing and needed on one side, reachable on the other: only the needed one.
+  auto m2 = Prepare({"..a.."});
+  r = PlanOrDie(*m2, "F chair & (F a | F table)", {0, 0});
+  EXPECT_EQ(r.status, PlanStatus::kInfeasible);
+  EXPECT_THAT(r.diagnosis, HasSubstr("needs 'chair' but"));
+  EXPECT_THAT(r.diagnosis, Not(HasSubstr("'table'")));
+}
+
 TEST(Diagnosis, UnsatisfiableFormula) {
   auto m = Prepare({"..a.."});
   PlanResult r = PlanOrDie(*m, "F a & G !a", {0, 0});
