@@ -2,8 +2,9 @@
 # Sets up a fresh Debian bookworm machine and runs every test: install dependencies, build,
 # run the libFuzzer targets briefly (clang, ASan+UBSan), then the whole ctest suite (unit,
 # property, integration), then the sanitizer jobs: the whole suite again built with
-# AddressSanitizer + UndefinedBehaviorSanitizer (g++; LeakSanitizer runs at every process
-# exit, the servers' included), and the server tests built with ThreadSanitizer.
+# AddressSanitizer + UndefinedBehaviorSanitizer (g++; LeakSanitizer runs when a process exits
+# normally, e.g. a server a test stops with SIGTERM), and the server tests built with
+# ThreadSanitizer.
 # This is the README's test command and what .ci/run calls.
 #   LTLCG_JOBS=N       parallel build jobs (default: number of cores)
 #   LTLCG_FUZZ_SECONDS per-target fuzzing time (default 10; 0 skips the fuzz build)
