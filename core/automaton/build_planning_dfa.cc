@@ -8,6 +8,7 @@
 #include "core/automaton/minimize_dfa.h"
 #include "core/automaton/progression.h"
 #include "core/automaton/sink_states.h"
+#include "core/ltl/simplify.h"
 
 namespace ltlcg::automaton {
 namespace {
@@ -214,7 +215,9 @@ absl::StatusOr<PlanningDfa> BuildPlanningDfa(const ltl::Formula& formula,
                                                            formula.ToString()));
         }
         states.push_back(succ);
-        Formula progressed = automaton::Progress(raw.obligations[q], classes[c]);
+        // Simplified: progression leaves subsumed disjuncts behind (F(h & F g) after h is
+        // F g | F(h & F g)), which would name done parts of the task as still to do.
+        Formula progressed = ltl::Simplify(automaton::Progress(raw.obligations[q], classes[c]));
         Formula canonical = space.ToFormula(succ);
         raw.obligations.push_back(canonical.tree_size() < progressed.tree_size() ? canonical
                                                                                  : progressed);

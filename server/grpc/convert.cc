@@ -227,9 +227,10 @@ absl::StatusOr<ltl::Formula> ParseFormulaWithinLimits(const std::string& text, i
   }
   ltl::ParseOptions options;
   options.limits.max_length = max_bytes;
-  // Allow the parser a little more than the limit so an oversize formula is reported as
-  // RESOURCE_EXHAUSTED (by size) rather than as a parse error.
-  options.limits.max_nodes = static_cast<std::size_t>(std::max(max_nodes, 0)) * 2 + 16;
+  // Every operator and operand takes at least one byte, so within max_bytes the parser's own
+  // node count never trips: an oversize formula is reported by the size check below, as
+  // RESOURCE_EXHAUSTED, not as a parse error (a parser limit is INVALID_ARGUMENT).
+  options.limits.max_nodes = static_cast<std::size_t>(std::max(max_bytes, 0)) + 1;
   auto f = ltl::ParseFormula(text, options);
   if (!f.ok()) return absl::InvalidArgumentError(absl::StrCat("formula: ", f.status().message()));
   if (f->tree_size() > static_cast<std::size_t>(std::max(max_nodes, 0))) {

@@ -8,8 +8,10 @@ grpc::Status PlannerServiceImpl::CreateSession(grpc::ServerContext* ctx,
                                                const pb::CreateSessionRequest* req,
                                                pb::Session* resp) {
   return Run(ctx, "CreateSession", [&](RpcCall& call) {
+    // 0 (unset) takes the default; anything else, negative and NaN included, is the client's
+    // and validated by the store (INVALID_ARGUMENT), never silently replaced.
     const double margin =
-        req->safety_margin_m() > 0 ? req->safety_margin_m() : env_->config.default_safety_margin;
+        req->safety_margin_m() != 0 ? req->safety_margin_m() : env_->config.default_safety_margin;
     auto session = env_->sessions->Create(req->name(), margin);
     if (!session.ok()) return ToGrpc(session.status());
     call.Note("session", (*session)->id());
