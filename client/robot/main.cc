@@ -3,7 +3,7 @@
 //   ltlcg-robot --target ADDR [--token_file F] [--tls_ca F] --session ID
 //               (--instruction TEXT | --formula F)
 //               [--sim --start X,Y [--yaw RAD] [--noise SIGMA] [--seed S] [--rate HZ]
-//                [--max_steps N]]
+//                [--max_steps N] [--push STEP:X,Y]]
 //               [--lookahead M] [--max_v V] [--max_w W] [--goal_tolerance M]
 //               [--deviation M] [--connectivity 8|4] [--timeout S]
 //
@@ -12,7 +12,9 @@
 // to stderr. --sim drives a built-in unicycle (Gaussian position noise SIGMA metres per step,
 // fixed seed) in simulated time: a step every 1/HZ simulated seconds, as fast as the server
 // answers; after each step that enters a new cell it waits for the server's answer to that
-// cell, so replans take effect where they were computed. Without --sim it reads odometry lines
+// cell, so replans take effect where they were computed. --push STEP:X,Y displaces the simulated
+// robot to (X, Y) after step STEP (a shove: it forces a deviation, or drives the robot into a
+// forbidden cell). Without --sim it reads odometry lines
 // "t x y yaw" on stdin (the first one is the start of the plan) and writes one velocity command
 // "v w" per line on stdout.
 // Exit: 0 when the server reports the task accepted (DONE), 1 on a violation, a server error,
@@ -161,6 +163,24 @@ class Follower {
   int replans_ = 0;
 };
 
+struct Push {
+  int step = 0;
+  Point2 to;
+};
+
+std::optional<Point2> ParsePoint(const std::string& text);
+
+// "STEP:X,Y".
+std::optional<Push> ParsePush(const std::string& text) {
+  std::vector<std::string> parts = absl::StrSplit(text, absl::MaxSplits(':', 1));
+  Push p;
+  if (parts.size() != 2 || !absl::SimpleAtoi(parts[0], &p.step) || p.step < 0) return std::nullopt;
+  auto to = ParsePoint(parts[1]);
+  if (!to) return std::nullopt;
+  p.to = *to;
+  return p;
+}
+
 std::optional<Point2> ParsePoint(const std::string& text) {
   std::vector<std::string> parts = absl::StrSplit(text, ',');
   Point2 p;
@@ -200,12 +220,12 @@ Outcome SendAndCollect(Stream* stream, UpdateQueue* updates, Follower* follower,
 
 int Main(int argc, char** argv) {
   std::vector<std::string> argv_vec(argv + 1, argv + argc);
-  auto args =
-      cli::Args::Parse(argv_vec,
-                       {"target", "token_file", "tls_ca", "session", "instruction", "formula",
-                        "start", "yaw", "noise", "seed", "rate", "max_steps", "lookahead", "max_v",
-                        "max_w", "goal_tolerance", "deviation", "connectivity", "timeout"},
-                       {"sim"});
+  auto args = cli::Args::Parse(
+      argv_vec,
+      {"target", "token_file",     "tls_ca",    "session",      "instruction", "formula",   "start",
+       "yaw",    "noise",          "seed",      "rate",         "max_steps",   "lookahead", "max_v",
+       "max_w",  "goal_tolerance", "deviation", "connectivity", "timeout",     "push"},
+      {"sim"});
   if (!args.ok()) return BadInput(std::string(args.status().message()));
   auto session = args->Get("session");
   auto formula = args->Get("formula");
@@ -254,6 +274,14 @@ int Main(int argc, char** argv) {
     if (!start) return BadInput("--start must be X,Y in metres, got '" + *text + "'");
   }
   if (sim && !start) return BadInput("--sim needs --start X,Y");
+  std::optional<Push> push;
+  if (auto text = args->Get("push")) {
+    push = ParsePush(*text);
+    if (!push || !std::isfinite(push->to.x) || !std::isfinite(push->to.y)) {
+      return BadInput("--push must be STEP:X,Y (step >= 0, metres), got '" + *text + "'");
+    }
+    if (!sim) return BadInput("--push needs --sim");
+  }
 
   client::ChannelOptions options;
   options.target = args->GetOr("target", options.target);
@@ -312,6 +340,10 @@ int Main(int argc, char** argv) {
         if (updates.ended()) break;
         const VelocityCommand cmd = follower.pursuit().Step(robot.pose());
         robot.Step(cmd, dt);
+        if (push && push->step == step) {
+          robot.Displace(push->to.x, push->to.y);
+          std::cerr << "ltlcg-robot: pushed to (" << push->to.x << ", " << push->to.y << ")\n";
+        }
         t += dt;
         outcome = SendAndCollect(stream.get(), &updates, &follower, geometry, &last_cell, t,
                                  robot.pose());

@@ -28,6 +28,8 @@ double WrapAngle(double a) { return std::remainder(a, 2 * M_PI); }
 void PurePursuit::SetPath(std::vector<Point2> waypoints) {
   path_ = std::move(waypoints);
   segment_ = 0;
+  turning_ = false;
+  new_segment_ = false;
   goal_reached_ = path_.empty();
 }
 
@@ -48,9 +50,13 @@ Point2 PurePursuit::LookaheadPoint(const Point2& p) {
   // current segment: the planner checked safety and the task's word only along the segments,
   // so cutting a corner (or jumping to a later segment that passes nearby, as at a reversal)
   // could leave the safe corridor or miss the label the task needs.
-  while (segment_ + 2 < path_.size() && (Dist(p, path_[segment_ + 1]) <= params_.goal_tolerance_m ||
+  // An intermediate waypoint counts as reached within 3 cm (or once passed): the turn happens
+  // there, not up to goal_tolerance before it, which would cut the corner by as much.
+  const double vertex_tolerance = std::min(params_.goal_tolerance_m, 0.03);
+  while (segment_ + 2 < path_.size() && (Dist(p, path_[segment_ + 1]) <= vertex_tolerance ||
                                          Project(p, path_[segment_], path_[segment_ + 1]) >= 1.0)) {
     ++segment_;
+    new_segment_ = true;
   }
   const Point2& a = path_[segment_];
   const Point2& b = path_[segment_ + 1];
@@ -76,9 +82,16 @@ VelocityCommand PurePursuit::Step(const Pose2& pose) {
   const double dx = target.x - pose.x, dy = target.y - pose.y;
   const double heading_error = WrapAngle(std::atan2(dy, dx) - pose.yaw);
   const double w_max = params_.max_w;
-  if (std::fabs(heading_error) > params_.turn_in_place_rad) {
-    return {0, std::copysign(w_max, heading_error)};
+  if (std::fabs(heading_error) > params_.turn_in_place_rad ||
+      (new_segment_ && std::fabs(heading_error) > params_.align_rad)) {
+    turning_ = true;
   }
+  new_segment_ = false;
+  if (turning_ && std::fabs(heading_error) > params_.align_rad) {
+    // Proportional near alignment so the turn does not overshoot the threshold at max_w.
+    return {0, std::copysign(std::min(w_max, 2 * std::fabs(heading_error)), heading_error)};
+  }
+  turning_ = false;
   // Arc through the target: curvature = 2 sin(alpha) / L, L = distance to the target.
   const double l = std::max(std::hypot(dx, dy), 1e-6);
   const double curvature = 2 * std::sin(heading_error) / l;

@@ -2,11 +2,13 @@
 // circular arc through the point one lookahead distance ahead on the path. Plain C++ (no gRPC),
 // so it is unit-tested on its own and reused by any robot front end.
 //
-// The path is a polyline of waypoints. Progress along it only moves forward (the closest point
-// is searched from the last one on), so a path that doubles back is followed in order. Near the
-// goal the lookahead point becomes the goal itself and the speed ramps down, so the robot stops
-// within the goal tolerance instead of orbiting it. Each Step is O(number of segments passed
-// since the previous step + segments within one lookahead), O(1) amortised along a path.
+// Corners are taken by turning in place at the waypoint (see PursuitParams::align_rad), so the
+// robot stays on the segments the planner checked. The path is a polyline of waypoints. Progress
+// along it only moves forward (the closest point is searched from the last one on), so a path that
+// doubles back is followed in order. Near the goal the lookahead point becomes the goal itself and
+// the speed ramps down, so the robot stops within the goal tolerance instead of orbiting it. Each
+// Step is O(number of segments passed since the previous step + segments within one lookahead),
+// O(1) amortised along a path.
 #pragma once
 
 #include <cstddef>
@@ -27,8 +29,14 @@ struct PursuitParams {
   double max_v = 0.5;  // m/s
   double max_w = 1.5;  // rad/s
   double goal_tolerance_m = 0.1;
-  // Heading errors above this turn in place first (a pure-pursuit arc would swing wide).
+  // Heading errors above this turn in place first (a pure-pursuit arc would swing wide), and
+  // the turn goes on until the error is below align_rad. At every waypoint whose turn exceeds
+  // align_rad the robot also turns in place: an optimal plan runs along the edge of the areas it
+  // avoids, and the arc pure pursuit cuts from one segment onto the next bulges several
+  // centimetres (0.08 m for a 30 degree turn at a 0.6 m lookahead) out of the corridor the
+  // planner checked, into an avoided object's cells.
   double turn_in_place_rad = 1.2;
+  double align_rad = 0.05;
   // Speed ramp near the goal: v <= slowdown_gain * distance to goal.
   double slowdown_gain = 1.0;
 };
@@ -61,6 +69,8 @@ class PurePursuit {
   std::vector<Point2> path_;
   std::size_t segment_ = 0;  // index of the segment [path_[i], path_[i+1]] we are on
   bool goal_reached_ = false;
+  bool turning_ = false;      // turning in place until aligned within align_rad
+  bool new_segment_ = false;  // the last LookaheadPoint moved on to the next segment
 };
 
 }  // namespace ltlcg::robot

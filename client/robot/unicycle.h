@@ -23,6 +23,12 @@ class Unicycle {
   // Applies (v, w) for dt seconds, then adds the noise.
   void Step(const VelocityCommand& cmd, double dt);
   const Pose2& pose() const { return pose_; }
+  // Moves the robot to (x, y), heading kept: a shove or a kidnapping, the disturbance the
+  // execution monitor must notice.
+  void Displace(double x, double y) {
+    pose_.x = x;
+    pose_.y = y;
+  }
 
  private:
   Pose2 pose_;

@@ -48,8 +48,8 @@ TEST(PurePursuit, FollowsAnLShapedPathAndStopsWithinTolerance) {
   EXPECT_LE(std::hypot(r.final_pose.x - 4, r.final_pose.y - 3), params.goal_tolerance_m);
   EXPECT_LE(r.max_v, params.max_v + 1e-12);
   EXPECT_LE(r.max_w, params.max_w + 1e-12);
-  // Pure pursuit cuts corners by at most about the lookahead.
-  EXPECT_LT(r.max_deviation, params.lookahead_m);
+  // The corner is taken by turning in place at the waypoint: no arc is cut off the corner.
+  EXPECT_LT(r.max_deviation, 0.04);
   // The path is 7 m at <= 0.5 m/s: at least 14 s of simulated time.
   EXPECT_GE(r.steps * 0.05, 7 / params.max_v - 1e-9);
 }
@@ -62,6 +62,19 @@ TEST(PurePursuit, TurnsAroundWhenStartingBackwards) {
   ASSERT_TRUE(r.reached);
   EXPECT_NEAR(r.final_pose.x, 3, 0.1);
   EXPECT_NEAR(r.final_pose.y, 0, 0.3);
+}
+
+// A round trip: the robot arrives heading east and the path doubles back west (the task's second
+// half). It turns in place until aligned, so it stays within a few centimetres of the path; a
+// robot that starts driving at the 1.2 rad turn-in-place threshold swings about half a metre
+// off the path, out of the corridor the planner checked.
+TEST(PurePursuit, TurnsInPlaceUntilAlignedAtAReversal) {
+  PurePursuit pp;
+  pp.SetPath({{3, 0}, {2, -0.25}, {0, -1.75}, {-1.5, -2}});
+  Unicycle robot({3, 0, 0});  // facing east, away from the path
+  RunResult r = Follow(pp, robot, 5000);
+  ASSERT_TRUE(r.reached);
+  EXPECT_LT(r.max_deviation, 0.04);
 }
 
 TEST(PurePursuit, RespectsLimitsOnRandomPaths) {
