@@ -1,11 +1,11 @@
 // End to end through the client executables: ltlcg-server on a loopback port, the operator
 // commands (`ltlcg health`, `session create|get|list|delete`, `map upload`, `rpc plan`,
 // `render`) as child processes, and ltlcg-robot --sim following the plan to an accepted task,
-// with and without enough noise to force a replan.
+// after a shove off the path (a replan), and a shove into the avoided area (a violation).
 #include <fstream>
 
 #include "nlohmann/json.hpp"
-#include "tests/integration/test_server_fixture.h"
+#include "tests/integration/support/server_fixture.h"
 
 namespace ltlcg::server_test {
 namespace {
@@ -14,13 +14,13 @@ const char kFormula[] = "F (kitchen & F tv) & G !chair";
 
 std::string ApartmentMap() { return std::string(LTLCG_SOURCE_DIR) + "/deploy/demo/apartment.json"; }
 
-struct Run {
+struct ToolRun {
   testing::ExitStatus status;
   std::string out, err;
 };
 
-Run RunTool(const std::vector<std::string>& args, std::chrono::milliseconds timeout = 60s) {
-  Run r;
+ToolRun RunTool(const std::vector<std::string>& args, std::chrono::milliseconds timeout = 60s) {
+  ToolRun r;
   auto p = testing::Process::Start({args});
   EXPECT_TRUE(p.ok()) << p.status();
   if (!p.ok()) return r;
@@ -36,9 +36,10 @@ class RobotSim : public ::testing::Test {
  protected:
   void SetUp() override {
     server_ = std::make_unique<Server>(dir_, ServerOptions{.with_llm = false});
-    target_ = absl::StrCat("127.0.0.1:", server_->port());
+    ASSERT_TRUE(server_->ok());
+    target_ = server_->target();
   }
-  Run Ltlcg(std::vector<std::string> args) {
+  ToolRun Ltlcg(std::vector<std::string> args) {
     args.insert(args.begin(), Bin("ltlcg"));
     args.push_back("--target");
     args.push_back(target_);
@@ -46,21 +47,26 @@ class RobotSim : public ::testing::Test {
   }
   // A session holding the demo apartment, through the CLI.
   std::string ApartmentSession() {
-    Run created = Ltlcg({"session", "create", "--name", "robot-it", "--json"});
+    ToolRun created = Ltlcg({"session", "create", "--name", "robot-it", "--json"});
     EXPECT_TRUE(created.status.success()) << created.err;
     auto j = nlohmann::json::parse(created.out, nullptr, false);
     EXPECT_TRUE(j.is_object() && j.contains("session_id")) << created.out;
     if (!j.is_object() || !j.contains("session_id")) return "";
     const std::string id = j["session_id"];
-    Run up = Ltlcg({"map", "upload", "--session", id, ApartmentMap()});
+    ToolRun up = Ltlcg({"map", "upload", "--session", id, ApartmentMap()});
     EXPECT_TRUE(up.status.success()) << up.err;
     EXPECT_NE(up.out.find("48x32"), std::string::npos) << up.out;
     return id;
   }
-  Run Robot(const std::string& session, std::vector<std::string> extra) {
+  // 4-connected plans: an 8-connected plan of this task takes a diagonal move through the exact
+  // corner of a cell in the chairs' area ((22, 10) -> (21, 9) passes the corner of (21, 10)),
+  // so a robot on that segment is on the area's boundary and the least drift reads `chair`.
+  // The planner's model allows it (a diagonal move checks its side cells for safety, not for
+  // their labels); with 4-connectivity no step passes a corner.
+  ToolRun Robot(const std::string& session, std::vector<std::string> extra) {
     std::vector<std::string> args = {
-        Bin("ltlcg-robot"), "--target", target_,   "--session", session,
-        "--formula",        kFormula,   "--start", "2.0,2.0",   "--sim"};
+        Bin("ltlcg-robot"), "--target", target_,   "--session",      session, "--formula",
+        kFormula,           "--start",  "2.0,2.0", "--connectivity", "4",     "--sim"};
     args.insert(args.end(), extra.begin(), extra.end());
     return RunTool(args, 120s);
   }
@@ -71,22 +77,22 @@ class RobotSim : public ::testing::Test {
 };
 
 TEST_F(RobotSim, HealthSessionsPlanAndRender) {
-  Run health = Ltlcg({"health"});
+  ToolRun health = Ltlcg({"health"});
   EXPECT_TRUE(health.status.success()) << health.err;
   EXPECT_EQ(health.out, "SERVING\n");
   const std::string id = ApartmentSession();
   ASSERT_FALSE(id.empty());
 
-  Run got = Ltlcg({"session", "get", id, "--json"});
+  ToolRun got = Ltlcg({"session", "get", id, "--json"});
   ASSERT_TRUE(got.status.success()) << got.err;
   auto session = nlohmann::json::parse(got.out);
   EXPECT_EQ(session["session_id"], id);
   EXPECT_EQ(session["map"]["width"], 48);
-  Run listed = Ltlcg({"session", "list", "--json"});
+  ToolRun listed = Ltlcg({"session", "list", "--json"});
   ASSERT_TRUE(listed.status.success()) << listed.err;
   EXPECT_EQ(nlohmann::json::parse(listed.out)["sessions"].size(), 1u);
 
-  Run plan = Ltlcg(
+  ToolRun plan = Ltlcg(
       {"rpc", "plan", "--session", id, "--formula", kFormula, "--start", "2.0,2.0", "--json"});
   ASSERT_TRUE(plan.status.success()) << plan.err;
   auto p = nlohmann::json::parse(plan.out);
@@ -99,8 +105,8 @@ TEST_F(RobotSim, HealthSessionsPlanAndRender) {
 
   const std::string plan_path = dir_.File("plan.json", plan.out);
   const std::string svg_path = dir_.path() + "/plan.svg";
-  Run render = RunTool({Bin("ltlcg"), "render", "--map", ApartmentMap(), "--plan", plan_path,
-                        "--formula", kFormula, "-o", svg_path});
+  ToolRun render = RunTool({Bin("ltlcg"), "render", "--map", ApartmentMap(), "--plan", plan_path,
+                            "--formula", kFormula, "-o", svg_path});
   ASSERT_TRUE(render.status.success()) << render.err;
   std::ifstream svg(svg_path);
   std::string text((std::istreambuf_iterator<char>(svg)), {});
@@ -108,16 +114,16 @@ TEST_F(RobotSim, HealthSessionsPlanAndRender) {
   EXPECT_NE(text.find("id=\"prop-kitchen\""), std::string::npos);
 
   // Errors: bad formula and unknown session are bad input (2), with a message.
-  Run bad = Ltlcg({"rpc", "plan", "--session", id, "--formula", "F (", "--start", "2,2"});
+  ToolRun bad = Ltlcg({"rpc", "plan", "--session", id, "--formula", "F (", "--start", "2,2"});
   EXPECT_EQ(bad.status.exit_code, 2) << bad.err;
   EXPECT_FALSE(bad.err.empty());
-  Run missing = Ltlcg({"session", "get", "no-such-session"});
+  ToolRun missing = Ltlcg({"session", "get", "no-such-session"});
   EXPECT_EQ(missing.status.exit_code, 2) << missing.err;
   // An unreachable server is a runtime failure (1).
-  Run down = RunTool({Bin("ltlcg"), "health", "--target", "127.0.0.1:1", "--timeout", "1"});
+  ToolRun down = RunTool({Bin("ltlcg"), "health", "--target", "127.0.0.1:1", "--timeout", "1"});
   EXPECT_EQ(down.status.exit_code, 1) << down.err;
 
-  Run deleted = Ltlcg({"session", "delete", id});
+  ToolRun deleted = Ltlcg({"session", "delete", id});
   EXPECT_TRUE(deleted.status.success()) << deleted.err;
   EXPECT_EQ(Ltlcg({"session", "get", id}).status.exit_code, 2);
 }
@@ -125,23 +131,48 @@ TEST_F(RobotSim, HealthSessionsPlanAndRender) {
 TEST_F(RobotSim, RobotCompletesTheTask) {
   const std::string id = ApartmentSession();
   ASSERT_FALSE(id.empty());
-  Run robot = Robot(id, {});
+  ToolRun robot = Robot(id, {});
   EXPECT_TRUE(robot.status.success()) << robot.status.ToString() << "\n" << robot.err;
   EXPECT_NE(robot.err.find("DONE: task accepted"), std::string::npos) << robot.err;
-  EXPECT_NE(robot.err.find("kitchen"), std::string::npos) << robot.err;
+  EXPECT_NE(robot.err.find("remaining: F tv & G !chair"), std::string::npos) << robot.err;
+  EXPECT_NE(robot.err.find("after 0 replan(s)"), std::string::npos) << robot.err;
 }
 
-TEST_F(RobotSim, NoiseForcesAReplanAndTheTaskStillCompletes) {
+TEST_F(RobotSim, AShoveOffThePathForcesAReplanAndTheTaskStillCompletes) {
   const std::string id = ApartmentSession();
   ASSERT_FALSE(id.empty());
-  Run robot = Robot(id, {"--noise", "0.03", "--seed", "5", "--deviation", "0.3"});
+  // Step 20: shoved from near the start (2, 2) to (1, 5), free floor 3 m off the path.
+  ToolRun robot = Robot(id, {"--push", "20:1.0,5.0"});
   EXPECT_TRUE(robot.status.success()) << robot.status.ToString() << "\n" << robot.err;
-  EXPECT_NE(robot.err.find("replan #1"), std::string::npos) << robot.err;
+  EXPECT_NE(robot.err.find("pushed to (1, 5)"), std::string::npos) << robot.err;
+  EXPECT_NE(robot.err.find("replan #1 (deviation"), std::string::npos) << robot.err;
   EXPECT_NE(robot.err.find("DONE: task accepted"), std::string::npos) << robot.err;
+  // The kitchen part was done before the end (the start cell is already near the tv).
+  const auto kitchen = robot.err.find("remaining: F tv & G !chair");
+  EXPECT_NE(kitchen, std::string::npos) << robot.err;
+  EXPECT_LT(kitchen, robot.err.find("DONE"));
+}
+
+TEST_F(RobotSim, AShoveNextToAChairViolatesTheAvoidanceConstraint) {
+  const std::string id = ApartmentSession();
+  ASSERT_FALSE(id.empty());
+  // (3.6, 3.1) is cell (14, 12), free floor 0.25 m from the chair at (14, 11) (and next to the
+  // table): labelled chair.
+  ToolRun robot = Robot(id, {"--push", "5:3.6,3.1"});
+  EXPECT_EQ(robot.status.exit_code, 1) << robot.status.ToString() << "\n" << robot.err;
+  EXPECT_NE(robot.err.find("VIOLATED at (14,12)"), std::string::npos) << robot.err;
+  EXPECT_NE(robot.err.find("chair"), std::string::npos) << robot.err;
+  EXPECT_EQ(robot.err.find("DONE"), std::string::npos) << robot.err;
+}
+
+TEST_F(RobotSim, BadPushIsBadInput) {
+  ToolRun robot = Robot(std::string(32, 'a'), {"--push", "x:1,2"});
+  EXPECT_EQ(robot.status.exit_code, 2) << robot.err;
+  EXPECT_NE(robot.err.find("--push"), std::string::npos) << robot.err;
 }
 
 TEST_F(RobotSim, UnknownSessionIsBadInput) {
-  Run robot = Robot("no-such-session", {});
+  ToolRun robot = Robot("no-such-session", {});
   EXPECT_EQ(robot.status.exit_code, 2) << robot.err;
   EXPECT_NE(robot.err.find("NOT_FOUND"), std::string::npos) << robot.err;
 }

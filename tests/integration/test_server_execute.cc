@@ -8,7 +8,7 @@
 #include <mutex>
 #include <thread>
 
-#include "tests/integration/test_server_fixture.h"
+#include "tests/integration/support/server_fixture.h"
 
 namespace ltlcg::server_test {
 namespace {
@@ -137,6 +137,7 @@ class ServerExecute : public ::testing::Test {
  protected:
   void SetUp() override {
     server_ = std::make_unique<Server>(dir_, ServerOptions{.with_llm = false});
+    ASSERT_TRUE(server_->ok());
   }
   TempDir dir_;
   std::unique_ptr<Server> server_;

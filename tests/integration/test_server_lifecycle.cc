@@ -1,14 +1,18 @@
 // ltlcg-server as a process: durable sessions across a graceful restart and across kill -9
-// during uploads, SIGTERM while calls are in flight, and the Prometheus text on /metrics.
+// during uploads, SIGTERM while calls are in flight, the Prometheus text on /metrics and the
+// structured JSON logs on stderr.
 #include <signal.h>
 
 #include <atomic>
+#include <filesystem>
 #include <map>
+#include <mutex>
 #include <thread>
 
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_split.h"
-#include "tests/integration/test_server_fixture.h"
+#include "nlohmann/json.hpp"
+#include "tests/integration/support/server_fixture.h"
 
 namespace ltlcg::server_test {
 namespace {
@@ -33,12 +37,11 @@ std::map<std::string, pb::Session> ListById(pb::PlannerService::Stub& stub) {
 
 TEST(ServerLifecycle, GracefulRestartKeepsEverySession) {
   TempDir dir;
-  const std::string sessions = dir.path() + "/sessions";
-  ServerOptions opts{.with_llm = false, .flags = {"--session_dir", sessions}};
+  Server server(dir, {.with_llm = false, .session_subdir = "sessions"});
+  ASSERT_TRUE(server.ok());
   std::vector<std::string> kept;
   std::string deleted;
   {
-    Server server(dir, opts);
     for (int i = 0; i < 4; ++i) {
       pb::CreateSessionRequest c;
       c.set_name("s" + std::to_string(i));
@@ -57,10 +60,13 @@ TEST(ServerLifecycle, GracefulRestartKeepsEverySession) {
     del.set_session_id(deleted);
     pb::DeleteSessionResponse dr;
     ASSERT_TRUE(server.stub().DeleteSession(Ctx().get(), del, &dr).ok());
-    EXPECT_EQ(server.Stop().exit_code, 0) << server.process().ReadStderr();
-    EXPECT_NE(server.process().ReadStderr().find("\"msg\":\"stopped\""), std::string::npos);
   }
-  Server server(dir, opts);
+  const testing::ExitStatus stopped = server.Stop();
+  const std::string first_log = server.process().ReadStderr();
+  EXPECT_EQ(stopped.exit_code, 0) << first_log;
+  EXPECT_NE(first_log.find("\"msg\":\"stopped\""), std::string::npos) << first_log;
+  server.Start();
+  ASSERT_TRUE(server.ok());
   auto all = ListById(server.stub());
   ASSERT_EQ(all.size(), 3u);
   EXPECT_EQ(all.count(deleted), 0u);
@@ -81,11 +87,10 @@ TEST(ServerLifecycle, GracefulRestartKeepsEverySession) {
 
 TEST(ServerLifecycle, KillDuringUploadsLosesNothingAcknowledged) {
   TempDir dir;
-  const std::string sessions = dir.path() + "/sessions";
-  ServerOptions opts{.with_llm = false, .flags = {"--session_dir", sessions}};
+  Server server(dir, {.with_llm = false, .session_subdir = "sessions"});
+  ASSERT_TRUE(server.ok());
   std::map<std::string, int> acked;  // session -> width of its last acknowledged upload
   {
-    Server server(dir, opts);
     std::vector<std::string> ids;
     for (int i = 0; i < 4; ++i) {
       pb::Session s;
@@ -124,7 +129,8 @@ TEST(ServerLifecycle, KillDuringUploadsLosesNothingAcknowledged) {
     for (auto& u : uploaders) u.join();
     acked = before;
   }
-  Server server(dir, opts);
+  server.Start();
+  ASSERT_TRUE(server.ok());
   auto all = ListById(server.stub());
   int uploads_checked = 0;
   for (const auto& [id, width] : acked) {
@@ -142,10 +148,51 @@ TEST(ServerLifecycle, KillDuringUploadsLosesNothingAcknowledged) {
       << server.process().ReadStderr();
 }
 
+// Every stderr line is one JSON object, whatever the strings in it: a session directory whose
+// name has a quote and a backslash, a damaged record in it, a client-chosen session id with a
+// quote and a newline.
+TEST(ServerLogs, EveryLineIsOneJsonObjectWithEscapedStrings) {
+  TempDir dir;
+  const std::string subdir = "ses\"s\\ions";
+  std::filesystem::create_directory(dir.path() + "/" + subdir);
+  dir.File(subdir + "/0123456789abcdef0123456789abcdef.session", "garbage, not a record\n");
+  Server server(dir, {.with_llm = false, .session_subdir = subdir});
+  ASSERT_TRUE(server.ok());
+  pb::GetSessionRequest get;
+  get.set_session_id("x\"y\nz");
+  pb::Session s;
+  EXPECT_EQ(server.stub().GetSession(Ctx().get(), get, &s).error_code(),
+            grpc::StatusCode::NOT_FOUND);
+  pb::ListSessionsResponse list;
+  ASSERT_TRUE(server.stub().ListSessions(Ctx().get(), {}, &list).ok());
+  EXPECT_EQ(list.sessions_size(), 0) << "the damaged record is not loaded";
+  EXPECT_EQ(server.Stop().exit_code, 0);
+
+  bool saw_skip = false, saw_dir = false, saw_get = false;
+  for (absl::string_view line : absl::StrSplit(server.process().ReadStderr(), '\n')) {
+    if (line.empty()) continue;
+    auto j = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
+    ASSERT_TRUE(j.is_object()) << "not one JSON object: " << line;
+    EXPECT_TRUE(j.contains("ts") && j.contains("level") && j.contains("msg")) << line;
+    if (j["msg"] == "session record skipped") {
+      saw_skip = true;
+      EXPECT_NE(j["problem"].get<std::string>().find(subdir), std::string::npos) << line;
+    }
+    if (j["msg"] == "sessions loaded") saw_dir = j["dir"] == server.session_dir();
+    if (j["msg"] == "rpc" && j["method"] == "GetSession") {
+      saw_get = true;
+      EXPECT_EQ(j["session"], "x\"y\nz") << line;
+      EXPECT_EQ(j["code"], "NOT_FOUND");
+      EXPECT_FALSE(j["request_id"].get<std::string>().empty());
+    }
+  }
+  EXPECT_TRUE(saw_skip && saw_dir && saw_get);
+}
+
 TEST(ServerLifecycle, SigtermFinishesInFlightCallsThenExits) {
   TempDir dir;
-  const std::string sessions = dir.path() + "/sessions";
-  Server server(dir, {.flags = {"--session_dir", sessions, "--shutdown_grace", "10s"}});
+  Server server(dir, {.flags = {"--shutdown_grace", "10s"}, .session_subdir = "sessions"});
+  ASSERT_TRUE(server.ok());
   pb::TranslateRequest req;
   req.add_objects("hazard");
   req.add_objects("goal");
@@ -172,6 +219,7 @@ TEST(ServerLifecycle, SigtermFinishesInFlightCallsThenExits) {
 TEST(ServerLifecycle, SigtermCancelsCallsPastTheGracePeriod) {
   TempDir dir;
   Server server(dir, {.flags = {"--shutdown_grace", "500ms"}});
+  ASSERT_TRUE(server.ok());
   pb::TranslateRequest req;
   req.add_objects("goal");
   req.set_instruction("Slowly go to the goal.");
@@ -189,56 +237,10 @@ TEST(ServerLifecycle, SigtermCancelsCallsPastTheGracePeriod) {
   EXPECT_LT(std::chrono::steady_clock::now() - t0, 2500ms);
 }
 
-// One sample of the Prometheus text format.
-struct Sample {
-  std::string name;
-  std::map<std::string, std::string> labels;
-  double value = 0;
-};
-
-std::vector<Sample> ParsePrometheus(const std::string& text) {
-  std::vector<Sample> out;
-  for (std::string_view line : absl::StrSplit(text, '\n')) {
-    if (line.empty() || line[0] == '#') continue;
-    Sample s;
-    const auto brace = line.find('{');
-    const auto space = line.rfind(' ');
-    if (space == std::string_view::npos) continue;
-    if (brace != std::string_view::npos && brace < space) {
-      s.name = std::string(line.substr(0, brace));
-      const auto close = line.rfind('}');
-      for (std::string_view kv : absl::StrSplit(line.substr(brace + 1, close - brace - 1), ',')) {
-        const auto eq = kv.find('=');
-        if (eq == std::string_view::npos) continue;
-        std::string v(kv.substr(eq + 1));
-        if (v.size() >= 2) v = v.substr(1, v.size() - 2);
-        s.labels[std::string(kv.substr(0, eq))] = v;
-      }
-    } else {
-      s.name = std::string(line.substr(0, space));
-    }
-    if (!absl::SimpleAtod(line.substr(space + 1), &s.value)) continue;
-    out.push_back(s);
-  }
-  return out;
-}
-
-// Sum of the samples named `name` whose labels include `labels`; -1 when there is none.
-double Value(const std::vector<Sample>& samples, const std::string& name,
-             const std::map<std::string, std::string>& labels = {}) {
-  double sum = -1;
-  for (const auto& s : samples) {
-    if (s.name != name) continue;
-    bool match = true;
-    for (const auto& [k, v] : labels) match &= s.labels.count(k) && s.labels.at(k) == v;
-    if (match) sum = (sum < 0 ? 0 : sum) + s.value;
-  }
-  return sum;
-}
-
 TEST(ServerMetrics, PrometheusTextHasTheServiceMetrics) {
   TempDir dir;
   Server server(dir);
+  ASSERT_TRUE(server.ok());
   const std::string id = NewRoomSession(server.stub(), RoomMap());
   pb::PlanRequest p;
   p.set_session_id(id);
@@ -261,28 +263,55 @@ TEST(ServerMetrics, PrometheusTextHasTheServiceMetrics) {
 
   const std::string text = HttpGet(server.metrics_port(), "/metrics");
   ASSERT_FALSE(text.empty());
-  auto m = ParsePrometheus(text);
-  for (const auto& s : m) EXPECT_EQ(s.name.rfind("ltlcg_", 0), 0u) << s.name << " not prefixed";
-  EXPECT_EQ(Value(m, "ltlcg_requests_total", {{"method", "Plan"}, {"code", "OK"}}), 1);
-  EXPECT_EQ(Value(m, "ltlcg_requests_total", {{"method", "Plan"}, {"code", "FAILED_PRECONDITION"}}),
+  const MetricFamilies m = ParsePrometheus(text);
+  EXPECT_TRUE(m.errors.empty()) << "not Prometheus text: " << m.errors.front();
+  // Every metric of the service is prefixed; prometheus-cpp's Exposer adds its own HTTP
+  // endpoint metrics (exposer_*) with no way to turn them off.
+  int ours = 0;
+  for (const auto& s : m.samples) {
+    if (s.name.rfind("exposer_", 0) == 0) continue;
+    EXPECT_EQ(s.name.rfind("ltlcg_", 0), 0u) << s.name << " not prefixed";
+    ++ours;
+  }
+  EXPECT_GT(ours, 20);
+  // Types as the exposition format declares them.
+  EXPECT_EQ(m.types.at("ltlcg_requests_total"), "counter");
+  EXPECT_EQ(m.types.at("ltlcg_request_duration_seconds"), "histogram");
+  EXPECT_EQ(m.types.at("ltlcg_translate_duration_seconds"), "histogram");
+  EXPECT_EQ(m.types.at("ltlcg_plan_duration_seconds"), "histogram");
+  EXPECT_EQ(m.types.at("ltlcg_llm_request_duration_seconds"), "histogram");
+  EXPECT_EQ(m.types.at("ltlcg_live_sessions"), "gauge");
+  // Requests by method and status code.
+  EXPECT_EQ(m.Value("ltlcg_requests_total", {{"method", "Plan"}, {"code", "OK"}}), 1);
+  EXPECT_EQ(m.Value("ltlcg_requests_total", {{"method", "Plan"}, {"code", "FAILED_PRECONDITION"}}),
             1);
-  EXPECT_EQ(Value(m, "ltlcg_requests_total", {{"method", "Translate"}, {"code", "UNAVAILABLE"}}),
-            1);
-  EXPECT_EQ(Value(m, "ltlcg_requests_total", {{"method", "UploadMap"}, {"code", "OK"}}), 1);
-  EXPECT_EQ(Value(m, "ltlcg_request_duration_seconds_count", {{"method", "Plan"}}), 2);
-  EXPECT_EQ(Value(m, "ltlcg_plan_duration_seconds_count"), 2);
-  EXPECT_EQ(Value(m, "ltlcg_plans_total", {{"outcome", "infeasible"}}), 1);
-  EXPECT_EQ(Value(m, "ltlcg_translate_duration_seconds_count"), 2);
-  EXPECT_EQ(Value(m, "ltlcg_translations_total", {{"status", "OK"}}), 1);
-  EXPECT_GE(Value(m, "ltlcg_translation_attempts_total"), 1);
-  EXPECT_GE(Value(m, "ltlcg_llm_request_duration_seconds_count"), 3);  // 2 ok + 1 failed
-  EXPECT_GE(Value(m, "ltlcg_llm_retries_total", {{"cause", "http_5xx"}}), 1);
-  EXPECT_EQ(Value(m, "ltlcg_llm_failures_total", {{"cause", "http_5xx"}}), 1);
-  EXPECT_GE(Value(m, "ltlcg_llm_attempts_total", {{"outcome", "ok"}}), 2);
-  EXPECT_GT(Value(m, "ltlcg_plan_expanded_nodes_total"), 0);
-  EXPECT_GE(Value(m, "ltlcg_plan_expanded_nodes_count"), 1);
-  EXPECT_EQ(Value(m, "ltlcg_live_sessions"), 1);
-  EXPECT_EQ(Value(m, "ltlcg_inflight_translations"), 0);
+  EXPECT_EQ(m.Value("ltlcg_requests_total", {{"method", "Translate"}, {"code", "OK"}}), 1);
+  EXPECT_EQ(m.Value("ltlcg_requests_total", {{"method", "Translate"}, {"code", "UNAVAILABLE"}}), 1);
+  EXPECT_EQ(m.Value("ltlcg_requests_total", {{"method", "UploadMap"}, {"code", "OK"}}), 1);
+  EXPECT_EQ(m.Value("ltlcg_requests_total", {{"method", "CreateSession"}, {"code", "OK"}}), 1);
+  // Latency histograms: counts, a +Inf bucket equal to the count, a positive sum.
+  EXPECT_EQ(m.Value("ltlcg_request_duration_seconds_count", {{"method", "Plan"}}), 2);
+  EXPECT_EQ(m.Value("ltlcg_request_duration_seconds_bucket", {{"method", "Plan"}, {"le", "+Inf"}}),
+            2);
+  EXPECT_GT(m.Value("ltlcg_request_duration_seconds_sum", {{"method", "Plan"}}), 0);
+  EXPECT_EQ(m.Value("ltlcg_plan_duration_seconds_count"), 2);
+  EXPECT_EQ(m.Value("ltlcg_plans_total", {{"outcome", "infeasible"}}), 1);
+  EXPECT_EQ(m.Value("ltlcg_translate_duration_seconds_count"), 2);
+  EXPECT_EQ(m.Value("ltlcg_translations_total", {{"status", "OK"}}), 1);
+  // Translation attempts: one code generation for "Go to the goal.".
+  EXPECT_GE(m.Value("ltlcg_translation_attempts_total"), 1);
+  // LLM calls: object identification + code generation succeed, then "Break the LLM." gets
+  // HTTP 500 twice (--llm_max_attempts 2): one retry, one failure, by cause.
+  EXPECT_GE(m.Value("ltlcg_llm_request_duration_seconds_count"), 3);
+  EXPECT_EQ(m.Value("ltlcg_llm_retries_total", {{"cause", "http_5xx"}}), 1);
+  EXPECT_EQ(m.Value("ltlcg_llm_failures_total", {{"cause", "http_5xx"}}), 1);
+  EXPECT_GE(m.Value("ltlcg_llm_attempts_total", {{"outcome", "ok"}}), 2);
+  // Expanded nodes of the searches, live sessions, nothing in flight.
+  EXPECT_GT(m.Value("ltlcg_plan_expanded_nodes_sum"), 0);
+  EXPECT_GE(m.Value("ltlcg_plan_expanded_nodes_count"), 1);
+  EXPECT_EQ(m.Value("ltlcg_plan_expanded_nodes_total"), m.Value("ltlcg_plan_expanded_nodes_sum"));
+  EXPECT_EQ(m.Value("ltlcg_live_sessions"), 1);
+  EXPECT_EQ(m.Value("ltlcg_inflight_translations"), 0);
   // Every request produced one structured log line with its id, method, code and latency.
   const std::string log = server.process().ReadStderr();
   EXPECT_NE(log.find(R"("method":"Plan","code":"FAILED_PRECONDITION","latency_ms":)"),

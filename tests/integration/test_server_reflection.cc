@@ -2,6 +2,8 @@
 // hand-encoded messages, rebuilds the service descriptors from what the server returns, and
 // calls methods with JSON bodies through the generic stub. Health (grpc.health.v1) must be
 // visible to reflection and answer without authentication.
+#include <algorithm>
+
 #include "google/protobuf/descriptor.h"
 #include "google/protobuf/descriptor.pb.h"
 #include "google/protobuf/dynamic_message.h"
@@ -10,7 +12,7 @@
 #include "google/protobuf/unknown_field_set.h"
 #include "google/protobuf/util/json_util.h"
 #include "grpcpp/generic/generic_stub.h"
-#include "tests/integration/test_server_fixture.h"
+#include "tests/integration/support/server_fixture.h"
 
 namespace ltlcg::server_test {
 namespace {
@@ -56,8 +58,8 @@ class ReflectionClient {
  public:
   explicit ReflectionClient(std::shared_ptr<grpc::Channel> channel) : stub_(channel) {}
 
-  // Sends ServerReflectionRequest{field = value}; returns the decoded response fields.
-  gp::UnknownFieldSet Ask(int field, const std::string& value) {
+  // Sends ServerReflectionRequest{field = value}; decodes the response into `fields`.
+  void Ask(int field, const std::string& value, gp::UnknownFieldSet* fields) {
     grpc::ClientContext ctx;
     ctx.set_deadline(std::chrono::system_clock::now() + 10s);
     grpc::CompletionQueue cq;
@@ -76,14 +78,13 @@ class ReflectionClient {
     call->Finish(&status, reinterpret_cast<void*>(5));
     Await(cq, reinterpret_cast<void*>(5));
     EXPECT_TRUE(status.ok()) << status.error_message();
-    gp::UnknownFieldSet fields;
-    EXPECT_TRUE(fields.ParseFromString(ToBytes(reply)));
-    return fields;
+    EXPECT_TRUE(fields->ParseFromString(ToBytes(reply)));
   }
 
   std::vector<std::string> ListServices() {
     std::vector<std::string> names;
-    gp::UnknownFieldSet r = Ask(7, "*");
+    gp::UnknownFieldSet r;
+    Ask(7, "*", &r);
     for (int i = 0; i < r.field_count(); ++i) {
       if (r.field(i).number() != 6) continue;  // list_services_response
       gp::UnknownFieldSet list;
@@ -99,7 +100,8 @@ class ReflectionClient {
 
   // file_containing_symbol -> every FileDescriptorProto returned, loaded into `pool`.
   bool LoadSymbol(const std::string& symbol, gp::DescriptorPool* pool) {
-    gp::UnknownFieldSet r = Ask(4, symbol);
+    gp::UnknownFieldSet r;
+    Ask(4, symbol, &r);
     std::vector<gp::FileDescriptorProto> files;
     for (int i = 0; i < r.field_count(); ++i) {
       if (r.field(i).number() != 4) continue;  // file_descriptor_response
@@ -161,15 +163,17 @@ grpc::Status CallJson(std::shared_ptr<grpc::Channel> channel, const gp::Descript
     resp->ParseFromString(ToBytes(reply));
     gp::util::JsonPrintOptions opts;
     opts.always_print_primitive_fields = true;
-    gp::util::MessageToJsonString(*resp, out, opts).IgnoreError();
+    if (!gp::util::MessageToJsonString(*resp, out, opts).ok()) {
+      return grpc::Status(grpc::StatusCode::INTERNAL, "reply does not print as JSON");
+    }
   }
   return status;
 }
 
 TEST(ServerReflection, ListsDescribesAndCallsWithoutProtoFiles) {
   TempDir dir;
-  const std::string token_file = dir.File("token", "tok");
-  Server server(dir, {.with_llm = false, .flags = {"--auth_token_file", token_file}});
+  Server server(dir, {.with_llm = false, .auth_token = "tok"});
+  ASSERT_TRUE(server.ok());
   ReflectionClient reflection(server.channel());
 
   auto services = reflection.ListServices();
@@ -217,6 +221,7 @@ TEST(ServerReflection, ListsDescribesAndCallsWithoutProtoFiles) {
 TEST(ServerReflection, JsonCallsReachThePlanner) {
   TempDir dir;
   Server server(dir, {.with_llm = false});
+  ASSERT_TRUE(server.ok());
   ReflectionClient reflection(server.channel());
   gp::DescriptorPool pool;
   ASSERT_TRUE(reflection.LoadSymbol("ltlcodegen.v1.PlannerService", &pool));

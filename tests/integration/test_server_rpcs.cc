@@ -1,7 +1,12 @@
 // ltlcg-server, one RPC at a time: every method of PlannerService and every status code the
 // contract names, over real gRPC on loopback with the mock LLM behind Translate.
+#include <array>
+#include <sstream>
+
 #include "google/rpc/status.pb.h"
-#include "tests/integration/test_server_fixture.h"
+#include "octomap/ColorOcTree.h"
+#include "octomap/OcTree.h"
+#include "tests/integration/support/server_fixture.h"
 
 namespace ltlcg::server_test {
 namespace {
@@ -13,6 +18,7 @@ class ServerRpcs : public ::testing::Test {
     server_ = new Server(
         *dir_, {.flags = {"--max_map_cells", "5000", "--max_formula_nodes", "50",
                           "--max_instruction_bytes", "200", "--max_message_bytes", "1048576"}});
+    ASSERT_TRUE(server_->ok());
   }
   static void TearDownTestSuite() {
     delete server_;
@@ -125,7 +131,11 @@ TEST_F(ServerRpcs, UploadMapStreamConcatenatesChunks) {
   grpc::Status st = writer->Finish();
   ASSERT_TRUE(st.ok()) << st.error_message();
   EXPECT_EQ(resp.map().width(), 20);
-  EXPECT_EQ(resp.map().propositions_size(), 2) << "no hazard cells: only goal and dock";
+  // No hazard cell, but the class is in the table: a proposition that never holds.
+  EXPECT_EQ(
+      std::vector<std::string>(resp.map().propositions().begin(), resp.map().propositions().end()),
+      (std::vector<std::string>{"hazard", "goal", "dock"}));
+  EXPECT_EQ(resp.map().num_safe_cells(), 18 * 8);
 
   // A truncated stream (announced size not reached) changes nothing.
   auto ctx2 = Ctx();
@@ -140,6 +150,252 @@ TEST_F(ServerRpcs, UploadMapStreamConcatenatesChunks) {
   get.set_session_id(s.session_id());
   ASSERT_TRUE(stub().GetSession(Ctx().get(), get, &s).ok());
   EXPECT_EQ(s.map().version(), 1);
+}
+
+// OctoMap bytes: a 0.5 m tree, one row of voxels at z = 0.75 (inside the default 0.1..2.0 m
+// band). In a .bt file (occupancy only) every occupied voxel is NULL, an obstacle; in a .ot
+// ColorOcTree a voxel whose colour is in the palette gets that class.
+std::string OctomapBytes(bool color) {
+  std::stringstream out;
+  if (color) {
+    octomap::ColorOcTree tree(0.5);
+    for (int i = 0; i < 8; ++i)
+      tree.updateNode(octomap::point3d(0.25f + 0.5f * i, 0.25f, 0.75f), false);
+    tree.updateNode(octomap::point3d(3.75f, 0.25f, 0.75f), true);
+    tree.setNodeColor(3.75f, 0.25f, 0.75f, 255, 0, 0);  // the palette's chair
+    tree.write(out);
+  } else {
+    octomap::OcTree tree(0.5);
+    for (int i = 0; i < 8; ++i)
+      tree.updateNode(octomap::point3d(0.25f + 0.5f * i, 0.25f, 0.75f), false);
+    tree.updateNode(octomap::point3d(3.75f, 0.25f, 0.75f), true);
+    tree.writeBinary(out);
+  }
+  return out.str();
+}
+
+pb::ProjectionOptions ChairPalette() {
+  pb::ProjectionOptions p;
+  pb::PaletteEntry* red = p.add_palette();
+  red->set_r(255);
+  red->set_class_id(3);
+  pb::SemanticClass* chair = p.add_classes();
+  chair->set_id(3);
+  chair->set_name("chair");
+  chair->set_radius(0.5);
+  return p;
+}
+
+TEST_F(ServerRpcs, UploadOctomapBinaryAndColorWithPalette) {
+  pb::Session s;
+  ASSERT_TRUE(stub().CreateSession(Ctx().get(), {}, &s).ok());
+  pb::UploadMapRequest up;
+  up.set_session_id(s.session_id());
+  pb::UploadMapResponse resp;
+  // .bt: occupancy only, so the red voxel is an obstacle without a class.
+  up.mutable_octomap()->set_data(OctomapBytes(false));
+  up.mutable_octomap()->set_format(pb::MAP_FORMAT_OCTOMAP_BT);
+  *up.mutable_octomap()->mutable_projection() = ChairPalette();
+  grpc::Status st = stub().UploadMap(Ctx().get(), up, &resp);
+  ASSERT_TRUE(st.ok()) << st.error_message();
+  EXPECT_EQ(resp.map().source(), "octomap_bt");
+  EXPECT_EQ(resp.map().width(), 8);
+  EXPECT_EQ(resp.map().height(), 1);
+  EXPECT_DOUBLE_EQ(resp.map().resolution(), 0.5);
+  EXPECT_EQ(resp.map().num_safe_cells(), 7) << "the occupied voxel is not safe";
+  pb::PlanRequest plan;
+  plan.set_session_id(s.session_id());
+  plan.mutable_start()->mutable_cell()->set_col(0);
+  plan.set_formula("F chair");
+  pb::PlanResponse pr;
+  EXPECT_EQ(stub().Plan(Ctx().get(), plan, &pr).error_code(), grpc::StatusCode::FAILED_PRECONDITION)
+      << "no chair in an occupancy-only tree";
+
+  // .ot ColorOcTree with the palette: the red voxel is a chair (radius 0.5 m labels its
+  // neighbour), and the plan ends next to it.
+  up.mutable_octomap()->set_data(OctomapBytes(true));
+  up.mutable_octomap()->set_format(pb::MAP_FORMAT_OCTOMAP_OT);
+  st = stub().UploadMap(Ctx().get(), up, &resp);
+  ASSERT_TRUE(st.ok()) << st.error_message();
+  EXPECT_EQ(resp.map().source(), "octomap_ot");
+  EXPECT_EQ(resp.map().version(), 2);
+  EXPECT_EQ(
+      std::vector<std::string>(resp.map().propositions().begin(), resp.map().propositions().end()),
+      std::vector<std::string>{"chair"});
+  st = stub().Plan(Ctx().get(), plan, &pr);
+  ASSERT_TRUE(st.ok()) << st.error_message();
+  EXPECT_EQ(pr.cells(pr.cells_size() - 1).col(), 6);
+  EXPECT_DOUBLE_EQ(pr.cost(), 3.0);
+
+  // The same bytes in 100-byte chunks through UploadMapStream.
+  const std::string ot = OctomapBytes(true);
+  auto ctx = Ctx();
+  auto writer = stub().UploadMapStream(ctx.get(), &resp);
+  pb::UploadMapChunk chunk;
+  chunk.mutable_header()->set_session_id(s.session_id());
+  chunk.mutable_header()->set_format(pb::MAP_FORMAT_OCTOMAP_OT);
+  *chunk.mutable_header()->mutable_projection() = ChairPalette();
+  chunk.mutable_header()->set_total_bytes(ot.size());
+  for (std::size_t off = 0; off < ot.size(); off += 100) {
+    chunk.set_data(ot.substr(off, 100));
+    ASSERT_TRUE(writer->Write(chunk));
+    chunk.clear_header();
+  }
+  writer->WritesDone();
+  st = writer->Finish();
+  ASSERT_TRUE(st.ok()) << st.error_message();
+  EXPECT_EQ(resp.map().version(), 3);
+  EXPECT_EQ(resp.map().propositions_size(), 1);
+
+  // Garbage bytes and a bad palette colour are INVALID_ARGUMENT; nothing changes.
+  up.mutable_octomap()->set_data(
+      "# Octomap OcTree binary file\nid OcTree\nsize 9\nres 0.5\ndata\n\x01");
+  up.mutable_octomap()->set_format(pb::MAP_FORMAT_OCTOMAP_BT);
+  EXPECT_EQ(stub().UploadMap(Ctx().get(), up, &resp).error_code(),
+            grpc::StatusCode::INVALID_ARGUMENT);
+  up.mutable_octomap()->set_data(ot);
+  up.mutable_octomap()->set_format(pb::MAP_FORMAT_OCTOMAP_OT);
+  up.mutable_octomap()->mutable_projection()->mutable_palette(0)->set_g(300);
+  EXPECT_EQ(stub().UploadMap(Ctx().get(), up, &resp).error_code(),
+            grpc::StatusCode::INVALID_ARGUMENT);
+  // Over --max_map_cells (5000): a 0.5 m tree projected at 1 cm.
+  up.mutable_octomap()->mutable_projection()->mutable_palette(0)->set_g(0);
+  up.mutable_octomap()->mutable_projection()->set_resolution(0.01);
+  st = stub().UploadMap(Ctx().get(), up, &resp);
+  EXPECT_EQ(st.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED) << st.error_message();
+  pb::GetSessionRequest get;
+  get.set_session_id(s.session_id());
+  ASSERT_TRUE(stub().GetSession(Ctx().get(), get, &s).ok());
+  EXPECT_EQ(s.map().version(), 3);
+}
+
+// One scan from `origin` to `points` (class ids of the table below), all at z = 1.0.
+pb::LabelledScan Scan(double ox, double oy, std::vector<std::array<double, 3>> points) {
+  pb::LabelledScan scan;
+  scan.mutable_origin()->set_x(ox);
+  scan.mutable_origin()->set_y(oy);
+  scan.mutable_origin()->set_z(1.0);
+  for (const auto& [x, y, cls] : points) {
+    pb::LabelledPoint* p = scan.add_points();
+    p->set_x(static_cast<float>(x));
+    p->set_y(static_cast<float>(y));
+    p->set_z(1.0f);
+    p->set_class_id(static_cast<int>(cls));
+  }
+  return scan;
+}
+
+// Sends `scans` as one StreamPointCloud call, one scan per chunk.
+grpc::Status StreamScans(pb::PlannerService::Stub& stub, const std::string& session,
+                         const pb::PointCloudOptions* options,
+                         const std::vector<pb::LabelledScan>& scans, pb::UploadMapResponse* resp) {
+  auto ctx = Ctx();
+  auto writer = stub.StreamPointCloud(ctx.get(), resp);
+  for (std::size_t i = 0; i < scans.size(); ++i) {
+    pb::PointCloudChunk chunk;
+    if (i == 0) {
+      chunk.set_session_id(session);
+      if (options != nullptr) *chunk.mutable_options() = *options;
+    }
+    *chunk.add_scans() = scans[i];
+    if (!writer->Write(chunk)) break;
+  }
+  writer->WritesDone();
+  return writer->Finish();
+}
+
+TEST_F(ServerRpcs, StreamPointCloudAccumulatesIntoTheSessionOctree) {
+  pb::Session s;
+  ASSERT_TRUE(stub().CreateSession(Ctx().get(), {}, &s).ok());
+  pb::PointCloudOptions options;
+  options.set_voxel_size(0.5);
+  for (auto [id, name] : {std::pair{5, "box"}, std::pair{6, "crate"}}) {
+    pb::SemanticClass* c = options.mutable_projection()->add_classes();
+    c->set_id(id);
+    c->set_name(name);
+    c->set_radius(0.5);
+  }
+  // Stream 1: looking east along y = 0.25; the rays carve free space up to the box at x = 3.
+  pb::UploadMapResponse resp;
+  grpc::Status st =
+      StreamScans(stub(), s.session_id(), &options,
+                  {Scan(0.25, 0.25, {{3.25, 0.25, 5}}), Scan(0.25, 0.25, {{3.3, 0.3, 5}})}, &resp);
+  ASSERT_TRUE(st.ok()) << st.error_message();
+  EXPECT_EQ(resp.map().source(), "point_cloud");
+  EXPECT_EQ(resp.map().width(), 7);
+  EXPECT_EQ(resp.map().height(), 1);
+  pb::PlanRequest plan;
+  plan.set_session_id(s.session_id());
+  plan.mutable_start()->mutable_cell()->set_col(0);
+  plan.set_formula("F box");
+  pb::PlanResponse pr;
+  st = stub().Plan(Ctx().get(), plan, &pr);
+  ASSERT_TRUE(st.ok()) << st.error_message();
+  EXPECT_EQ(pr.cells(pr.cells_size() - 1).col(), 5);
+
+  // Stream 2 (no options: the session's octree and classes): looking north along x = 0.25 to
+  // a crate at y = 3. The map now holds both streams: 7 x 7, the box still there.
+  st = StreamScans(stub(), s.session_id(), nullptr, {Scan(0.25, 0.25, {{0.25, 3.25, 6}})}, &resp);
+  ASSERT_TRUE(st.ok()) << st.error_message();
+  EXPECT_EQ(resp.map().width(), 7);
+  EXPECT_EQ(resp.map().height(), 7);
+  EXPECT_EQ(resp.map().version(), 2);
+  plan.set_formula("F box & F crate");
+  st = stub().Plan(Ctx().get(), plan, &pr);
+  ASSERT_TRUE(st.ok()) << st.error_message();
+  // The box is at (6, 0), the crate at (0, 6); a radius of 0.5 m labels their neighbours.
+  bool near_box = false, near_crate = false;
+  for (const auto& c : pr.cells()) {
+    near_box |= c.col() >= 5 && c.row() <= 1;
+    near_crate |= c.col() <= 1 && c.row() >= 5;
+  }
+  EXPECT_TRUE(near_box && near_crate);
+
+  // A stream with one bad scan (unknown class 99) changes nothing: neither the map nor the
+  // octree (the next good stream still sees both earlier streams).
+  st =
+      StreamScans(stub(), s.session_id(), nullptr,
+                  {Scan(0.25, 0.25, {{2.25, 2.25, 5}}), Scan(0.25, 0.25, {{1.0, 1.0, 99}})}, &resp);
+  EXPECT_EQ(st.error_code(), grpc::StatusCode::INVALID_ARGUMENT) << st.error_message();
+  pb::GetSessionRequest get;
+  get.set_session_id(s.session_id());
+  pb::Session now;
+  ASSERT_TRUE(stub().GetSession(Ctx().get(), get, &now).ok());
+  EXPECT_EQ(now.map().version(), 2);
+  // A different voxel size needs reset.
+  pb::PointCloudOptions coarse;
+  coarse.set_voxel_size(1.0);
+  st = StreamScans(stub(), s.session_id(), &coarse, {Scan(0.25, 0.25, {{3.25, 0.25, 5}})}, &resp);
+  EXPECT_EQ(st.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_NE(st.error_message().find("reset"), std::string::npos) << st.error_message();
+  // reset: a new octree with only this stream (east ray only: 7 x 1 again).
+  options.set_reset(true);
+  st = StreamScans(stub(), s.session_id(), &options, {Scan(0.25, 0.25, {{3.25, 0.25, 5}})}, &resp);
+  ASSERT_TRUE(st.ok()) << st.error_message();
+  EXPECT_EQ(resp.map().height(), 1);
+  EXPECT_EQ(resp.map().version(), 3);
+  // A grid JSON upload replaces the map and drops the octree: the next stream starts anew
+  // with its own options.
+  pb::UploadMapRequest up;
+  up.set_session_id(s.session_id());
+  up.set_grid_json(RoomMap());
+  ASSERT_TRUE(stub().UploadMap(Ctx().get(), up, &resp).ok());
+  options.set_reset(false);
+  st = StreamScans(stub(), s.session_id(), &options, {Scan(0.25, 0.25, {{0.25, 3.25, 6}})}, &resp);
+  ASSERT_TRUE(st.ok()) << st.error_message();
+  EXPECT_EQ(resp.map().width(), 1);
+  EXPECT_EQ(resp.map().height(), 7);
+  // Errors: no points, unknown session, over --max_map_cells (a 1 cm projection).
+  EXPECT_EQ(StreamScans(stub(), s.session_id(), nullptr, {}, &resp).error_code(),
+            grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_EQ(StreamScans(stub(), std::string(32, 'a'), &options,
+                        {Scan(0.25, 0.25, {{3.25, 0.25, 5}})}, &resp)
+                .error_code(),
+            grpc::StatusCode::NOT_FOUND);
+  pb::PointCloudOptions fine = options;
+  fine.mutable_projection()->set_resolution(0.01);
+  st = StreamScans(stub(), s.session_id(), &fine, {Scan(0.25, 0.25, {{3.25, 3.25, 5}})}, &resp);
+  EXPECT_EQ(st.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED) << st.error_message();
 }
 
 TEST_F(ServerRpcs, PlanAFormula) {
@@ -297,6 +553,7 @@ TEST_F(ServerRpcs, TranslateErrors) {
 TEST(ServerWithoutLlm, TranslateIsUnavailableButPlanWorks) {
   TempDir dir;
   Server server(dir, {.with_llm = false});
+  ASSERT_TRUE(server.ok());
   pb::TranslateRequest req;
   req.add_objects("goal");
   req.set_instruction("Go to the goal.");
@@ -321,6 +578,7 @@ TEST(ServerLlmUnreachable, TranslateIsUnavailable) {
   ASSERT_TRUE(port.ok());
   Server server(dir, {.with_llm = false,
                       .flags = {"--llm_url", absl::StrCat("http://127.0.0.1:", *port, "/v1")}});
+  ASSERT_TRUE(server.ok());
   pb::TranslateRequest req;
   req.add_objects("goal");
   req.set_instruction("Go to the goal.");
@@ -331,8 +589,8 @@ TEST(ServerLlmUnreachable, TranslateIsUnavailable) {
 
 TEST(ServerAuth, BearerTokenOnEveryCallButHealth) {
   TempDir dir;
-  const std::string token_file = dir.File("token", "s3cret-token\n");
-  Server server(dir, {.with_llm = false, .flags = {"--auth_token_file", token_file}});
+  Server server(dir, {.with_llm = false, .auth_token = "s3cret-token"});
+  ASSERT_TRUE(server.ok());
   pb::ListSessionsResponse list;
   EXPECT_EQ(server.stub().ListSessions(Ctx().get(), {}, &list).error_code(),
             grpc::StatusCode::UNAUTHENTICATED);
@@ -357,6 +615,7 @@ TEST(ServerEnvironment, VariablesOverrideDefaultsAndFlagsWin) {
   Server server(dir, {.with_llm = false,
                       .flags = {"--max_map_cells", "100000"},
                       .env = {{"LTLCG_MAX_SESSIONS", "1"}, {"LTLCG_MAX_MAP_CELLS", "10"}}});
+  ASSERT_TRUE(server.ok());
   pb::Session s, second;
   ASSERT_TRUE(server.stub().CreateSession(Ctx().get(), {}, &s).ok());
   EXPECT_EQ(server.stub().CreateSession(Ctx().get(), {}, &second).error_code(),
