@@ -1,5 +1,6 @@
 #include "core/plan/benchmark_suite.h"
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <random>
@@ -23,10 +24,44 @@ ltl::Formula Sequence(int from, int count) {
   return f;
 }
 
+// A random traversable cell of the largest 8-connected traversable component (long random
+// walls can close off pockets; a start inside one would make every task infeasible).
 map::Cell SafeStart(const map::SemanticGrid& g, std::mt19937_64& rng) {
-  for (int tries = 0; tries < 100000; ++tries) {
-    const map::Cell c{static_cast<int>(rng() % g.width()), static_cast<int>(rng() % g.height())};
-    if (g.Traversable(c)) return c;
+  const std::int32_t w = g.width(), h = g.height();
+  std::vector<std::int32_t> component(static_cast<std::size_t>(w) * h, -1);
+  std::vector<std::int64_t> sizes;
+  std::vector<map::Cell> stack;
+  for (std::int32_t r = 0; r < h; ++r) {
+    for (std::int32_t c = 0; c < w; ++c) {
+      if (component[static_cast<std::size_t>(r) * w + c] >= 0 || !g.Traversable({c, r})) continue;
+      const auto id = static_cast<std::int32_t>(sizes.size());
+      sizes.push_back(0);
+      component[static_cast<std::size_t>(r) * w + c] = id;
+      stack.assign(1, {c, r});
+      while (!stack.empty()) {
+        const map::Cell x = stack.back();
+        stack.pop_back();
+        ++sizes[id];
+        for (int dr = -1; dr <= 1; ++dr) {
+          for (int dc = -1; dc <= 1; ++dc) {
+            const map::Cell n{x.col + dc, x.row + dr};
+            if (!g.InBounds(n) || !g.Traversable(n)) continue;
+            std::int32_t& k = component[static_cast<std::size_t>(n.row) * w + n.col];
+            if (k < 0) {
+              k = id;
+              stack.push_back(n);
+            }
+          }
+        }
+      }
+    }
+  }
+  if (sizes.empty()) return {0, 0};
+  const auto largest =
+      static_cast<std::int32_t>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
+  for (int tries = 0; tries < 1000000; ++tries) {
+    const map::Cell c{static_cast<int>(rng() % w), static_cast<int>(rng() % h)};
+    if (component[static_cast<std::size_t>(c.row) * w + c.col] == largest) return c;
   }
   return {0, 0};
 }

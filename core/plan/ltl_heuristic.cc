@@ -12,6 +12,7 @@ namespace ltlcg::plan {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kUnknownCost = -1;  // label_cost_ entry not computed yet
 
 double MsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -182,7 +183,7 @@ absl::StatusOr<LtlHeuristic> LtlHeuristic::Build(const ProductProblem& problem,
       if (h.region_of_[p] >= 0) h.region_cells_[fill[h.region_of_[p]]++] = p;
     }
   }
-  h.ComputeLabelCosts(region_boundary);
+  h.PrepareLabelCosts(std::move(region_boundary));
   if (absl::Status s = cancel.Check(); !s.ok()) return s;
   h.ComputePotentials();
   h.state_.assign(lc.num_states, kUnknown);
@@ -193,46 +194,71 @@ absl::StatusOr<LtlHeuristic> LtlHeuristic::Build(const ProductProblem& problem,
   return h;
 }
 
-void LtlHeuristic::ComputeLabelCosts(const std::vector<std::vector<PaddedIndex>>& boundary) {
+void LtlHeuristic::PrepareLabelCosts(std::vector<std::vector<PaddedIndex>> boundary) {
   const GridGraph& graph = *problem_->graph;
   const std::size_t n = region_class_.size();
-  label_cost_.assign(n * n, kInf);
-  std::vector<std::vector<map::Cell>> coords(n);
-  for (std::size_t a = 0; a < n; ++a) {
-    for (PaddedIndex x : boundary[a]) coords[a].push_back(graph.Unpad(x));
-  }
-  // Regions with a long boundary (free space, big rooms) get one distance transform each,
-  // which gives their distance to every other region at once; pairs of small regions are
-  // compared boundary cell by boundary cell. Cost: O(large * cells + sum small^2).
-  constexpr std::size_t kLargeBoundary = 1024;
+  label_cost_.assign(n * n, kUnknownCost);
+  boundary_ = std::move(boundary);
+  boundary_coords_.assign(n, {});
+  boxes_.clear();
   for (std::size_t a = 0; a < n; ++a) {
     label_cost_[a * n + a] = 0;
-    if (boundary[a].size() <= kLargeBoundary) {
-      for (std::size_t b = a + 1; b < n; ++b) {
-        if (boundary[b].size() > kLargeBoundary) continue;  // done by b's transform
-        double best = kInf;
-        for (const map::Cell& x : coords[a]) {
-          for (const map::Cell& y : coords[b]) {
-            const int dx = std::abs(x.col - y.col), dy = std::abs(x.row - y.row);
-            best = std::min(best, std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy));
-          }
-        }
-        label_cost_[a * n + b] = best;
-        label_cost_[b * n + a] = best;
-      }
-    } else {
-      scratch_.assign(graph.padded_size(), kInf);
-      for (PaddedIndex x : boundary[a]) scratch_[x] = 0;
-      OctileDistanceTransform(scratch_, graph.width(), graph.height());
-      for (std::size_t b = 0; b < n; ++b) {
-        if (b == a) continue;
-        double best = kInf;
-        for (PaddedIndex y : boundary[b]) best = std::min(best, scratch_[y]);
-        label_cost_[a * n + b] = std::min(label_cost_[a * n + b], best);
-        label_cost_[b * n + a] = label_cost_[a * n + b];
-      }
+    Box& box = boxes_.emplace_back();
+    for (PaddedIndex x : boundary_[a]) {
+      const map::Cell c = graph.Unpad(x);
+      boundary_coords_[a].push_back(c);
+      box.min_col = std::min(box.min_col, c.col);
+      box.max_col = std::max(box.max_col, c.col);
+      box.min_row = std::min(box.min_row, c.row);
+      box.max_row = std::max(box.max_row, c.row);
     }
   }
+}
+
+double LtlHeuristic::LabelCost(std::size_t a, std::size_t b) {
+  const std::size_t n = region_class_.size();
+  double& memo = label_cost_[a * n + b];
+  if (memo != kUnknownCost) return memo;
+  const GridGraph& graph = *problem_->graph;
+  // A region with a long boundary (free space, a big room) gets one distance transform, which
+  // gives its distance to every other region at once; two small regions are compared
+  // boundary cell by boundary cell. Only pairs the eq. 5 relaxation asks for are computed.
+  constexpr std::size_t kLargeBoundary = 1024;
+  const std::size_t large = boundary_[a].size() > kLargeBoundary   ? a
+                            : boundary_[b].size() > kLargeBoundary ? b
+                                                                   : n;
+  if (large < n) {
+    scratch_.assign(graph.padded_size(), kInf);
+    for (PaddedIndex x : boundary_[large]) scratch_[x] = 0;
+    OctileDistanceTransform(scratch_, graph.width(), graph.height());
+    for (std::size_t o = 0; o < n; ++o) {
+      if (o == large) continue;
+      double best = kInf;
+      for (PaddedIndex y : boundary_[o]) best = std::min(best, scratch_[y]);
+      label_cost_[large * n + o] = label_cost_[o * n + large] = best;
+    }
+    return memo;
+  }
+  // Any lower bound of the cells' distance keeps the heuristic consistent (see the header);
+  // when the exact scan would be long, the octile gap of the bounding boxes is used (tight for
+  // the compact regions objects and doorways make).
+  if (boundary_coords_[a].size() * boundary_coords_[b].size() > kMaxExactPairs) {
+    const Box &ba = boxes_[a], &bb = boxes_[b];
+    const int dx = std::max({0, ba.min_col - bb.max_col, bb.min_col - ba.max_col});
+    const int dy = std::max({0, ba.min_row - bb.max_row, bb.min_row - ba.max_row});
+    const double gap = std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy);
+    label_cost_[a * n + b] = label_cost_[b * n + a] = gap;
+    return gap;
+  }
+  double best = kInf;
+  for (const map::Cell& x : boundary_coords_[a]) {
+    for (const map::Cell& y : boundary_coords_[b]) {
+      const int dx = std::abs(x.col - y.col), dy = std::abs(x.row - y.row);
+      best = std::min(best, std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy));
+    }
+  }
+  label_cost_[a * n + b] = label_cost_[b * n + a] = best;
+  return best;
 }
 
 void LtlHeuristic::ComputePotentials() {
@@ -267,9 +293,11 @@ void LtlHeuristic::ComputePotentials() {
     const std::int32_t r2 = node / num_q;
     for (StateId q : preds[node]) {
       for (std::int32_t r = 0; r < n; ++r) {
-        const double nd = d + label_cost_[static_cast<std::size_t>(r) * n + r2];
+        if (lc.Stop(q, region_class_[r])) continue;  // potential 0 already
         double& cur = potential_[r * num_q + q];
-        if (nd < cur && !lc.Stop(q, region_class_[r])) {
+        if (d >= cur) continue;  // c >= 0 cannot improve it
+        const double nd = d + LabelCost(r, r2);
+        if (nd < cur) {
           cur = nd;
           queue.push({nd, r * num_q + q});
         }

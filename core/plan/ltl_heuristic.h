@@ -11,8 +11,9 @@
 //                classes in the paper; splitting classes into regions is a refinement (any
 //                partition of the event cells gives a valid bound) that keeps the bound from
 //                pairing the near chair with the far table's distances.
-//   c(r, r')   = min oct(y, y') over y in r, y' in r' (eq. 4; c(r, r) = 0), exact, from the
-//                region boundaries.
+//   c(r, r')   = min oct(y, y') over y in r, y' in r' (eq. 4; c(r, r) = 0), exact from the
+//                region boundaries when they are short, else the octile gap of their
+//                bounding boxes (any lower bound of eq. 4 keeps the bound consistent).
 //   g(r, q)    = 0 if Stop(q, k(r)), else min over regions r' with event(q, k(r')) of
 //                c(r, r') + g(r', T(q, k(r')))                                 (eq. 5)
 //                one backward Dijkstra over regions x Q.
@@ -53,10 +54,11 @@
 // path exists from the node, so the search prunes it.
 //
 // Complexity: O(cells) for the regions, O(boundary^2) (or a distance transform per region when
-// cheaper) for c, O(R^2 * Q) for g over R regions (R is capped: beyond kMaxRegions the regions
-// are whole classes, as in the paper); h costs what its reverse searches expand (at most
-// kMaxFieldsPerState Dijkstra floods per state touched, in practice a corridor per task
-// segment), with memory proportional to the cells they touched. Never 2^|AP|.
+// cheaper) for each c the relaxation of eq. 5 asks for (lazily: a pair whose source region
+// already has potential 0 is never computed), O(R^2 * Q) for g over R regions (R is capped: beyond
+// kMaxRegions the regions are whole classes, as in the paper); h costs what its reverse searches
+// expand (at most kMaxFieldsPerState Dijkstra floods per state touched, in practice a corridor per
+// task segment), with memory proportional to the cells they touched. Never 2^|AP|.
 #pragma once
 
 #include <cstdint>
@@ -107,7 +109,8 @@ class LtlHeuristic {
  private:
   enum : std::uint8_t { kUnknown, kReady, kDead };
   LtlHeuristic() = default;
-  void ComputeLabelCosts(const std::vector<std::vector<PaddedIndex>>& boundary);
+  void PrepareLabelCosts(std::vector<std::vector<PaddedIndex>> boundary);
+  double LabelCost(std::size_t a, std::size_t b);  // c(a, b), computed on first use
   void ComputePotentials();
   double FieldValue(PaddedIndex p, StateId q, std::int32_t k);
   void StartState(StateId q);
@@ -124,7 +127,16 @@ class LtlHeuristic {
   std::vector<std::uint32_t>
       region_start_;  // region r's cells: region_cells_[start[r], start[r+1])
   std::vector<PaddedIndex> region_cells_;
-  std::vector<double> label_cost_;   // R x R
+  std::vector<double> label_cost_;                  // R x R, -1 = not computed yet
+  std::vector<std::vector<PaddedIndex>> boundary_;  // per region
+  std::vector<std::vector<map::Cell>> boundary_coords_;
+  struct Box {
+    std::int32_t min_col = std::numeric_limits<std::int32_t>::max(), max_col = -1;
+    std::int32_t min_row = std::numeric_limits<std::int32_t>::max(), max_row = -1;
+  };
+  std::vector<Box> boxes_;  // per region, of its boundary cells
+  // Above this many boundary cell pairs c(a, b) is the bounding boxes' octile gap.
+  static constexpr std::size_t kMaxExactPairs = 256;
   std::vector<double> potential_;    // R x Q, potential_[r * Q + q]
   std::vector<std::uint8_t> state_;  // per state: kUnknown / kReady / kDead
   // Per state: the cell kinds and seeds of its fields, and the fields started so far.
