@@ -22,6 +22,31 @@ bool Addressable(const octomap::OcTree& tree, double x, double y, double z) {
   return true;
 }
 
+// OctoMap's ray casting collects a ray's voxels in a KeyRay of sizeMax() (100000) keys
+// without a bounds check, so a longer ray overflows the heap (found by fuzz_point_cloud: a
+// point 3 km away at 5 cm voxels). A ray visits at most one voxel per boundary it crosses on each
+// axis plus the first; insertPointCloud first cuts a ray at max_range (> 0), so this does too.
+std::size_t KeyRayCapacity() {
+  static const std::size_t capacity = octomap::KeyRay().sizeMax();  // maxSize is private
+  return capacity;
+}
+
+bool RayFitsKeyRay(const octomap::point3d& origin, const octomap::point3d& end, double max_range,
+                   double resolution) {
+  octomap::point3d d = end - origin;
+  const double length = d.norm();
+  if (max_range > 0 && length > max_range) d *= static_cast<float>(max_range / length);
+  double keys = 1;
+  for (int i = 0; i < 3; ++i) keys += std::fabs(d(i)) / resolution + 1;
+  return keys < static_cast<double>(KeyRayCapacity());
+}
+
+// OctoMap computes a ray's length in float: between points closer than ~1e-19 m (possible only
+// next to 0, e.g. x = 1e-29 and x = -1e-29, which lie in different voxels) it underflows to 0, the
+// ray's direction becomes NaN and its voxel walk never ends, overflowing the KeyRay (found by
+// fuzz_point_cloud). Coordinates within 1e-9 m of 0, far below any voxel (>= 1e-4 m), are 0.
+float Snap(double v) { return std::fabs(v) < 1e-9 ? 0.0f : static_cast<float>(v); }
+
 }  // namespace
 
 SemanticOctree::SemanticOctree(SemanticOctree&&) noexcept = default;
@@ -45,6 +70,14 @@ absl::StatusOr<SemanticOctree> SemanticOctree::Create(const SemanticOctreeOption
   if (std::isnan(options.max_range)) {
     return absl::InvalidArgumentError("semantic octree: max_range is NaN");
   }
+  // OctoMap cuts a longer ray at max_range; a cut shorter than a voxel can end next to the
+  // origin in another voxel with a length that underflows in float, and that ray's voxel walk
+  // never ends (found by fuzz_proto_handlers: max_range 1e-33).
+  if (options.max_range > 0 && options.max_range < options.resolution) {
+    return absl::InvalidArgumentError(absl::StrCat("semantic octree: max_range ", options.max_range,
+                                                   " m is shorter than a voxel (",
+                                                   options.resolution, " m)"));
+  }
   // Validate the class table the same way a grid would (unique ids and names, radii).
   ImportClasses classes = MakeImportClasses(options.classes);
   auto check = SemanticGrid::Create(1, 1, options.resolution, 0, 0, classes.classes,
@@ -67,8 +100,7 @@ absl::Status SemanticOctree::InsertScan(const std::vector<LabelledPoint>& points
         "scan has ", points.size(), " points, over the limit of ", options_.max_points_per_scan));
   }
   octomap::OcTreeKey key;
-  const octomap::point3d o(static_cast<float>(origin[0]), static_cast<float>(origin[1]),
-                           static_cast<float>(origin[2]));
+  const octomap::point3d o(Snap(origin[0]), Snap(origin[1]), Snap(origin[2]));
   if (!Addressable(*tree_, o.x(), o.y(), o.z()) || !tree_->coordToKeyChecked(o, key)) {
     return absl::InvalidArgumentError(absl::StrCat("scan: sensor origin (", origin[0], ", ",
                                                    origin[1], ", ", origin[2],
@@ -80,11 +112,15 @@ absl::Status SemanticOctree::InsertScan(const std::vector<LabelledPoint>& points
   cloud.reserve(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
     const LabelledPoint& p = points[i];
-    const octomap::point3d q(static_cast<float>(p.x), static_cast<float>(p.y),
-                             static_cast<float>(p.z));
+    const octomap::point3d q(Snap(p.x), Snap(p.y), Snap(p.z));
     if (!Addressable(*tree_, q.x(), q.y(), q.z()) || !tree_->coordToKeyChecked(q, key)) {
       return absl::InvalidArgumentError(absl::StrCat("scan: point ", i, " (", p.x, ", ", p.y, ", ",
                                                      p.z, ") is not finite or outside the octree"));
+    }
+    if (!RayFitsKeyRay(o, q, options_.max_range, tree_->getResolution())) {
+      return absl::ResourceExhaustedError(absl::StrCat(
+          "scan: the ray to point ", i, " (", p.x, ", ", p.y, ", ", p.z, ") crosses more than ",
+          KeyRayCapacity(), " voxels; use a larger voxel_size or a max_range"));
     }
     if (!known.contains(p.class_id)) {
       return absl::InvalidArgumentError(

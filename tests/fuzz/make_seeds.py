@@ -78,6 +78,11 @@ SEEDS = {
                       'start { session_id: "s1" formula: "F objective_1 U chair" '
                       "deviation_threshold_m: 0.5 }"),
     "execute_odometry": ("ExecuteRequest", "odometry { t: 1.5 x: 1.2 y: 3.4 yaw: 0.1 }"),
+    # Regression: a max_range far below a voxel (OctoMap's cut ray ended in another voxel).
+    "point_cloud_tiny_max_range": ("PointCloudChunk",
+                                   'session_id: "s1" options { voxel_size: 0.25 max_range: 1e-33 '
+                                   f"projection {{ {CLASSES} }} }} "
+                                   "scans { origin { z: 1 } points { x: -2 y: -1 class_id: 1 } }"),
 }
 
 
@@ -151,6 +156,12 @@ POINT_CLOUD_SEEDS = {
     # Class 5 is not in the table; then an origin at infinity.
     "unknown_class_inf_origin": PointCloudSeed().options(0.5, ROOM, 4, 8)
     .scan((0, 0, 1), [(1, 0, 0.5, 5)]).scan((float("inf"), 0, 0), [(1, 0, 0.5, 1)]),
+    # A ray across the octree (3.2 km at 5 cm voxels: more voxels than OctoMap's KeyRay holds).
+    "long_ray_rejected": PointCloudSeed().options(0.05, ROOM, -1, 8)
+    .scan((-1600, -1600, -1600), [(1600, 1600, 1600, 1)]),
+    # Regression: coordinates of 1e-29 m on both sides of 0 (a ray whose float length underflows).
+    "denormal_ray": PointCloudSeed().options(0.05, ROOM, 3, 8)
+    .scan((-5.7e-29, -5.7e-29, -8.2e-29), [(-5.68e-29, 5.2e-41, -5.7e-29, 1)]),
     # A class table that cannot be valid (two classes named chair).
     "duplicate_class_names": PointCloudSeed().options(0.1, [(1, "chair", False, 0), (3, "chair", False, 0)], 0, 8)
     .scan((0, 0, 1), [(1, 0, 0.5, 1)]),
