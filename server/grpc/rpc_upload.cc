@@ -199,6 +199,8 @@ grpc::Status PlannerServiceImpl::StreamPointCloud(grpc::ServerContext* ctx,
       }
       if (ctx->IsCancelled()) return grpc::Status(grpc::StatusCode::CANCELLED, "client cancelled");
     } while (reader->Read(&chunk));
+    // Read() also ends when the client cancels: a cancelled stream fuses nothing.
+    if (ctx->IsCancelled()) return grpc::Status(grpc::StatusCode::CANCELLED, "client cancelled");
     if (points == 0) return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, "no points");
     call.Note("scans", absl::StrCat(scans.size()));
 
