@@ -198,9 +198,9 @@ TEST(LabelsTest, MatchesBruteForceDefinitionOnRandomMaps) {
   }
 }
 
-// Large sparse maps exercise the tiled plan (tiles of 64+ cells); checked against stamping a
-// disk around every seed in metric coordinates.
-TEST(LabelsTest, TiledPlanMatchesDiskStampingOnLargeSparseMaps) {
+// Large sparse maps with radii up to 20 cells, blobs at the map border and an object whose
+// cells repeat; checked against stamping a disk around every seed in metric coordinates.
+TEST(LabelsTest, LargeSparseMapsMatchDiskStamping) {
   std::mt19937_64 rng(23);
   for (int trial = 0; trial < 6; ++trial) {
     const int w = 150 + static_cast<int>(rng() % 200), h = 100 + static_cast<int>(rng() % 200);
@@ -246,6 +246,123 @@ TEST(LabelsTest, TiledPlanMatchesDiskStampingOnLargeSparseMaps) {
       ASSERT_EQ(LabelAt(*l, *g, g->CellOf(i)), want[i]) << "trial " << trial << " cell " << i;
     }
   }
+}
+
+// Brute-force Definition 3 by stamping a disc (metric distance between cell centres) around
+// every cell of every proposition: want[cell] = sorted proposition indices.
+std::vector<std::vector<std::uint32_t>> BruteForceLabels(const SemanticGrid& g) {
+  std::vector<std::vector<std::uint32_t>> want(static_cast<std::size_t>(g.num_cells()));
+  auto stamp = [&](std::uint32_t p, Cell y, double radius) {
+    const int reach = static_cast<int>(radius / g.resolution()) + 1;
+    for (int dr = -reach; dr <= reach; ++dr) {
+      for (int dc = -reach; dc <= reach; ++dc) {
+        const Cell x{y.col + dc, y.row + dr};
+        if (!g.InBounds(x)) continue;
+        const double dx = g.CenterX(x) - g.CenterX(y), dy = g.CenterY(x) - g.CenterY(y);
+        if (std::sqrt(dx * dx + dy * dy) > radius + 1e-9) continue;
+        auto& set = want[static_cast<std::size_t>(g.Index(x))];
+        if (set.empty() || set.back() != p) set.push_back(p);
+      }
+    }
+  };
+  std::uint32_t p = 0;
+  for (const auto& k : g.classes()) {
+    if (k.reserved != Reserved::kNone) continue;
+    for (std::int64_t i = 0; i < g.num_cells(); ++i) {
+      if (g.cells()[static_cast<std::size_t>(i)] == k.id) stamp(p, g.CellOf(i), k.radius);
+    }
+    ++p;
+  }
+  for (const auto& o : g.objects()) {
+    for (Cell y : o.cells) stamp(p, y, o.radius);
+    ++p;
+  }
+  return want;
+}
+
+void ExpectLabelsMatchBruteForce(const SemanticGrid& g, const std::string& what) {
+  auto l = ComputeLabels(g);
+  ASSERT_TRUE(l.ok()) << l.status();
+  ASSERT_EQ(l->propositions, g.Propositions());
+  const auto want = BruteForceLabels(g);
+  for (std::int64_t i = 0; i < g.num_cells(); ++i) {
+    ASSERT_EQ(l->label_sets[l->cell_label[static_cast<std::size_t>(i)]],
+              want[static_cast<std::size_t>(i)])
+        << what << " cell " << i;
+  }
+  // Distinct sets, each used by some cell (label 0 = {} possibly unused).
+  ASSERT_TRUE(l->label_sets[0].empty()) << what;
+  std::set<std::vector<std::uint32_t>> distinct(l->label_sets.begin(), l->label_sets.end());
+  EXPECT_EQ(distinct.size(), l->label_sets.size()) << what;
+  std::vector<int> used(l->label_sets.size(), 0);
+  for (auto id : l->cell_label) used[id] = 1;
+  for (std::size_t k = 1; k < used.size(); ++k) EXPECT_TRUE(used[k]) << what << " set " << k;
+}
+
+// Random maps with blobs, noise and clustered objects; radii from 0 to 25 cells in thirds of the
+// resolution; some maps have more than 64 propositions (several mask words). Small radii take
+// the stamping plan, large radii around busy boundaries the windowed EDT.
+TEST(LabelsTest, StampingEdtAndManyPropositionsMatchBruteForce) {
+  std::mt19937_64 rng(31);
+  for (int trial = 0; trial < 60; ++trial) {
+    const int w = 1 + static_cast<int>(rng() % 70), h = 1 + static_cast<int>(rng() % 70);
+    const double res = std::vector<double>{0.1, 0.25, 0.5, 1.0}[rng() % 4];
+    std::vector<SemanticClass> cls = {{0, "free", true, 0, Reserved::kNone},
+                                      {1, "null", false, 0, Reserved::kNone}};
+    const int nclasses =
+        trial % 4 == 0 ? 60 + static_cast<int>(rng() % 40) : 1 + static_cast<int>(rng() % 6);
+    for (int k = 0; k < nclasses; ++k) {
+      cls.push_back({10 + k, "c" + std::to_string(k), false,
+                     res * static_cast<double>(rng() % 76) / 3, Reserved::kNone});
+    }
+    std::vector<std::int32_t> cells(static_cast<std::size_t>(w) * h, 0);
+    for (int b = 0; b < static_cast<int>(rng() % 30); ++b) {
+      const std::int32_t id = cls[rng() % cls.size()].id;
+      const int c0 = static_cast<int>(rng() % w), r0 = static_cast<int>(rng() % h);
+      const int bw = 1 + static_cast<int>(rng() % 20), bh = 1 + static_cast<int>(rng() % 20);
+      for (int r = r0; r < std::min(h, r0 + bh); ++r)
+        for (int c = c0; c < std::min(w, c0 + bw); ++c)
+          cells[static_cast<std::size_t>(r) * w + c] = id;
+    }
+    for (auto& c : cells)
+      if (rng() % 25 == 0) c = cls[rng() % cls.size()].id;
+    std::vector<ObjectInstance> objects;
+    const int nobj = static_cast<int>(rng() % (trial % 3 == 0 ? 20 : 4));
+    for (int k = 0; k < nobj; ++k) {
+      ObjectInstance o{"o" + std::to_string(k), {}, res * static_cast<double>(rng() % 40) / 3};
+      const int c0 = static_cast<int>(rng() % w), r0 = static_cast<int>(rng() % h);
+      for (int j = 0; j < static_cast<int>(rng() % 40); ++j) {  // duplicates allowed
+        o.cells.push_back({std::min(w - 1, c0 + static_cast<int>(rng() % 8)),
+                           std::min(h - 1, r0 + static_cast<int>(rng() % 8))});
+      }
+      objects.push_back(o);
+    }
+    auto g = SemanticGrid::Create(w, h, res, -0.7, 3.1, cls, cells, objects);
+    ASSERT_TRUE(g.ok()) << g.status();
+    ExpectLabelsMatchBruteForce(*g, "trial " + std::to_string(trial));
+  }
+}
+
+// Two dense clusters in opposite corners of a large map with a 30-cell radius: the cheapest plan
+// transforms only the tiles near the clusters. A third cluster is an object instance.
+TEST(LabelsTest, TiledEdtPlanMatchesBruteForce) {
+  const int w = 400, h = 400;
+  const double res = 0.5, radius = 15.1;  // 30.2 cells
+  std::vector<SemanticClass> cls = {{0, "free", true, 0, Reserved::kNone},
+                                    {1, "shelf", false, radius, Reserved::kNone}};
+  std::vector<std::int32_t> cells(static_cast<std::size_t>(w) * h, 0);
+  ObjectInstance obj{"crate", {}, radius};
+  for (int r = 0; r < 30; ++r) {
+    for (int c = 0; c < 30; ++c) {
+      if ((r + c) % 2) continue;
+      cells[static_cast<std::size_t>(5 + r) * w + 5 + c] = 1;
+      cells[static_cast<std::size_t>(365 + r) * w + 365 + c] = 1;
+      obj.cells.push_back({365 + c, 5 + r});
+    }
+  }
+  auto g = SemanticGrid::Create(w, h, res, 0, 0, cls, cells, {obj});
+  ASSERT_TRUE(g.ok()) << g.status();
+  ExpectLabelsMatchBruteForce(*g, "tiled");
 }
 
 std::vector<std::uint8_t> BruteForceSafe(const SemanticGrid& g, double margin) {
