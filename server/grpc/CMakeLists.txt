@@ -15,6 +15,8 @@ if(NOT LTLCG_BUILD_SERVICE)
 endif()
 
 find_package(prometheus-cpp CONFIG REQUIRED)
+# /metrics is served by cpp-httplib (metrics.h says why not prometheus-cpp's pull Exposer).
+pkg_check_modules(SERVER_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 add_library(ltlcg_server_lib STATIC
   cancel_watcher.cc config.cc durable_file.cc execute_monitor.cc health_service.cc
@@ -24,7 +26,7 @@ target_include_directories(ltlcg_server_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(ltlcg_server_lib PRIVATE ${LTLCG_WARNINGS})
 target_link_libraries(ltlcg_server_lib PUBLIC
   ltlcg_server_convert ltlcg_service_proto ${core_libs}
-  prometheus-cpp::core prometheus-cpp::pull nlohmann_json::nlohmann_json
+  prometheus-cpp::core PkgConfig::SERVER_HTTPLIB nlohmann_json::nlohmann_json
   absl::flags absl::flags_parse absl::flags_usage absl::flags_reflection absl::status
   absl::statusor absl::strings absl::str_format absl::time absl::synchronization)
 

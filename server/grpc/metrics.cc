@@ -1,8 +1,11 @@
 #include "server/grpc/metrics.h"
-#include "absl/strings/string_view.h"
 
-#include <exception>
 #include <string>
+
+#include "absl/strings/numbers.h"
+#include "absl/strings/string_view.h"
+#include "httplib.h"
+#include "prometheus/text_serializer.h"
 
 namespace ltlcg::server {
 namespace {
@@ -99,16 +102,40 @@ Metrics::Metrics()
                        .Register(*registry_)
                        .Add({}, LatencyBuckets())) {}
 
+Metrics::~Metrics() {
+  if (http_) {
+    http_->stop();
+    if (http_thread_.joinable()) http_thread_.join();
+  }
+}
+
 int Metrics::Serve(const std::string& listen, std::string* error) {
-  try {
-    exposer_ = std::make_unique<prometheus::Exposer>(listen, 2);
-    exposer_->RegisterCollectable(registry_);
-    auto ports = exposer_->GetListeningPorts();
-    return ports.empty() ? -1 : ports.front();
-  } catch (const std::exception& e) {  // civetweb throws when it cannot bind
-    *error = e.what();
+  // host:port, the host possibly a bracketed IPv6 address.
+  const std::size_t colon = listen.rfind(':');
+  int port = -1;
+  if (colon == std::string::npos || !absl::SimpleAtoi(listen.substr(colon + 1), &port) ||
+      port < 0 || port > 65535) {
+    *error = "--metrics_listen must be HOST:PORT, got '" + listen + "'";
     return -1;
   }
+  std::string host = listen.substr(0, colon);
+  if (host.size() >= 2 && host.front() == '[' && host.back() == ']') {
+    host = host.substr(1, host.size() - 2);
+  }
+  http_ = std::make_unique<httplib::Server>();
+  http_->Get("/metrics", [registry = registry_](const httplib::Request&, httplib::Response& res) {
+    res.set_content(prometheus::TextSerializer().Serialize(registry->Collect()),
+                    "text/plain; version=0.0.4; charset=utf-8");
+  });
+  const int bound =
+      port == 0 ? http_->bind_to_any_port(host) : (http_->bind_to_port(host, port) ? port : -1);
+  if (bound <= 0) {
+    *error = "cannot bind " + listen;
+    http_.reset();
+    return -1;
+  }
+  http_thread_ = std::thread([server = http_.get()] { server->listen_after_bind(); });
+  return bound;
 }
 
 void Metrics::RecordRequest(absl::string_view method, absl::string_view code, double seconds) {

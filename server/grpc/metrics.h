@@ -1,27 +1,34 @@
-// Prometheus metrics of the service, all prefixed ltlcg_, served by a pull Exposer on
-// --metrics_listen at /metrics. One registry per process; handlers record through the
-// Metrics methods so that label names and bucket layouts live in one place.
+// Prometheus metrics of the service, all prefixed ltlcg_, served in the Prometheus text format
+// on --metrics_listen at /metrics. One registry per process; handlers record through the
+// Metrics methods so that label names and bucket layouts live in one place. The endpoint is a
+// small HTTP server of our own rather than prometheus-cpp's pull Exposer, because the Exposer
+// adds exposer_* metrics of its own that cannot be switched off (the issue: all ltlcg_).
 #pragma once
 
 #include <memory>
 #include <string>
 #include <string_view>
+#include <thread>
 
 #include "absl/strings/string_view.h"
 #include "absl/synchronization/mutex.h"
 #include "core/llm/observer.h"
 #include "prometheus/counter.h"
-#include "prometheus/exposer.h"
 #include "prometheus/family.h"
 #include "prometheus/gauge.h"
 #include "prometheus/histogram.h"
 #include "prometheus/registry.h"
+
+namespace httplib {
+class Server;
+}
 
 namespace ltlcg::server {
 
 class Metrics : public llm::LlmObserver {
  public:
   Metrics();
+  ~Metrics() override;  // stops the /metrics endpoint
 
   // Starts serving /metrics on `listen` (host:port; port 0 picks one). Returns the bound port,
   // or a negative value (and an error message) when the address cannot be bound.
@@ -46,7 +53,8 @@ class Metrics : public llm::LlmObserver {
 
  private:
   std::shared_ptr<prometheus::Registry> registry_;
-  std::unique_ptr<prometheus::Exposer> exposer_;
+  std::unique_ptr<httplib::Server> http_;
+  std::thread http_thread_;
 
   prometheus::Family<prometheus::Counter>& requests_;
   prometheus::Family<prometheus::Histogram>& request_seconds_;

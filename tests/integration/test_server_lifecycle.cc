@@ -265,15 +265,11 @@ TEST(ServerMetrics, PrometheusTextHasTheServiceMetrics) {
   ASSERT_FALSE(text.empty());
   const MetricFamilies m = ParsePrometheus(text);
   EXPECT_TRUE(m.errors.empty()) << "not Prometheus text: " << m.errors.front();
-  // Every metric of the service is prefixed; prometheus-cpp's Exposer adds its own HTTP
-  // endpoint metrics (exposer_*) with no way to turn them off.
-  int ours = 0;
-  for (const auto& s : m.samples) {
-    if (s.name.rfind("exposer_", 0) == 0) continue;
+  // Every metric on the endpoint is the service's own and prefixed (no exposer_* metrics of
+  // an HTTP library).
+  for (const auto& s : m.samples)
     EXPECT_EQ(s.name.rfind("ltlcg_", 0), 0u) << s.name << " not prefixed";
-    ++ours;
-  }
-  EXPECT_GT(ours, 20);
+  EXPECT_GT(m.samples.size(), 20u);
   // Types as the exposition format declares them.
   EXPECT_EQ(m.types.at("ltlcg_requests_total"), "counter");
   EXPECT_EQ(m.types.at("ltlcg_request_duration_seconds"), "histogram");
