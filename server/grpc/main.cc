@@ -80,8 +80,9 @@ void SetUpLlm(ServiceEnv& env, const std::shared_ptr<Metrics>& metrics) {
   options.max_instruction_bytes = static_cast<std::size_t>(env.config.max_instruction_bytes);
   env.translator = std::make_shared<translate::Translator>(
       std::shared_ptr<llm::LlmBackend>(std::move(*backend)), *prompts, options);
-  Info("llm", absl::StrCat(",\"url\":\"", llm::ChatCompletionsUrl(cfg), "\",\"model\":\"",
-                           cfg.model, "\",\"prompts\":\"", (*prompts)->version(), "\""));
+  Info("llm", absl::StrCat(LogField("url", llm::ChatCompletionsUrl(cfg)),
+                           LogField("model", cfg.model),
+                           LogField("prompts", (*prompts)->version())));
 }
 
 int Main(int argc, char** argv) {
@@ -131,10 +132,11 @@ int Main(int argc, char** argv) {
     return 2;
   }
   for (const auto& p : problems)
-    LogJson("warn", "session record skipped", absl::StrCat(",\"problem\":\"", p, "\""));
+    LogJson("warn", "session record skipped", LogField("problem", p));
   if (!env.config.session_dir.empty()) {
     Info("sessions loaded",
-         absl::StrCat(",\"count\":", store.size(), ",\"dir\":\"", env.config.session_dir, "\""));
+         absl::StrCat(LogField("count", static_cast<std::int64_t>(store.size())),
+                      LogField("dir", env.config.session_dir)));
   }
   env.sessions = &store;
   CancelWatcher watcher;
@@ -142,7 +144,7 @@ int Main(int argc, char** argv) {
   SetUpLlm(env, metrics);
   if (!env.translator)
     LogJson("warn", "translation disabled",
-            absl::StrCat(",\"reason\":\"", env.llm_unavailable, "\""));
+            LogField("reason", env.llm_unavailable));
 
   PlannerServiceImpl planner(&env);
   HealthService health;
@@ -177,9 +179,9 @@ int Main(int argc, char** argv) {
                 metrics_port);
   }
   std::fflush(stdout);
-  Info("started", absl::StrCat(",\"port\":", port,
-                               ",\"tls\":", env.config.tls_cert_pem.empty() ? "false" : "true",
-                               ",\"auth\":", env.config.auth_token.empty() ? "false" : "true"));
+  Info("started", absl::StrCat(LogField("port", std::int64_t{port}),
+                               LogField("tls", !env.config.tls_cert_pem.empty()),
+                               LogField("auth", !env.config.auth_token.empty())));
 
   // TTL eviction, at a tenth of the TTL (at least every second, at most every minute).
   std::mutex stop_mu;
@@ -194,7 +196,7 @@ int Main(int argc, char** argv) {
     while (!stop_cv.wait_for(lock, absl::ToChronoMilliseconds(period), [&] { return stopping; })) {
       lock.unlock();
       if (int n = store.EvictExpired(absl::Now()); n > 0) {
-        Info("sessions evicted", absl::StrCat(",\"count\":", n));
+        Info("sessions evicted", LogField("count", std::int64_t{n}));
       }
       lock.lock();
     }
@@ -202,8 +204,9 @@ int Main(int argc, char** argv) {
 
   int signo = 0;
   sigwait(&signals, &signo);
-  Info("shutting down", absl::StrCat(",\"signal\":", signo, ",\"grace_ms\":",
-                                     absl::ToInt64Milliseconds(env.config.shutdown_grace)));
+  Info("shutting down",
+       absl::StrCat(LogField("signal", std::int64_t{signo}),
+                    LogField("grace_ms", absl::ToInt64Milliseconds(env.config.shutdown_grace))));
   health.SetServing(false);
   // Shutdown stops accepting at once and waits for in-flight calls until the deadline, then
   // cancels them; our kernels see the cancellation through their tokens.
@@ -228,7 +231,7 @@ int Main(int argc, char** argv) {
     Error(absl::StrCat("flushing sessions: ", s.message()));
     return 1;
   }
-  Info("stopped", absl::StrCat(",\"sessions\":", store.size()));
+  Info("stopped", LogField("sessions", static_cast<std::int64_t>(store.size())));
   return 0;
 }
 
