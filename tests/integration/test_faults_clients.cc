@@ -28,11 +28,7 @@ class ClientFaults : public ::testing::Test {
   }
   static void TearDownTestSuite() {
     if (server_->ok()) {
-      // A clean stop: exit 0 (under ASan, LeakSanitizer runs at exit and fails it on a leak).
-      const testing::ExitStatus st = server_->Stop();
-      const std::string err = server_->process().ReadStderr();
-      EXPECT_EQ(st.exit_code, 0) << st.ToString() << "\n" << err;
-      EXPECT_EQ(err.find("Sanitizer"), std::string::npos) << err;
+      server_->ExpectCleanStop();  // nothing these aborted calls left behind leaks or races
     }
     delete server_;
     delete dir_;

@@ -67,12 +67,7 @@ class LlmFaults : public ::testing::Test {
   }
   static void TearDownTestSuite() {
     if (server_->ok()) {
-      // A clean stop after all those failed, cut and cancelled LLM calls: exit 0 (under ASan,
-      // LeakSanitizer runs at exit and fails it on a leak; under TSan a race report fails it).
-      const testing::ExitStatus st = server_->Stop();
-      const std::string err = server_->process().ReadStderr();
-      EXPECT_EQ(st.exit_code, 0) << st.ToString() << "\n" << err;
-      EXPECT_EQ(err.find("Sanitizer"), std::string::npos) << err;
+      server_->ExpectCleanStop();  // after all those failed, cut and cancelled LLM calls
     }
     delete server_;
     delete dir_;

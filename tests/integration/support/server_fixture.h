@@ -223,6 +223,14 @@ class Server {
     return server_->Terminate(grace);
   }
   testing::ExitStatus Kill() { return server_->Kill(); }
+  // Stop() and expect a clean exit: status 0 and no sanitizer report on stderr (under ASan,
+  // LeakSanitizer runs at exit and fails it on a leak; under TSan a race report does).
+  void ExpectCleanStop() {
+    const testing::ExitStatus st = Stop();
+    const std::string err = server_->ReadStderr();
+    EXPECT_EQ(st.exit_code, 0) << st.ToString() << "\n" << err;
+    EXPECT_EQ(err.find("Sanitizer"), std::string::npos) << err;
+  }
 
   bool ok() const { return ok_; }
   // The PlannerService stub; calls carry the token only through Ctx().
