@@ -1,6 +1,7 @@
 // `ltlcg render`: a map (and optionally a plan) as an SVG picture.
 //
-//   ltlcg render --map MAP [--plan PLAN.json] [--formula F] [--scale PX_PER_CELL] -o OUT.svg
+//   ltlcg render --map MAP [--plan PLAN.json] [--formula F] [--scale PX_PER_CELL] -o
+//   OUT.svg|OUT.png
 //
 // MAP is any map file core/map/load.h reads; PLAN.json is the output of `ltlcg plan --json` or
 // `ltlcg rpc plan --json`. With --formula only the formula's propositions get region overlays
@@ -8,8 +9,10 @@
 #include <fstream>
 #include <iostream>
 
+#include "absl/strings/ascii.h"
 #include "client/ltlcg/args.h"
 #include "client/ltlcg/command_registry.h"
+#include "client/render/png_render.h"
 #include "client/render/svg_render.h"
 #include "core/ltl/parser.h"
 #include "core/map/load.h"
@@ -18,8 +21,9 @@ namespace ltlcg::cli {
 namespace {
 
 int Bad(const std::string& msg) {
-  std::cerr << "ltlcg render: " << msg
-            << "\nusage: ltlcg render --map MAP [--plan PLAN.json] [--formula F] -o OUT.svg\n";
+  std::cerr
+      << "ltlcg render: " << msg
+      << "\nusage: ltlcg render --map MAP [--plan PLAN.json] [--formula F] -o OUT.svg|OUT.png\n";
   return kExitBadInput;
 }
 
@@ -55,10 +59,14 @@ int RunRender(const std::vector<std::string>& raw) {
     if (!parsed.ok()) return Bad(*p + ": " + std::string(parsed.status().message()));
     plan = *std::move(parsed);
   }
-  auto svg = render::RenderSvg(*grid, plan ? &*plan : nullptr, options);
-  if (!svg.ok()) return Bad(std::string(svg.status().message()));
+  // The picture's format follows the file name: .png is a PNG (no legend), anything else SVG.
+  const bool png = out_path->size() >= 4 &&
+                   absl::AsciiStrToLower(out_path->substr(out_path->size() - 4)) == ".png";
+  auto image = png ? render::RenderPng(*grid, plan ? &*plan : nullptr, options)
+                   : render::RenderSvg(*grid, plan ? &*plan : nullptr, options);
+  if (!image.ok()) return Bad(std::string(image.status().message()));
   std::ofstream out(*out_path, std::ios::binary | std::ios::trunc);
-  out << *svg;
+  out << *image;
   if (!out.flush()) {
     std::cerr << "ltlcg render: cannot write " << *out_path << "\n";
     return kExitFailure;
@@ -67,9 +75,10 @@ int RunRender(const std::vector<std::string>& raw) {
   return kExitOk;
 }
 
-Registration reg("render",
-                 "map (+ plan) as SVG: --map MAP [--plan PLAN.json] [--formula F] -o OUT.svg",
-                 RunRender);
+Registration reg(
+    "render",
+    "map (+ plan) as SVG or PNG: --map MAP [--plan PLAN.json] [--formula F] -o OUT.svg|OUT.png",
+    RunRender);
 
 }  // namespace
 }  // namespace ltlcg::cli

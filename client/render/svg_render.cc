@@ -6,35 +6,12 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "client/render/colours.h"
 #include "core/map/labels.h"
 #include "nlohmann/json.hpp"
 
 namespace ltlcg::render {
 namespace {
-
-// Colours for classes and propositions: a fixed qualitative palette (Tableau 10), then hues
-// spread by the golden angle, so colours are stable across renders of the same map.
-std::string PaletteColour(std::size_t i) {
-  static const char* kPalette[] = {"#4e79a7", "#f28e2b", "#e15759", "#76b7b2", "#59a14f",
-                                   "#edc948", "#b07aa1", "#ff9da7", "#9c755f", "#bab0ac"};
-  if (i < std::size(kPalette)) return kPalette[i];
-  return absl::StrFormat("hsl(%d,60%%,55%%)", static_cast<int>(std::fmod(i * 137.508, 360.0)));
-}
-
-std::string ClassColour(const map::SemanticClass& c, std::size_t ordinal) {
-  switch (c.reserved) {
-    case map::Reserved::kFree:
-      return "#ffffff";
-    case map::Reserved::kNull:
-      return "#404040";
-    case map::Reserved::kUnknown:
-      return "#a0a0a0";
-    case map::Reserved::kNone:
-      break;
-  }
-  if (c.name == "wall") return "#202020";
-  return PaletteColour(ordinal);
-}
 
 std::string Escape(const std::string& s) {
   std::string out;
@@ -61,35 +38,51 @@ std::string Escape(const std::string& s) {
 
 }  // namespace
 
-absl::StatusOr<std::string> RenderSvg(const map::SemanticGrid& grid, const PlanOverlay* plan,
-                                      const RenderOptions& options) {
-  const int w = grid.width(), h = grid.height();
-  const double px = options.pixels_per_cell > 0 ? options.pixels_per_cell
-                                                : std::clamp(900.0 / std::max(w, h), 0.05, 40.0);
+absl::StatusOr<ResolvedOverlay> ResolveOverlay(const map::SemanticGrid& grid,
+                                               const PlanOverlay* plan,
+                                               const RenderOptions& options) {
   auto labels = map::ComputeLabels(grid);
   if (!labels.ok()) return labels.status();
-  std::vector<std::string> props = options.propositions;
-  if (props.empty()) props = labels->propositions;
-  std::vector<std::uint32_t> prop_index;
-  for (const auto& p : props) {
-    auto it = std::find(labels->propositions.begin(), labels->propositions.end(), p);
-    if (it == labels->propositions.end()) {
+  ResolvedOverlay out{*std::move(labels), options.propositions, {}};
+  if (out.propositions.empty()) out.propositions = out.labels.propositions;
+  for (const auto& p : out.propositions) {
+    auto it = std::find(out.labels.propositions.begin(), out.labels.propositions.end(), p);
+    if (it == out.labels.propositions.end()) {
       return absl::InvalidArgumentError(absl::StrCat("proposition '", p, "' is not in the map"));
     }
-    prop_index.push_back(static_cast<std::uint32_t>(it - labels->propositions.begin()));
+    out.prop_index.push_back(static_cast<std::uint32_t>(it - out.labels.propositions.begin()));
   }
   if (plan != nullptr) {
     for (const auto& c : plan->cells) {
       if (!grid.InBounds(c)) {
-        return absl::InvalidArgumentError(
-            absl::StrCat("plan cell (", c.col, ",", c.row, ") is outside the ", w, "x", h, " map"));
+        return absl::InvalidArgumentError(absl::StrCat("plan cell (", c.col, ",", c.row,
+                                                       ") is outside the ", grid.width(), "x",
+                                                       grid.height(), " map"));
       }
     }
   }
+  return out;
+}
+
+double PixelsPerCell(const map::SemanticGrid& grid, const RenderOptions& options) {
+  return options.pixels_per_cell > 0
+             ? options.pixels_per_cell
+             : std::clamp(900.0 / std::max(grid.width(), grid.height()), 0.05, 40.0);
+}
+
+absl::StatusOr<std::string> RenderSvg(const map::SemanticGrid& grid, const PlanOverlay* plan,
+                                      const RenderOptions& options) {
+  const int w = grid.width(), h = grid.height();
+  const double px = PixelsPerCell(grid, options);
+  auto overlay = ResolveOverlay(grid, plan, options);
+  if (!overlay.ok()) return overlay.status();
+  const map::LabelMap* labels = &overlay->labels;
+  const std::vector<std::string>& props = overlay->propositions;
+  const std::vector<std::uint32_t>& prop_index = overlay->prop_index;
 
   std::map<std::int32_t, std::string> colour;
   for (std::size_t i = 0; i < grid.classes().size(); ++i) {
-    colour[grid.classes()[i].id] = ClassColour(grid.classes()[i], i);
+    colour[grid.classes()[i].id] = Hex(ClassColour(grid.classes()[i], i));
   }
   const double map_w = w * px, map_h = h * px;
   const double legend_w = 220;
@@ -123,7 +116,7 @@ absl::StatusOr<std::string> RenderSvg(const map::SemanticGrid& grid, const PlanO
 
   // Proposition regions: translucent runs of cells where the proposition holds.
   for (std::size_t k = 0; k < props.size(); ++k) {
-    const std::string col = PaletteColour(k + 3);
+    const std::string col = Hex(PaletteColour(k + 3));
     absl::StrAppendFormat(&svg,
                           "<g id=\"prop-%s\" fill=\"%s\" fill-opacity=\"0.3\" stroke=\"%s\" "
                           "stroke-width=\"%.3f\" stroke-opacity=\"0.8\">\n",
@@ -214,8 +207,8 @@ absl::StatusOr<std::string> RenderSvg(const map::SemanticGrid& grid, const PlanO
                           "<rect x=\"%.1f\" y=\"%.1f\" width=\"12\" height=\"12\" fill=\"%s\" "
                           "fill-opacity=\"0.3\" stroke=\"%s\"/><text x=\"%.1f\" "
                           "y=\"%.1f\">%s</text>\n",
-                          lx, y - 10, PaletteColour(k + 3), PaletteColour(k + 3), lx + 18, y,
-                          Escape(props[k]));
+                          lx, y - 10, Hex(PaletteColour(k + 3)), Hex(PaletteColour(k + 3)), lx + 18,
+                          y, Escape(props[k]));
     y += 18;
   }
   svg += "</svg>\n";

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "core/map/labels.h"
 #include "core/map/semantic_grid.h"
 
 namespace ltlcg::render {
@@ -29,6 +30,20 @@ struct RenderOptions {
   double pixels_per_cell = 0;  // 0 = fit the longer side to ~900 px
   std::string title;
 };
+
+// What both renderers draw, checked: the map's labels, the propositions to highlight and their
+// indices in labels.propositions. INVALID_ARGUMENT when a plan cell lies outside the map or a
+// proposition is not the map's.
+struct ResolvedOverlay {
+  map::LabelMap labels;
+  std::vector<std::string> propositions;
+  std::vector<std::uint32_t> prop_index;
+};
+absl::StatusOr<ResolvedOverlay> ResolveOverlay(const map::SemanticGrid& grid,
+                                               const PlanOverlay* plan,
+                                               const RenderOptions& options);
+// options.pixels_per_cell, or the scale that fits the longer side to ~900 px.
+double PixelsPerCell(const map::SemanticGrid& grid, const RenderOptions& options);
 
 // INVALID_ARGUMENT when a plan cell lies outside the map or a proposition is not the map's.
 absl::StatusOr<std::string> RenderSvg(const map::SemanticGrid& grid, const PlanOverlay* plan,
