@@ -3,6 +3,7 @@
 // `render`) as child processes, and ltlcg-robot --sim following the plan to an accepted task,
 // after a shove off the path (a replan), and a shove into the avoided area (a violation).
 #include <fstream>
+#include <regex>
 
 #include "nlohmann/json.hpp"
 #include "tests/integration/support/server_fixture.h"
@@ -163,6 +164,26 @@ TEST_F(RobotSim, AShoveNextToAChairViolatesTheAvoidanceConstraint) {
   EXPECT_NE(robot.err.find("VIOLATED at (14,12)"), std::string::npos) << robot.err;
   EXPECT_NE(robot.err.find("chair"), std::string::npos) << robot.err;
   EXPECT_EQ(robot.err.find("DONE"), std::string::npos) << robot.err;
+}
+
+// Without --sim, ltlcg-robot is driven through pipes as a real robot stack would drive it:
+// odometry lines "t x y yaw" in, one "v w" command per line out (support/stdin_robot.py closes
+// the loop with its own unicycle). The task completes over that protocol too.
+TEST_F(RobotSim, RobotStackOnStdinStdoutCompletesTheTask) {
+  const std::string id = ApartmentSession();
+  ASSERT_FALSE(id.empty());
+  ToolRun robot =
+      RunTool({"/usr/bin/python3",
+               std::string(LTLCG_SOURCE_DIR) + "/tests/integration/support/stdin_robot.py", "2.0",
+               "2.0", Bin("ltlcg-robot"), "--target", target_, "--session", id, "--formula",
+               kFormula, "--connectivity", "4"},
+              120s);
+  EXPECT_TRUE(robot.status.success()) << robot.status.ToString() << "\n" << robot.err;
+  EXPECT_NE(robot.err.find("DONE: task accepted"), std::string::npos) << robot.err;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(robot.err, m, std::regex("stdin_robot: (\\d+) commands")))
+      << robot.err;
+  EXPECT_GT(std::stoi(m[1]), 20);  // it drove there on the commands, not in one jump
 }
 
 TEST_F(RobotSim, BadPushIsBadInput) {
