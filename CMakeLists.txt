@@ -28,6 +28,12 @@ set(LTLCG_WARNINGS -Wall -Wextra -Werror)
 if(LTLCG_SANITIZE)
   add_compile_options(-fsanitize=${LTLCG_SANITIZE} -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${LTLCG_SANITIZE})
+  # g++ 12 warns (-Wtsan) that TSan does not instrument std::atomic_thread_fence, which
+  # libstdc++'s headers use; the warning is about the toolchain, not our code, and -Werror
+  # would otherwise stop the ThreadSanitizer build.
+  if(LTLCG_SANITIZE MATCHES "thread" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    list(APPEND LTLCG_WARNINGS -Wno-tsan)
+  endif()
 endif()
 
 # Fuzz builds instrument every library for coverage, not just the fuzz entry points, or
