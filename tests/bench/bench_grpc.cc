@@ -155,14 +155,23 @@ class Fixture {
   std::vector<Workload> workloads_;
 };
 
+// The workload state.range(0) names, labelled; nullptr (the benchmark skipped) if absent.
+const Workload* WorkloadOrSkip(benchmark::State& state) {
+  const auto& workloads = Fixture::Get().workloads();
+  if (static_cast<std::size_t>(state.range(0)) >= workloads.size()) {
+    state.SkipWithError("workload not available (../shared/bench missing?)");
+    return nullptr;
+  }
+  const Workload& w = workloads[state.range(0)];
+  state.SetLabel(w.name);
+  return &w;
+}
+
 void BM_PlanInProcess(benchmark::State& state) {
   Fixture& f = Fixture::Get();
-  if (static_cast<std::size_t>(state.range(0)) >= f.workloads().size()) {
-    state.SkipWithError("workload not available (../shared/bench missing?)");
-    return;
-  }
-  const Workload& w = f.workloads()[state.range(0)];
-  state.SetLabel(w.name);
+  const Workload* found = WorkloadOrSkip(state);
+  if (found == nullptr) return;
+  const Workload& w = *found;
   std::size_t next = static_cast<std::size_t>(state.thread_index());
   for (auto _ : state) {
     const std::string& text = w.formulas[next++ % w.formulas.size()];
@@ -186,12 +195,9 @@ void BM_PlanInProcess(benchmark::State& state) {
 
 void BM_PlanGrpc(benchmark::State& state) {
   Fixture& f = Fixture::Get();
-  if (static_cast<std::size_t>(state.range(0)) >= f.workloads().size()) {
-    state.SkipWithError("workload not available (../shared/bench missing?)");
-    return;
-  }
-  const Workload& w = f.workloads()[state.range(0)];
-  state.SetLabel(w.name);
+  const Workload* found = WorkloadOrSkip(state);
+  if (found == nullptr) return;
+  const Workload& w = *found;
   // One connection per calling thread, like separate robots.
   grpc::ChannelArguments args;
   args.SetInt(GRPC_ARG_USE_LOCAL_SUBCHANNEL_POOL, 1);
