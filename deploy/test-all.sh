@@ -44,11 +44,16 @@ took $t "main build and tests"
 # ctest --output-on-failure shows.
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 export ASAN_OPTIONS="detect_leaks=1"
+# -O1 with line tables only: what the sanitizers' own docs recommend for usable reports, and
+# 2.6x faster to compile than -O2 -g with g++ 12 (simplify.cc: 7.5 s against 20 s), which
+# keeps CI within its time on two cores.
+sanitizer_flags=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=g++
+  "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG")
 
 if [[ " $sanitizers " == *" asan "* ]]; then
   t=$SECONDS
   echo "== ASan+UBSan build (g++): every unit and integration test"
-  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=g++ \
+  cmake -S . -B build-asan -G Ninja "${sanitizer_flags[@]}" \
     -DLTLCG_SANITIZE=address,undefined -DLTLCG_BUILD_BENCHMARKS=OFF
   cmake --build build-asan -j "$jobs"
   echo "== ASan+UBSan tests"
@@ -59,7 +64,7 @@ fi
 if [[ " $sanitizers " == *" tsan "* ]]; then
   t=$SECONDS
   echo "== TSan build (g++): the server's unit tests and the integration tests that start it"
-  cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=g++ \
+  cmake -S . -B build-tsan -G Ninja "${sanitizer_flags[@]}" \
     -DLTLCG_SANITIZE=thread -DLTLCG_BUILD_BENCHMARKS=OFF
   # The integration tests that start ltlcg-server (their names say so) and what they start.
   tsan_tests=$(ctest --test-dir build-tsan -N -R '^(server_unit_tests|integration_test_(server|faults|robot)_)' |

@@ -2,8 +2,8 @@
 // commands (`ltlcg health`, `session create|get|list|delete`, `map upload`, `rpc plan`,
 // `render`) as child processes, and ltlcg-robot --sim following the plan to an accepted task,
 // after a shove off the path (a replan), and a shove into the avoided area (a violation).
+#include <cstdio>
 #include <fstream>
-#include <regex>
 
 #include "nlohmann/json.hpp"
 #include "tests/integration/support/server_fixture.h"
@@ -180,10 +180,13 @@ TEST_F(RobotSim, RobotStackOnStdinStdoutCompletesTheTask) {
               120s);
   EXPECT_TRUE(robot.status.success()) << robot.status.ToString() << "\n" << robot.err;
   EXPECT_NE(robot.err.find("DONE: task accepted"), std::string::npos) << robot.err;
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(robot.err, m, std::regex("stdin_robot: (\\d+) commands")))
+  // stdin_robot.py ends with "stdin_robot: N commands".
+  const size_t at = robot.err.find("stdin_robot: ");
+  ASSERT_NE(at, std::string::npos) << robot.err;
+  int commands = 0;
+  ASSERT_EQ(std::sscanf(robot.err.c_str() + at, "stdin_robot: %d commands", &commands), 1)
       << robot.err;
-  EXPECT_GT(std::stoi(m[1]), 20);  // it drove there on the commands, not in one jump
+  EXPECT_GT(commands, 20);  // it drove there on the commands, not in one jump
 }
 
 TEST_F(RobotSim, BadPushIsBadInput) {
