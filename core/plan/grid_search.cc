@@ -60,58 +60,84 @@ absl::StatusOr<FloodResult> DijkstraFlood(const GridGraph& graph, Connectivity c
 }
 
 GridAStar::GridAStar(const GridGraph& graph, Connectivity connectivity)
-    : graph_(&graph),
-      connectivity_(connectivity),
-      g_(graph.padded_size(), kInf),
-      stamp_(graph.padded_size(), 0),
-      closed_(graph.padded_size(), 0) {}
+    : graph_(&graph), connectivity_(connectivity), pages_((graph.padded_size() >> kPageBits) + 1) {}
+
+GridAStar::Page& GridAStar::PageOf(PaddedIndex p) {
+  std::unique_ptr<Page>& page = pages_[p >> kPageBits];
+  if (!page) page = std::make_unique<Page>();
+  if (page->generation != generation_) {
+    std::fill(std::begin(page->g), std::end(page->g), kInf);
+    std::fill(std::begin(page->flags), std::end(page->flags), 0);
+    page->generation = generation_;
+  }
+  return *page;
+}
 
 absl::StatusOr<double> GridAStar::Cost(PaddedIndex a, PaddedIndex b, const CancelToken& cancel) {
+  absl::StatusOr<SetCost> cost = Cost({&a, 1}, {&b, 1}, -1, cancel);
+  if (!cost.ok()) return cost.status();
+  return cost->cost;
+}
+
+absl::StatusOr<GridAStar::SetCost> GridAStar::Cost(std::span<const PaddedIndex> sources,
+                                                   std::span<const PaddedIndex> targets,
+                                                   std::int64_t budget, const CancelToken& cancel) {
   const GridGraph& graph = *graph_;
-  if (a >= graph.padded_size() || b >= graph.padded_size() || !graph.Safe(a) || !graph.Safe(b)) {
-    return kInf;
-  }
   ++generation_;
-  const map::Cell cb = graph.Unpad(b);
+  constexpr std::uint32_t kMask = (1u << kPageBits) - 1;
+  auto flags = [&](PaddedIndex p) -> std::uint8_t& { return PageOf(p).flags[p & kMask]; };
+  auto g = [&](PaddedIndex p) -> double& { return PageOf(p).g[p & kMask]; };
+  std::int32_t min_col = std::numeric_limits<std::int32_t>::max(), max_col = -1;
+  std::int32_t min_row = min_col, max_row = -1;
+  for (PaddedIndex t : targets) {
+    if (t >= graph.padded_size() || !graph.Safe(t)) continue;
+    flags(t) |= kTarget;
+    const map::Cell c = graph.Unpad(t);
+    min_col = std::min(min_col, c.col);
+    max_col = std::max(max_col, c.col);
+    min_row = std::min(min_row, c.row);
+    max_row = std::max(max_row, c.row);
+  }
+  if (max_col < 0) return SetCost{kInf, true};
   auto h = [&](PaddedIndex p) {
     const map::Cell c = graph.Unpad(p);
-    const double dx = std::abs(c.col - cb.col), dy = std::abs(c.row - cb.row);
+    const double dx = std::max({0, min_col - c.col, c.col - max_col});
+    const double dy = std::max({0, min_row - c.row, c.row - max_row});
     return connectivity_ == Connectivity::k4 ? dx + dy
                                              : std::max(dx, dy) + (kSqrt2 - 1) * std::min(dx, dy);
   };
-  auto g = [&](PaddedIndex p) -> double& {
-    if (stamp_[p] != generation_) {
-      stamp_[p] = generation_;
-      g_[p] = kInf;
-      closed_[p] = 0;
-    }
-    return g_[p];
-  };
   std::vector<Entry> open;
   const EntryAfter after;
-  g(a) = 0;
-  open.push_back({h(a), 0, a});
-  while (!open.empty()) {
+  for (PaddedIndex s : sources) {
+    if (s >= graph.padded_size() || !graph.Safe(s) || g(s) == 0) continue;
+    g(s) = 0;
+    open.push_back({h(s), 0, s});
+  }
+  std::make_heap(open.begin(), open.end(), after);
+  for (std::int64_t expanded = 0; !open.empty();) {
     std::pop_heap(open.begin(), open.end(), after);
     const Entry e = open.back();
     open.pop_back();
-    if (e.g > g(e.p) || closed_[e.p]) continue;
-    closed_[e.p] = 1;
+    std::uint8_t& f = flags(e.p);
+    if (e.g > g(e.p) || (f & kClosed)) continue;
+    if (f & kTarget) return SetCost{e.g, true};
+    if (budget >= 0 && expanded == budget) return SetCost{e.f, false};
+    f |= kClosed;
+    ++expanded;
     if ((++expanded_ & 4095) == 0) {
       if (absl::Status s = cancel.Check(); !s.ok()) return s;
     }
-    if (e.p == b) return e.g;
     graph.ForEachMove(e.p, connectivity_, [&](PaddedIndex n, int dir) {
       const double g2 = e.g + GridGraph::StepCost(dir);
       double& gn = g(n);
       if (g2 >= gn) return;
       gn = g2;
-      closed_[n] = 0;
+      flags(n) &= ~kClosed;
       open.push_back({g2 + h(n), g2, n});
       std::push_heap(open.begin(), open.end(), after);
     });
   }
-  return kInf;
+  return SetCost{kInf, true};
 }
 
 std::vector<PaddedIndex> VisitTargets(const ProductPath& path) {

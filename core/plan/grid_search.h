@@ -12,6 +12,8 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
+#include <span>
 #include <vector>
 
 #include "absl/status/statusor.h"
@@ -35,14 +37,36 @@ class GridAStar {
   GridAStar(const GridGraph& graph, Connectivity connectivity);
   // Cost of a shortest path a -> b in cell units, +inf if none (or a, b unsafe).
   absl::StatusOr<double> Cost(PaddedIndex a, PaddedIndex b, const CancelToken& cancel = {});
+
+  // Cost of a shortest path from any safe cell of `sources` to any safe cell of `targets`
+  // (+inf if none), with the octile distance to the targets' bounding box as the (consistent)
+  // heuristic. After `budget` expansions (budget < 0: no limit) it gives up and returns the
+  // smallest f still open, a lower bound of that cost, with exact = false.
+  struct SetCost {
+    double cost = 0;
+    bool exact = true;
+  };
+  absl::StatusOr<SetCost> Cost(std::span<const PaddedIndex> sources,
+                               std::span<const PaddedIndex> targets, std::int64_t budget,
+                               const CancelToken& cancel = {});
   std::int64_t expanded() const { return expanded_; }
 
  private:
+  // Per-query state in pages of 1024 cells, allocated on first touch and reset lazily (a page
+  // whose generation is not the current query's is stale): a query costs what it explores,
+  // never O(cells) of allocation or clearing.
+  static constexpr int kPageBits = 10;
+  struct Page {
+    double g[1u << kPageBits];
+    std::uint8_t flags[1u << kPageBits];  // kClosed | kTarget
+    std::uint32_t generation = 0;
+  };
+  static constexpr std::uint8_t kClosed = 1, kTarget = 2;
+  Page& PageOf(PaddedIndex p);
+
   const GridGraph* graph_;
   Connectivity connectivity_;
-  std::vector<double> g_;
-  std::vector<std::uint32_t> stamp_;  // g_[p] is valid iff stamp_[p] == generation_
-  std::vector<std::uint8_t> closed_;  // valid under the same stamp
+  std::vector<std::unique_ptr<Page>> pages_;
   std::uint32_t generation_ = 0;
   std::int64_t expanded_ = 0;
 };

@@ -6,6 +6,7 @@
 #include <functional>
 #include <queue>
 
+#include "core/plan/grid_search.h"
 #include "core/plan/octile_distance.h"
 
 namespace ltlcg::plan {
@@ -186,6 +187,7 @@ absl::StatusOr<LtlHeuristic> LtlHeuristic::Build(const ProductProblem& problem,
   h.PrepareLabelCosts(std::move(region_boundary));
   if (absl::Status s = cancel.Check(); !s.ok()) return s;
   h.ComputePotentials();
+  if (absl::Status s = h.TightenChainCosts(cancel); !s.ok()) return s;
   h.state_.assign(lc.num_states, kUnknown);
   h.fields_.resize(lc.num_states);
   h.kinds_.resize(lc.num_states);
@@ -232,7 +234,7 @@ double LtlHeuristic::LabelCost(std::size_t a, std::size_t b) {
     for (PaddedIndex x : boundary_[large]) scratch_[x] = 0;
     OctileDistanceTransform(scratch_, graph.width(), graph.height());
     for (std::size_t o = 0; o < n; ++o) {
-      if (o == large) continue;
+      if (o == large || label_cost_[large * n + o] != kUnknownCost) continue;  // keep tightened
       double best = kInf;
       for (PaddedIndex y : boundary_[o]) best = std::min(best, scratch_[y]);
       label_cost_[large * n + o] = label_cost_[o * n + large] = best;
@@ -304,6 +306,89 @@ void LtlHeuristic::ComputePotentials() {
       }
     }
   }
+}
+
+absl::Status LtlHeuristic::TightenChainCosts(const CancelToken& cancel) {
+  const LetterClasses& lc = *classes_;
+  const GridGraph& graph = *problem_->graph;
+  const std::size_t n = region_class_.size();
+  const std::size_t num_q = static_cast<std::size_t>(lc.num_states);
+  const PaddedIndex start = problem_->start;
+  const StateId q_start = problem_->start_state;
+  if (n == 0 || !graph.Safe(start) || lc.IsSink(q_start) ||
+      lc.Stop(q_start, problem_->cell_class[start])) {
+    return absl::OkStatus();
+  }
+  const bool k4 = problem_->connectivity == Connectivity::k4;
+  // The first hop, start -> region: octile to the region's box until tightened.
+  const map::Cell s = graph.Unpad(start);
+  std::vector<double> start_cost(n);
+  std::vector<std::uint8_t> start_tight(n, 0);
+  for (std::size_t r = 0; r < n; ++r) {
+    const Box& b = boxes_[r];
+    const double dx = std::max({0, b.min_col - s.col, s.col - b.max_col});
+    const double dy = std::max({0, b.min_row - s.row, s.row - b.max_row});
+    start_cost[r] = k4 ? dx + dy : std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy);
+  }
+  std::vector<std::uint8_t> tight(n * n, 0);
+  for (std::size_t r = 0; r < n; ++r) tight[r * n + r] = 1;
+  GridAStar search(graph, problem_->connectivity);
+  std::int64_t budget = static_cast<std::int64_t>(graph.padded_size() / 2);
+  // Tightens one cost to the grid distance (or the search's bound when the budget runs out).
+  auto tighten = [&](std::span<const PaddedIndex> from, std::size_t to,
+                     double& cost) -> absl::Status {
+    const std::int64_t before = search.expanded();
+    absl::StatusOr<GridAStar::SetCost> d = search.Cost(from, boundary_[to], budget, cancel);
+    if (!d.ok()) return d.status();
+    budget -= search.expanded() - before;
+    cost = std::max(cost, d->cost);
+    return absl::OkStatus();
+  };
+  for (std::int32_t round = 0; round < kMaxTighteningRounds && budget > 0; ++round) {
+    bool tightened = false;
+    // The cheapest chain under the current costs, hop by hop along eq. 5's minima.
+    std::size_t r = n;
+    double best = kInf;
+    for (std::size_t r1 = 0; r1 < n; ++r1) {
+      const std::int32_t k = region_class_[r1];
+      if (!IsEvent(lc, q_start, k)) continue;
+      const double v = start_cost[r1] + potential_[r1 * num_q + lc.Next(q_start, k)];
+      if (v < best) best = v, r = r1;
+    }
+    if (r == n) break;
+    if (region_of_[start] == static_cast<std::int32_t>(r)) {
+      start_cost[r] = 0, start_tight[r] = 1;  // already inside
+    } else if (!start_tight[r]) {
+      if (absl::Status st = tighten({&start, 1}, r, start_cost[r]); !st.ok()) return st;
+      start_tight[r] = 1;
+      tightened = true;
+    }
+    StateId q = lc.Next(q_start, region_class_[r]);
+    for (std::size_t hops = 0; !lc.Stop(q, region_class_[r]) && hops < n * num_q && budget > 0;
+         ++hops) {
+      std::size_t next = n;
+      best = kInf;
+      for (std::size_t r2 = 0; r2 < n; ++r2) {
+        const std::int32_t k2 = region_class_[r2];
+        if (!IsEvent(lc, q, k2)) continue;
+        const double v = LabelCost(r, r2) + potential_[r2 * num_q + lc.Next(q, k2)];
+        if (v < best) best = v, next = r2;
+      }
+      if (next == n) break;
+      if (!tight[r * n + next]) {
+        double& c = label_cost_[r * n + next];
+        if (absl::Status st = tighten(boundary_[r], next, c); !st.ok()) return st;
+        label_cost_[next * n + r] = c;
+        tight[r * n + next] = tight[next * n + r] = 1;
+        tightened = true;
+      }
+      q = lc.Next(q, region_class_[next]);
+      r = next;
+    }
+    if (!tightened) break;
+    ComputePotentials();
+  }
+  return absl::OkStatus();
 }
 
 double LtlHeuristic::Potential(PaddedIndex p, StateId q) const {

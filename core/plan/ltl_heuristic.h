@@ -14,6 +14,14 @@
 //   c(r, r')   = min oct(y, y') over y in r, y' in r' (eq. 4; c(r, r) = 0), exact from the
 //                region boundaries when they are short, else the octile gap of their
 //                bounding boxes (any lower bound of eq. 4 keeps the bound consistent).
+//                Then the hops that matter are tightened to the obstacle-aware grid distance
+//                through safe cells (still a lower bound of every product path between the
+//                regions), lazily as in LazySP: follow the cheapest chain of eq. 5 from the
+//                start, replace its octile hops by 2D A* distances, recompute g, and repeat
+//                until the cheapest chain is tight (or a budget of half a flood of 2D A*
+//                expansions is spent). Without it a wall between two regions leaves g far
+//                below the truth and the search explores every region the octile bound
+//                cannot rule out.
 //   g(r, q)    = 0 if Stop(q, k(r)), else min over regions r' with event(q, k(r')) of
 //                c(r, r') + g(r', T(q, k(r')))                                 (eq. 5)
 //                one backward Dijkstra over regions x Q.
@@ -112,6 +120,7 @@ class LtlHeuristic {
   void PrepareLabelCosts(std::vector<std::vector<PaddedIndex>> boundary);
   double LabelCost(std::size_t a, std::size_t b);  // c(a, b), computed on first use
   void ComputePotentials();
+  absl::Status TightenChainCosts(const CancelToken& cancel);
   double FieldValue(PaddedIndex p, StateId q, std::int32_t k);
   void StartState(StateId q);
 
@@ -137,6 +146,8 @@ class LtlHeuristic {
   std::vector<Box> boxes_;  // per region, of its boundary cells
   // Above this many boundary cell pairs c(a, b) is the bounding boxes' octile gap.
   static constexpr std::size_t kMaxExactPairs = 256;
+  // Rounds of TightenChainCosts (each tightens the untightened hops of the cheapest chain).
+  static constexpr std::int32_t kMaxTighteningRounds = 64;
   std::vector<double> potential_;    // R x Q, potential_[r * Q + q]
   std::vector<std::uint8_t> state_;  // per state: kUnknown / kReady / kDead
   // Per state: the cell kinds and seeds of its fields, and the fields started so far.

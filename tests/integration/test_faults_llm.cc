@@ -61,9 +61,15 @@ class LlmFaults : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = new TempDir();
     server_ = new Server(*dir_, {.llm_fixtures = FaultFixtures(),
-                                 .flags = {"--llm_attempt_timeout", "400ms", "--translate_retries",
+                                 .flags = {"--llm_attempt_timeout", "1s", "--translate_retries",
                                            std::to_string(kTranslateRetries)}});
-    if (server_->ok()) session_ = NewRoomSession(server_->stub(), RoomMap());
+    if (!server_->ok()) return;
+    session_ = NewRoomSession(server_->stub(), RoomMap());
+    // One good translation first, so the first fault test does not also measure a cold start
+    // (the sanitizer builds' first LLM round trip can take longer than an attempt timeout).
+    pb::TranslateResponse warm;
+    const grpc::Status s = Translate("Go to the goal.", &warm);
+    EXPECT_TRUE(s.ok()) << "warm-up translation: " << s.error_message();
   }
   static void TearDownTestSuite() {
     if (server_->ok()) {
@@ -173,7 +179,7 @@ TEST_F(LlmFaults, MalformedJsonIsRetriedThenUnavailable) {
 }
 
 TEST_F(LlmFaults, ReplySlowerThanTheAttemptTimeoutIsCut) {
-  // The mock answers after 3 s; each attempt is cut at 400 ms.
+  // The mock answers after 3 s; each attempt is cut at 1 s.
   const auto t0 = std::chrono::steady_clock::now();
   pb::TranslateResponse resp;
   grpc::Status s = Translate("Slowly go to the goal.", &resp);

@@ -114,5 +114,35 @@ TEST(LtlHeuristic, RegionsKeepTheirOwnDistances) {
   EXPECT_NEAR(heur->Value(start, q0, cls[start]), 9.0, 1e-4);
 }
 
+TEST(LtlHeuristic, HopsOnTheCheapestChainGoAroundWalls) {
+  // a and b face each other across a wall: 2 apart as the crow flies (octile), 10 by the grid
+  // (down column 3, along the bottom row, up column 5; no corner cutting at the wall's foot).
+  // Tightening the chain's hops to grid distances makes the bound at the start exact:
+  // 3 to a, then 10 to b.
+  auto map = testing::Prepare({"...a#b...",  //
+                               "....#....",  //
+                               "....#....",  //
+                               "....#....",  //
+                               "........."});
+  auto f = ltl::Formula::Finally(
+      ltl::Formula::And(ltl::Formula::Ap("a"), ltl::Formula::Finally(ltl::Formula::Ap("b"))));
+  auto dfa = automaton::BuildPlanningDfa(f, map->labels.LetterNames());
+  ASSERT_TRUE(dfa.ok());
+  const LetterClasses lc = GroupLetters(*dfa);
+  const auto cls = PaddedCellClasses(*map->graph, map->labels.cell_label, lc);
+  const PaddedIndex start = map->graph->Pad({0, 0});
+  const StateId q0 = lc.Next(dfa->initial, cls[start]);
+  ProductProblem problem{map->graph.get(), Connectivity::k8, cls, &lc, start, q0};
+  auto heur = LtlHeuristic::Build(problem);
+  ASSERT_TRUE(heur.ok());
+  const PaddedIndex a = map->graph->Pad({3, 0});
+  EXPECT_NEAR(heur->Potential(a, lc.Next(q0, cls[a])), 10.0, 1e-9);
+  EXPECT_NEAR(heur->Value(start, q0, cls[start]), 13.0, 1e-4);
+  auto astar = SearchProductAStar(problem, *heur);
+  ASSERT_TRUE(astar.ok());
+  ASSERT_TRUE(astar->found);
+  EXPECT_DOUBLE_EQ(astar->CostCells(), 13.0);
+}
+
 }  // namespace
 }  // namespace ltlcg::plan
