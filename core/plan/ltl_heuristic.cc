@@ -334,13 +334,17 @@ absl::Status LtlHeuristic::TightenChainCosts(const CancelToken& cancel) {
   for (std::size_t r = 0; r < n; ++r) tight[r * n + r] = 1;
   GridAStar search(graph, problem_->connectivity);
   std::int64_t budget = static_cast<std::int64_t>(graph.padded_size() / 2);
-  // Tightens one cost to the grid distance (or the search's bound when the budget runs out).
+  // Tightens one cost to the grid distance (or the search's bound when a budget runs out).
   auto tighten = [&](std::span<const PaddedIndex> from, std::size_t to,
                      double& cost) -> absl::Status {
     const std::int64_t before = search.expanded();
-    absl::StatusOr<GridAStar::SetCost> d = search.Cost(from, boundary_[to], budget, cancel);
+    // A hop whose detour would flood a whole room keeps the search's partial bound instead.
+    const auto cap = static_cast<std::int64_t>(kTighteningCellsPerStep * (cost + 16));
+    absl::StatusOr<GridAStar::SetCost> d =
+        search.Cost(from, boundary_[to], std::min(budget, cap), cancel);
     if (!d.ok()) return d.status();
     budget -= search.expanded() - before;
+    tightening_expanded_ += search.expanded() - before;
     cost = std::max(cost, d->cost);
     return absl::OkStatus();
   };
@@ -461,7 +465,7 @@ double LtlHeuristic::FieldValue(PaddedIndex p, StateId q, std::int32_t k) {
 }
 
 std::int64_t LtlHeuristic::field_expanded() const {
-  std::int64_t n = 0;
+  std::int64_t n = tightening_expanded_;
   for (const auto& state_fields : fields_) {
     for (const auto& f : state_fields) n += f->expanded();
   }

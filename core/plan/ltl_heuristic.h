@@ -19,9 +19,10 @@
 //                regions), lazily as in LazySP: follow the cheapest chain of eq. 5 from the
 //                start, replace its octile hops by 2D A* distances, recompute g, and repeat
 //                until the cheapest chain is tight (or a budget of half a flood of 2D A*
-//                expansions is spent). Without it a wall between two regions leaves g far
-//                below the truth and the search explores every region the octile bound
-//                cannot rule out.
+//                expansions is spent; a hop's search stops after kTighteningCellsPerStep
+//                expansions per cell of its length and keeps its partial, still valid, bound).
+//                Without it a wall between two regions leaves g far below the truth and the search
+//                explores every region the octile bound cannot rule out.
 //   g(r, q)    = 0 if Stop(q, k(r)), else min over regions r' with event(q, k(r')) of
 //                c(r, r') + g(r', T(q, k(r')))                                 (eq. 5)
 //                one backward Dijkstra over regions x Q.
@@ -107,9 +108,11 @@ class LtlHeuristic {
   double Potential(PaddedIndex p, StateId q) const;
 
   double build_ms() const { return build_ms_; }
-  // Per-state fields started so far, and the cells their reverse searches expanded.
+  // Per-state fields started so far, and the cells expanded by all of the heuristic's
+  // searches: the fields' reverse searches plus the 2D searches that tightened the chain.
   std::int32_t fields_computed() const { return fields_computed_; }
   std::int64_t field_expanded() const;
+  std::int64_t tightening_expanded() const { return tightening_expanded_; }
 
   // Float copy rounded towards -inf, so the stored bound never exceeds the exact one.
   static float RoundDown(double v);
@@ -148,6 +151,10 @@ class LtlHeuristic {
   static constexpr std::size_t kMaxExactPairs = 256;
   // Rounds of TightenChainCosts (each tightens the untightened hops of the cheapest chain).
   static constexpr std::int32_t kMaxTighteningRounds = 64;
+  // Expansions one hop's 2D search may spend per cell of its octile length (plus 16): on the
+  // bench maps 16 minimises the heuristic's total expansions (8 leaves g too loose on big, 32
+  // floods office's rooms).
+  static constexpr double kTighteningCellsPerStep = 16;
   std::vector<double> potential_;    // R x Q, potential_[r * Q + q]
   std::vector<std::uint8_t> state_;  // per state: kUnknown / kReady / kDead
   // Per state: the cell kinds and seeds of its fields, and the fields started so far.
@@ -157,6 +164,7 @@ class LtlHeuristic {
   std::vector<double> scratch_;
   double build_ms_ = 0;
   std::int32_t fields_computed_ = 0;
+  std::int64_t tightening_expanded_ = 0;
 };
 
 }  // namespace ltlcg::plan
