@@ -1,6 +1,7 @@
 // The LTL heuristic is consistent (h(x,q) <= d + h(x',q') on every product edge), zero on
 // goals, and never above the optimal cost: checked exhaustively on random small problems.
 #include <cmath>
+#include <memory>
 #include <random>
 
 #include "core/automaton/build_planning_dfa.h"
@@ -69,21 +70,45 @@ TEST(LtlHeuristic, ConsistentAndAdmissibleOnRandomProblems) {
   EXPECT_GT(informative, 1000);  // the bound is not trivially zero
 }
 
+// The 8-connected product problem of `f` on an ASCII map, starting at `start` in the state
+// after reading its cell, with the map, letter classes and cell classes it points into (so it
+// must stay where it is made).
+struct AsciiProblem {
+  std::shared_ptr<const PreparedMap> map;
+  LetterClasses lc;
+  std::vector<std::int32_t> cls;
+  ProductProblem problem;
+};
+std::unique_ptr<AsciiProblem> MakeAsciiProblem(const std::vector<std::string>& rows,
+                                               const ltl::Formula& f, map::Cell start) {
+  auto out = std::make_unique<AsciiProblem>();
+  out->map = testing::Prepare(rows);
+  auto dfa = automaton::BuildPlanningDfa(f, out->map->labels.LetterNames());
+  if (!dfa.ok()) return nullptr;
+  out->lc = GroupLetters(*dfa);
+  out->cls = PaddedCellClasses(*out->map->graph, out->map->labels.cell_label, out->lc);
+  const PaddedIndex s = out->map->graph->Pad(start);
+  out->problem = {out->map->graph.get(),
+                  Connectivity::k8,
+                  out->cls,
+                  &out->lc,
+                  s,
+                  out->lc.Next(dfa->initial, out->cls[s])};
+  return out;
+}
+
 TEST(LtlHeuristic, SequenceBoundChainsLabelDistances) {
   // a at 0, b at 6, c at 12 on one row; from the start at 3, F(a & F(b & F c)) costs
   // 3 + 6 + 6 = 15, and the label-graph bound sees all of it.
-  auto map = testing::Prepare({"a.....b.....c"});
   auto f = ltl::Formula::Finally(
       ltl::Formula::And(ltl::Formula::Ap("a"),
                         ltl::Formula::Finally(ltl::Formula::And(
                             ltl::Formula::Ap("b"), ltl::Formula::Finally(ltl::Formula::Ap("c"))))));
-  auto dfa = automaton::BuildPlanningDfa(f, map->labels.LetterNames());
-  ASSERT_TRUE(dfa.ok());
-  const LetterClasses lc = GroupLetters(*dfa);
-  const auto cls = PaddedCellClasses(*map->graph, map->labels.cell_label, lc);
-  const PaddedIndex start = map->graph->Pad({3, 0});
-  const StateId q0 = lc.Next(dfa->initial, cls[start]);
-  ProductProblem problem{map->graph.get(), Connectivity::k8, cls, &lc, start, q0};
+  auto made = MakeAsciiProblem({"a.....b.....c"}, f, {3, 0});
+  ASSERT_NE(made, nullptr);
+  const auto& [map, lc, cls, problem] = *made;
+  const PaddedIndex start = problem.start;
+  const StateId q0 = problem.start_state;
   auto heur = LtlHeuristic::Build(problem);
   ASSERT_TRUE(heur.ok());
   EXPECT_NEAR(heur->Value(start, q0, cls[start]), 15.0, 1e-4);
@@ -98,16 +123,13 @@ TEST(LtlHeuristic, SequenceBoundChainsLabelDistances) {
 TEST(LtlHeuristic, RegionsKeepTheirOwnDistances) {
   // Two a's: the nearer (col 0) is 11 from b, the farther (col 5) only 6. Per region the bound
   // from the start (col 2) is exact, 3 + 6 = 9; per label class it would be 2 + 6 = 8.
-  auto map = testing::Prepare({"a.s..a.....b"});
   auto f = ltl::Formula::Finally(
       ltl::Formula::And(ltl::Formula::Ap("a"), ltl::Formula::Finally(ltl::Formula::Ap("b"))));
-  auto dfa = automaton::BuildPlanningDfa(f, map->labels.LetterNames());
-  ASSERT_TRUE(dfa.ok());
-  const LetterClasses lc = GroupLetters(*dfa);
-  const auto cls = PaddedCellClasses(*map->graph, map->labels.cell_label, lc);
-  const PaddedIndex start = map->graph->Pad({2, 0});
-  const StateId q0 = lc.Next(dfa->initial, cls[start]);
-  ProductProblem problem{map->graph.get(), Connectivity::k8, cls, &lc, start, q0};
+  auto made = MakeAsciiProblem({"a.s..a.....b"}, f, {2, 0});
+  ASSERT_NE(made, nullptr);
+  const auto& [map, lc, cls, problem] = *made;
+  const PaddedIndex start = problem.start;
+  const StateId q0 = problem.start_state;
   auto heur = LtlHeuristic::Build(problem);
   ASSERT_TRUE(heur.ok());
   EXPECT_EQ(heur->num_regions(), 3);  // two a, one b: free space is never an event here
@@ -119,20 +141,18 @@ TEST(LtlHeuristic, HopsOnTheCheapestChainGoAroundWalls) {
   // (down column 3, along the bottom row, up column 5; no corner cutting at the wall's foot).
   // Tightening the chain's hops to grid distances makes the bound at the start exact:
   // 3 to a, then 10 to b.
-  auto map = testing::Prepare({"...a#b...",  //
-                               "....#....",  //
-                               "....#....",  //
-                               "....#....",  //
-                               "........."});
   auto f = ltl::Formula::Finally(
       ltl::Formula::And(ltl::Formula::Ap("a"), ltl::Formula::Finally(ltl::Formula::Ap("b"))));
-  auto dfa = automaton::BuildPlanningDfa(f, map->labels.LetterNames());
-  ASSERT_TRUE(dfa.ok());
-  const LetterClasses lc = GroupLetters(*dfa);
-  const auto cls = PaddedCellClasses(*map->graph, map->labels.cell_label, lc);
-  const PaddedIndex start = map->graph->Pad({0, 0});
-  const StateId q0 = lc.Next(dfa->initial, cls[start]);
-  ProductProblem problem{map->graph.get(), Connectivity::k8, cls, &lc, start, q0};
+  auto made = MakeAsciiProblem({"...a#b...",  //
+                                "....#....",  //
+                                "....#....",  //
+                                "....#....",  //
+                                "........."},
+                               f, {0, 0});
+  ASSERT_NE(made, nullptr);
+  const auto& [map, lc, cls, problem] = *made;
+  const PaddedIndex start = problem.start;
+  const StateId q0 = problem.start_state;
   auto heur = LtlHeuristic::Build(problem);
   ASSERT_TRUE(heur.ok());
   const PaddedIndex a = map->graph->Pad({3, 0});
