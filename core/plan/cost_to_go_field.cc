@@ -49,8 +49,7 @@ double CostToGoField::TargetDistance(PaddedIndex p) const {
   const std::int32_t stride = graph_->stride();
   const double dx = std::abs(static_cast<std::int32_t>(p % stride) - 1 - target_col_);
   const double dy = std::abs(static_cast<std::int32_t>(p / stride) - 1 - target_row_);
-  return connectivity_ == Connectivity::k4 ? dx + dy
-                                           : std::max(dx, dy) + (kSqrt2 - 1) * std::min(dx, dy);
+  return FreeGridDistance(dx, dy, connectivity_);
 }
 
 void CostToGoField::Push(PaddedIndex p, double value) {

@@ -11,6 +11,7 @@
 // Every search in core/plan works on padded indices; Pad/Unpad convert at the boundary.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -27,6 +28,14 @@ enum class Connectivity { k4, k8 };
 using PaddedIndex = std::uint32_t;
 
 inline constexpr double kSqrt2 = 1.41421356237309504880;
+
+// Cost of the cheapest path across dx columns and dy rows (both >= 0) of an obstacle-free grid:
+// octile with diagonal moves, Manhattan without. A lower bound of every grid path, and the
+// consistent heuristic of the planner's A* searches.
+inline double FreeGridDistance(double dx, double dy, Connectivity connectivity) {
+  return connectivity == Connectivity::k4 ? dx + dy
+                                          : std::max(dx, dy) + (kSqrt2 - 1) * std::min(dx, dy);
+}
 
 class GridGraph {
  public:

@@ -103,8 +103,7 @@ absl::StatusOr<GridAStar::SetCost> GridAStar::Cost(std::span<const PaddedIndex> 
     const map::Cell c = graph.Unpad(p);
     const double dx = std::max({0, min_col - c.col, c.col - max_col});
     const double dy = std::max({0, min_row - c.row, c.row - max_row});
-    return connectivity_ == Connectivity::k4 ? dx + dy
-                                             : std::max(dx, dy) + (kSqrt2 - 1) * std::min(dx, dy);
+    return FreeGridDistance(dx, dy, connectivity_);
   };
   std::vector<Entry> open;
   const EntryAfter after;

@@ -248,7 +248,7 @@ double LtlHeuristic::LabelCost(std::size_t a, std::size_t b) {
     const Box &ba = boxes_[a], &bb = boxes_[b];
     const int dx = std::max({0, ba.min_col - bb.max_col, bb.min_col - ba.max_col});
     const int dy = std::max({0, ba.min_row - bb.max_row, bb.min_row - ba.max_row});
-    const double gap = std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy);
+    const double gap = FreeGridDistance(dx, dy, Connectivity::k8);
     label_cost_[a * n + b] = label_cost_[b * n + a] = gap;
     return gap;
   }
@@ -256,7 +256,7 @@ double LtlHeuristic::LabelCost(std::size_t a, std::size_t b) {
   for (const map::Cell& x : boundary_coords_[a]) {
     for (const map::Cell& y : boundary_coords_[b]) {
       const int dx = std::abs(x.col - y.col), dy = std::abs(x.row - y.row);
-      best = std::min(best, std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy));
+      best = std::min(best, FreeGridDistance(dx, dy, Connectivity::k8));
     }
   }
   label_cost_[a * n + b] = label_cost_[b * n + a] = best;
@@ -319,7 +319,6 @@ absl::Status LtlHeuristic::TightenChainCosts(const CancelToken& cancel) {
       lc.Stop(q_start, problem_->cell_class[start])) {
     return absl::OkStatus();
   }
-  const bool k4 = problem_->connectivity == Connectivity::k4;
   // The first hop, start -> region: octile to the region's box until tightened.
   const map::Cell s = graph.Unpad(start);
   std::vector<double> start_cost(n);
@@ -328,7 +327,7 @@ absl::Status LtlHeuristic::TightenChainCosts(const CancelToken& cancel) {
     const Box& b = boxes_[r];
     const double dx = std::max({0, b.min_col - s.col, s.col - b.max_col});
     const double dy = std::max({0, b.min_row - s.row, s.row - b.max_row});
-    start_cost[r] = k4 ? dx + dy : std::max(dx, dy) + (kSqrt2 - 1.0) * std::min(dx, dy);
+    start_cost[r] = FreeGridDistance(dx, dy, problem_->connectivity);
   }
   std::vector<std::uint8_t> tight(n * n, 0);
   for (std::size_t r = 0; r < n; ++r) tight[r * n + r] = 1;
