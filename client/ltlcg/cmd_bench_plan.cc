@@ -2,7 +2,7 @@
 // (core/plan/benchmark_suite.h).
 //
 //   ltlcg bench plan [--sizes 100,500,1000,2000] [--bench-dir ../shared/bench] [--no-shared]
-//                    [--json]
+//                    [--rounds 3] [--json]
 //
 // One line per case: product A* total (map prepare + task prepare + search), expansions (and
 // those of the heuristic's lazy reverse searches, part of search time),
@@ -10,7 +10,8 @@
 // plain 8-connected Dijkstra flood, and the ratios the targets are stated in: total / flood
 // (target <= 1 on the bench maps), A* / Dijkstra expansions (target <= 0.2 on open maps) and
 // A* search / chained 2D time (target <= 3; also with the task preparation added).
-// --json prints one JSON array instead.
+// Each case runs --rounds times (every variant once per round); times are medians, and the
+// first (cold) round's total / flood is printed too. --json prints one JSON array instead.
 #include <iomanip>
 #include <iostream>
 #include <string>
@@ -28,7 +29,7 @@ namespace {
 int BadInput(const std::string& problem) {
   std::cerr << "ltlcg bench plan: " << problem
             << "\nusage: ltlcg bench plan [--sizes 100,500,1000,2000] [--bench-dir DIR] "
-               "[--no-shared] [--json]\n";
+               "[--no-shared] [--rounds N] [--json]\n";
   return kExitBadInput;
 }
 
@@ -46,7 +47,8 @@ void PrintRow(const plan::BenchRow& r) {
   }
   std::cout << " | chained2D " << r.chained_ms << " ms | flood " << r.flood_ms << " ms";
   std::cout << std::setprecision(2) << " || total/flood "
-            << (r.flood_ms > 0 ? r.total_ms() / r.flood_ms : 0);
+            << (r.flood_ms > 0 ? r.total_ms() / r.flood_ms : 0) << " (first round "
+            << (r.first_flood_ms > 0 ? r.first_total_ms / r.first_flood_ms : 0) << ")";
   if (r.dijkstra_run && r.dijkstra_expanded > 0) {
     std::cout << ", exp A*/Dij " << static_cast<double>(r.expanded) / r.dijkstra_expanded;
   }
@@ -58,7 +60,7 @@ void PrintRow(const plan::BenchRow& r) {
 }
 
 int RunBenchPlan(const std::vector<std::string>& argv) {
-  auto args = Args::Parse(argv, {"sizes", "bench-dir"}, {"json", "no-shared"});
+  auto args = Args::Parse(argv, {"sizes", "bench-dir", "rounds"}, {"json", "no-shared"});
   if (!args.ok()) return BadInput(std::string(args.status().message()));
   std::vector<int> sizes;
   for (absl::string_view s : absl::StrSplit(args->GetOr("sizes", "100,500,1000,2000"), ',')) {
@@ -67,6 +69,11 @@ int RunBenchPlan(const std::vector<std::string>& argv) {
       return BadInput("--sizes must be integers in [16, 4000]");
     }
     sizes.push_back(n);
+  }
+  plan::BenchOptions options;
+  if (!absl::SimpleAtoi(args->GetOr("rounds", "3"), &options.rounds) || options.rounds < 1 ||
+      options.rounds > 20) {
+    return BadInput("--rounds must be an integer in [1, 20]");
   }
   std::vector<plan::BenchCase> cases;
   if (!args->Has("no-shared")) {
@@ -86,7 +93,7 @@ int RunBenchPlan(const std::vector<std::string>& argv) {
   const bool json = args->Has("json");
   nlohmann::ordered_json out = nlohmann::ordered_json::array();
   for (const plan::BenchCase& c : cases) {
-    auto row = plan::RunBenchCase(c);
+    auto row = plan::RunBenchCase(c, options);
     if (!row.ok()) {
       std::cerr << "ltlcg bench plan: " << c.name << ": " << row.status().message() << "\n";
       return kExitFailure;
@@ -103,7 +110,7 @@ int RunBenchPlan(const std::vector<std::string>& argv) {
 
 Registration reg("bench plan",
                  "planning benchmark: product A* vs product Dijkstra, chained 2D and a plain "
-                 "Dijkstra flood ([--sizes 100,500,1000,2000] [--json])",
+                 "Dijkstra flood ([--sizes 100,500,1000,2000] [--rounds 3] [--json])",
                  RunBenchPlan);
 
 }  // namespace

@@ -79,7 +79,8 @@ int RunPlan(const std::vector<std::string>& argv) {
   const auto t_load = std::chrono::steady_clock::now();
   auto grid = map::LoadMapFile(*map_path);
   if (!grid.ok()) {
-    std::cerr << "ltlcg plan: " << *map_path << ": " << grid.status().message() << "\n";
+    // The loader's message already names the file.
+    std::cerr << "ltlcg plan: " << grid.status().message() << "\n";
     return kExitBadInput;
   }
   const double load_ms = MsSince(t_load);

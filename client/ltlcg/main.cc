@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "client/ltlcg/command_registry.h"
+#include "core/plan/memory_policy.h"
 
 namespace {
 
@@ -27,6 +28,8 @@ int PrintHelp(std::ostream& out) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Commands like `bench plan`, `eval gtb` and `loadtest` plan many times in one process.
+  ltlcg::plan::KeepFreedMemoryMapped();
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) {
     PrintHelp(std::cerr);

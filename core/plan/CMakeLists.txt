@@ -17,5 +17,6 @@ ltlcg_library(ltlcg_plan
     diagnosis.cc
     task_planner.cc
     benchmark_suite.cc
+    memory_policy.cc
   DEPS ltlcg_map ltlcg_automaton ltlcg_ltl absl::flat_hash_set absl::status absl::statusor
     absl::strings nlohmann_json::nlohmann_json)

@@ -176,54 +176,84 @@ absl::StatusOr<std::vector<BenchCase>> SharedBenchCases(const std::string& bench
   return out;
 }
 
-absl::StatusOr<BenchRow> RunBenchCase(const BenchCase& c, std::int64_t max_dijkstra_nodes) {
+namespace {
+
+double Median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace
+
+absl::StatusOr<BenchRow> RunBenchCase(const BenchCase& c, const BenchOptions& options) {
   BenchRow row;
   row.name = c.name;
   row.cells = c.grid->num_cells();
   row.propositions = static_cast<std::int32_t>(c.grid->Propositions().size());
   row.formula = c.formula.ToString();
-  auto prepared = PrepareMap(c.grid, 0.0);
-  if (!prepared.ok()) return prepared.status();
-  row.map_prepare_ms = (*prepared)->prepare_ms;
-  PlanRequest req;
-  req.formula = c.formula;
-  req.start = c.start;
-  req.connectivity = c.connectivity;
-  auto astar = PlanTask(**prepared, req);
-  if (!astar.ok()) return astar.status();
-  row.status = astar->status == PlanStatus::kOk ? "OK" : "INFEASIBLE";
-  row.automaton_states = astar->dfa->num_states;
-  row.task_prepare_ms = astar->timings.prepare_ms;
-  row.search_ms = astar->timings.search_ms;
-  row.expanded = astar->expanded;
-  row.heuristic_expanded = astar->heuristic_expanded;
-  row.cost = astar->cost;
+  row.rounds = std::max(1, options.rounds);
+  std::vector<double> map_ms, task_ms, search_ms, dijkstra_ms, chained_ms, flood_ms;
+  for (int round = 0; round < row.rounds; ++round) {
+    // Every round redoes all of it in the same order, so each variant is measured as often,
+    // cold in round 0 and then with the allocator's pages already mapped.
+    auto prepared = PrepareMap(c.grid, 0.0);
+    if (!prepared.ok()) return prepared.status();
+    map_ms.push_back((*prepared)->prepare_ms);
+    PlanRequest req;
+    req.formula = c.formula;
+    req.start = c.start;
+    req.connectivity = c.connectivity;
+    auto astar = PlanTask(**prepared, req);
+    if (!astar.ok()) return astar.status();
+    task_ms.push_back(astar->timings.prepare_ms);
+    search_ms.push_back(astar->timings.search_ms);
+    if (round == 0) {
+      row.status = astar->status == PlanStatus::kOk ? "OK" : "INFEASIBLE";
+      row.automaton_states = astar->dfa->num_states;
+      row.expanded = astar->expanded;
+      row.heuristic_expanded = astar->heuristic_expanded;
+      row.cost = astar->cost;
+      row.first_total_ms = map_ms.back() + task_ms.back() + search_ms.back();
+    } else if (astar->expanded != row.expanded || astar->cost != row.cost) {
+      return absl::InternalError(absl::StrCat(c.name, ": product A* is not deterministic"));
+    }
 
-  if (row.cells * row.automaton_states <= max_dijkstra_nodes) {
-    req.algorithm = PlanRequest::Algorithm::kProductDijkstra;
-    auto dijkstra = PlanTask(**prepared, req);
-    if (!dijkstra.ok()) return dijkstra.status();
-    row.dijkstra_run = true;
-    row.dijkstra_ms = dijkstra->timings.prepare_ms + dijkstra->timings.search_ms;
-    row.dijkstra_cost = dijkstra->cost;
-    row.dijkstra_expanded = dijkstra->expanded;
-  }
+    if (row.cells * row.automaton_states <= options.max_dijkstra_nodes) {
+      req.algorithm = PlanRequest::Algorithm::kProductDijkstra;
+      auto dijkstra = PlanTask(**prepared, req);
+      if (!dijkstra.ok()) return dijkstra.status();
+      row.dijkstra_run = true;
+      dijkstra_ms.push_back(dijkstra->timings.prepare_ms + dijkstra->timings.search_ms);
+      row.dijkstra_cost = dijkstra->cost;
+      row.dijkstra_expanded = dijkstra->expanded;
+    }
 
-  const GridGraph& graph = *(*prepared)->graph;
-  if (astar->status == PlanStatus::kOk) {
-    ProductPath path;
-    for (const map::Cell& cell : astar->cells) path.cells.push_back(graph.Pad(cell));
-    path.states = astar->states;
-    auto chained = ChainedLowerBound(graph, c.connectivity, graph.Pad(c.start), VisitTargets(path));
-    if (!chained.ok()) return chained.status();
-    row.chained_ms = chained->ms;
-    row.chained_cost = c.grid->resolution() * chained->cost_cells;
-    row.chained_expanded = chained->expanded;
+    const GridGraph& graph = *(*prepared)->graph;
+    if (astar->status == PlanStatus::kOk) {
+      ProductPath path;
+      for (const map::Cell& cell : astar->cells) path.cells.push_back(graph.Pad(cell));
+      path.states = astar->states;
+      auto chained =
+          ChainedLowerBound(graph, c.connectivity, graph.Pad(c.start), VisitTargets(path));
+      if (!chained.ok()) return chained.status();
+      chained_ms.push_back(chained->ms);
+      row.chained_cost = c.grid->resolution() * chained->cost_cells;
+      row.chained_expanded = chained->expanded;
+    }
+    auto flood = DijkstraFlood(graph, Connectivity::k8, graph.Pad(c.start));
+    if (!flood.ok()) return flood.status();
+    flood_ms.push_back(flood->ms);
+    row.flood_settled = flood->settled;
+    if (round == 0) row.first_flood_ms = flood->ms;
   }
-  auto flood = DijkstraFlood(graph, Connectivity::k8, graph.Pad(c.start));
-  if (!flood.ok()) return flood.status();
-  row.flood_ms = flood->ms;
-  row.flood_settled = flood->settled;
+  row.map_prepare_ms = Median(map_ms);
+  row.task_prepare_ms = Median(task_ms);
+  row.search_ms = Median(search_ms);
+  row.dijkstra_ms = Median(dijkstra_ms);
+  row.chained_ms = Median(chained_ms);
+  row.flood_ms = Median(flood_ms);
   return row;
 }
 
@@ -252,6 +282,11 @@ nlohmann::ordered_json BenchRowToJson(const BenchRow& r) {
       {"ms", r.chained_ms}, {"expanded", r.chained_expanded}, {"cost", r.chained_cost}};
   j["flood"] = {{"ms", r.flood_ms}, {"settled", r.flood_settled}};
   j["total_over_flood"] = r.flood_ms > 0 ? r.total_ms() / r.flood_ms : 0;
+  j["rounds"] = r.rounds;
+  j["first_round"] = {
+      {"astar_total_ms", r.first_total_ms},
+      {"flood_ms", r.first_flood_ms},
+      {"total_over_flood", r.first_flood_ms > 0 ? r.first_total_ms / r.first_flood_ms : 0}};
   if (r.dijkstra_run && r.dijkstra_expanded > 0) {
     j["expanded_over_dijkstra"] = static_cast<double>(r.expanded) / r.dijkstra_expanded;
     j["expanded_with_heuristic_over_dijkstra"] =

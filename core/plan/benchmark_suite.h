@@ -7,6 +7,10 @@
 // (prepare = map preparation + automaton + heuristic, search), product Dijkstra (same graph,
 // h = 0; the cost must be identical), the chained 2D lower bound (2D A* between the A* path's
 // visit targets), and one plain 8-connected Dijkstra flood from the start (the yardstick).
+// All of that repeats for a few rounds and the reported times are each variant's median: the
+// first round of a case pays the first touch of its memory (page faults cost about 4 ms per
+// MB on the VMs this runs on), which a long-running planning service pays once, not per plan.
+// The first round's A* total and flood are reported too.
 #pragma once
 
 #include <cstdint>
@@ -60,6 +64,9 @@ struct BenchRow {
   std::int64_t chained_expanded = 0;
   double flood_ms = 0;
   std::int64_t flood_settled = 0;
+  // Times above are medians over `rounds`; these are the first (cold) round's.
+  std::int32_t rounds = 0;
+  double first_total_ms = 0, first_flood_ms = 0;
 
   double total_ms() const { return map_prepare_ms + task_prepare_ms + search_ms; }
   // The planner's own work once the map is prepared (automaton, heuristic, search), the
@@ -67,10 +74,16 @@ struct BenchRow {
   double plan_ms() const { return task_prepare_ms + search_ms; }
 };
 
-// Product Dijkstra is skipped (dijkstra_run = false) when cells x automaton states exceeds
-// max_dijkstra_nodes, as its memory would dominate the machine.
-absl::StatusOr<BenchRow> RunBenchCase(const BenchCase& c,
-                                      std::int64_t max_dijkstra_nodes = std::int64_t{1} << 26);
+struct BenchOptions {
+  // Rounds of the whole case (each variant once per round); times are medians over them.
+  int rounds = 3;
+  // Product Dijkstra is skipped (dijkstra_run = false) when cells x automaton states exceeds
+  // this, as its memory would dominate the machine.
+  std::int64_t max_dijkstra_nodes = std::int64_t{1} << 26;
+};
+
+// Errors: the map or the formula fails to prepare, or A* differs between rounds (INTERNAL).
+absl::StatusOr<BenchRow> RunBenchCase(const BenchCase& c, const BenchOptions& options = {});
 
 nlohmann::ordered_json BenchRowToJson(const BenchRow& row);
 

@@ -18,6 +18,7 @@
 #include "absl/strings/string_view.h"
 #include "absl/time/clock.h"
 #include "core/llm/openai_backend.h"
+#include "core/plan/memory_policy.h"
 #include "core/translate/prompt_library.h"
 #include "core/translate/translator.h"
 #include "grpcpp/ext/proto_server_reflection_plugin.h"
@@ -80,9 +81,9 @@ void SetUpLlm(ServiceEnv& env, const std::shared_ptr<Metrics>& metrics) {
   options.max_instruction_bytes = static_cast<std::size_t>(env.config.max_instruction_bytes);
   env.translator = std::make_shared<translate::Translator>(
       std::shared_ptr<llm::LlmBackend>(std::move(*backend)), *prompts, options);
-  Info("llm", absl::StrCat(LogField("url", llm::ChatCompletionsUrl(cfg)),
-                           LogField("model", cfg.model),
-                           LogField("prompts", (*prompts)->version())));
+  Info("llm",
+       absl::StrCat(LogField("url", llm::ChatCompletionsUrl(cfg)), LogField("model", cfg.model),
+                    LogField("prompts", (*prompts)->version())));
 }
 
 int Main(int argc, char** argv) {
@@ -93,6 +94,7 @@ int Main(int argc, char** argv) {
   sigaddset(&signals, SIGINT);
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
   signal(SIGPIPE, SIG_IGN);
+  plan::KeepFreedMemoryMapped();  // every Plan reuses the scratch memory of the last
 
   auto config = LoadConfig(argc, argv);
   if (!config.ok()) {
@@ -131,20 +133,17 @@ int Main(int argc, char** argv) {
     std::fprintf(stderr, "ltlcg-server: %s\n", std::string(loaded.message()).c_str());
     return 2;
   }
-  for (const auto& p : problems)
-    LogJson("warn", "session record skipped", LogField("problem", p));
+  for (const auto& p : problems) LogJson("warn", "session record skipped", LogField("problem", p));
   if (!env.config.session_dir.empty()) {
-    Info("sessions loaded",
-         absl::StrCat(LogField("count", static_cast<std::int64_t>(store.size())),
-                      LogField("dir", env.config.session_dir)));
+    Info("sessions loaded", absl::StrCat(LogField("count", static_cast<std::int64_t>(store.size())),
+                                         LogField("dir", env.config.session_dir)));
   }
   env.sessions = &store;
   CancelWatcher watcher;
   env.cancels = &watcher;
   SetUpLlm(env, metrics);
   if (!env.translator)
-    LogJson("warn", "translation disabled",
-            LogField("reason", env.llm_unavailable));
+    LogJson("warn", "translation disabled", LogField("reason", env.llm_unavailable));
 
   PlannerServiceImpl planner(&env);
   HealthService health;

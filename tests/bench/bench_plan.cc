@@ -8,6 +8,7 @@
 
 #include "core/plan/benchmark_suite.h"
 #include "core/plan/grid_search.h"
+#include "core/plan/memory_policy.h"
 #include "core/plan/task_planner.h"
 
 namespace {
@@ -16,6 +17,7 @@ using ltlcg::plan::BenchCase;
 
 const std::vector<BenchCase>& Cases() {
   static const std::vector<BenchCase> cases = [] {
+    ltlcg::plan::KeepFreedMemoryMapped();  // as ltlcg-server and the ltlcg CLI run
     std::vector<BenchCase> out;
     auto shared = ltlcg::plan::SharedBenchCases(LTLCG_SHARED_DIR "/bench");
     if (shared.ok()) out = *std::move(shared);

@@ -1,6 +1,5 @@
 // The SVG renderer: structure of the output (classes, proposition regions, path, markers,
 // legend), run-length merging, and the errors for bad plans.
-#include <regex>
 
 #include "client/render/svg_render.h"
 #include "gtest/gtest.h"
