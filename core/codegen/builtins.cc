@@ -9,7 +9,7 @@
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
 #include "core/codegen/errors.h"
-#include "core/codegen/status_macros.h"
+#include "core/util/status_macros.h"
 
 namespace ltlcg::codegen {
 namespace {
@@ -186,16 +186,16 @@ absl::StatusOr<std::int64_t> AsInt(const Value& v, std::string_view what, int li
 
 absl::StatusOr<Value> MakeAp(Interpreter& in, const std::vector<Value>& args, int line) {
   const Value& obj = args.back();
-  if (args.size() == 2) CG_RETURN_IF_ERROR(AsStr(args[0], "ap", "action", line).status());
+  if (args.size() == 2) LTLCG_RETURN_IF_ERROR(AsStr(args[0], "ap", "action", line).status());
   if (const auto* f = std::get_if<Formula>(&obj); f && f->is_ap()) return *f;
-  CG_ASSIGN_OR_RETURN(std::string name, AsStr(obj, "ap", "obj", line));
+  LTLCG_ASSIGN_OR_RETURN(std::string name, AsStr(obj, "ap", "obj", line));
   if (!LooksLikeName(name)) {
     return PyError(
         "ValueError", line,
         Cat("ap() expects one object name such as 'object_1', got ", QuoteForMessage(name)),
         "make one proposition per object and combine them with the ltl_* functions");
   }
-  CG_RETURN_IF_ERROR(in.Charge(line, 1));
+  LTLCG_RETURN_IF_ERROR(in.Charge(line, 1));
   return Formula::Ap(name);
 }
 
@@ -211,10 +211,10 @@ absl::StatusOr<Value> MakeFormula(Interpreter& in, int id, std::vector<Value> ar
     args = (*list)->items;
   }
   for (std::size_t i = 0; i < args.size(); ++i) {
-    CG_ASSIGN_OR_RETURN(Formula one, AsFormula(args[i], s.name, i + 1, line));
+    LTLCG_ASSIGN_OR_RETURN(Formula one, AsFormula(args[i], s.name, i + 1, line));
     f.push_back(std::move(one));
   }
-  CG_RETURN_IF_ERROR(in.Charge(line, static_cast<std::int64_t>(f.size())));
+  LTLCG_RETURN_IF_ERROR(in.Charge(line, static_cast<std::int64_t>(f.size())));
   Formula result;
   switch (id) {
     case kAnd:
@@ -245,7 +245,7 @@ absl::StatusOr<Value> MakeFormula(Interpreter& in, int id, std::vector<Value> ar
       result = Formula::Equiv(f[0], f[1]);
       break;
   }
-  CG_RETURN_IF_ERROR(in.CheckFormula(result, line));
+  LTLCG_RETURN_IF_ERROR(in.CheckFormula(result, line));
   return result;
 }
 
@@ -271,7 +271,7 @@ absl::StatusOr<Value> PythonBuiltin(Interpreter& in, int id, std::vector<Value> 
     case kRange: {
       std::array<std::int64_t, 3> n = {0, 0, 1};
       for (std::size_t i = 0; i < args.size(); ++i) {
-        CG_ASSIGN_OR_RETURN(n[i], AsInt(args[i], "range() argument", line));
+        LTLCG_ASSIGN_OR_RETURN(n[i], AsInt(args[i], "range() argument", line));
       }
       RangeValue r;
       if (args.size() == 1) {
@@ -303,7 +303,7 @@ absl::StatusOr<Value> PythonBuiltin(Interpreter& in, int id, std::vector<Value> 
         return PyError("TypeError", line,
                        Cat("'", TypeName(args[0]), "' object is not reversible"));
       }
-      CG_ASSIGN_OR_RETURN(std::vector<Value> items, in.Materialize(args[0], line));
+      LTLCG_ASSIGN_OR_RETURN(std::vector<Value> items, in.Materialize(args[0], line));
       std::reverse(items.begin(), items.end());
       return NewSequence(in, std::move(items), false);
     }
@@ -311,7 +311,7 @@ absl::StatusOr<Value> PythonBuiltin(Interpreter& in, int id, std::vector<Value> 
       std::vector<std::vector<Value>> columns;
       std::size_t n = args.empty() ? 0 : SIZE_MAX;
       for (const Value& a : args) {
-        CG_ASSIGN_OR_RETURN(std::vector<Value> c, in.Materialize(a, line));
+        LTLCG_ASSIGN_OR_RETURN(std::vector<Value> c, in.Materialize(a, line));
         n = std::min(n, c.size());
         columns.push_back(std::move(c));
       }
@@ -321,36 +321,36 @@ absl::StatusOr<Value> PythonBuiltin(Interpreter& in, int id, std::vector<Value> 
         for (auto& c : columns) row.push_back(std::move(c[i]));
         rows.push_back(NewSequence(in, std::move(row), true));
       }
-      CG_RETURN_IF_ERROR(in.Charge(line, static_cast<std::int64_t>(n)));
+      LTLCG_RETURN_IF_ERROR(in.Charge(line, static_cast<std::int64_t>(n)));
       return NewSequence(in, std::move(rows), false);
     }
     case kEnumerate: {
       std::int64_t start = 0;
       if (args.size() == 2) {
-        CG_ASSIGN_OR_RETURN(start, AsInt(args[1], "enumerate() start", line));
+        LTLCG_ASSIGN_OR_RETURN(start, AsInt(args[1], "enumerate() start", line));
       }
-      CG_ASSIGN_OR_RETURN(std::vector<Value> items, in.Materialize(args[0], line));
+      LTLCG_ASSIGN_OR_RETURN(std::vector<Value> items, in.Materialize(args[0], line));
       std::vector<Value> rows;
       for (std::size_t i = 0; i < items.size(); ++i) {
         rows.push_back(NewSequence(
             in, {Value(start + static_cast<std::int64_t>(i)), std::move(items[i])}, true));
       }
-      CG_RETURN_IF_ERROR(in.Charge(line, static_cast<std::int64_t>(rows.size())));
+      LTLCG_RETURN_IF_ERROR(in.Charge(line, static_cast<std::int64_t>(rows.size())));
       return NewSequence(in, std::move(rows), false);
     }
     case kList:
     case kTuple: {
       std::vector<Value> items;
       if (!args.empty()) {
-        CG_ASSIGN_OR_RETURN(items, in.Materialize(args[0], line));
+        LTLCG_ASSIGN_OR_RETURN(items, in.Materialize(args[0], line));
       }
       return NewSequence(in, std::move(items), id == kTuple);
     }
     case kStr: {
       if (args.empty()) return std::string();
       std::string s = Str(args[0], in.limits().max_string_length);
-      CG_RETURN_IF_ERROR(in.CheckStringSize(s.size(), line));
-      CG_RETURN_IF_ERROR(in.Charge(line, static_cast<std::int64_t>(s.size() / 16)));
+      LTLCG_RETURN_IF_ERROR(in.CheckStringSize(s.size(), line));
+      LTLCG_RETURN_IF_ERROR(in.Charge(line, static_cast<std::int64_t>(s.size() / 16)));
       return s;
     }
     case kInt: {
@@ -453,7 +453,7 @@ absl::StatusOr<std::string> FormatString(Interpreter& in, const std::string& tem
                        "Replacement index out of range for positional args tuple");
       }
       out += Str(*v, in.limits().max_string_length);
-      CG_RETURN_IF_ERROR(in.CheckStringSize(out.size(), line));
+      LTLCG_RETURN_IF_ERROR(in.CheckStringSize(out.size(), line));
       i = end;
     } else if (c == '}') {
       return PyError("ValueError", line, "single '}' encountered in format string");
@@ -470,50 +470,50 @@ absl::StatusOr<Value> ListMethod(Interpreter& in, MethodId id, ListObj* list, Ca
   auto& items = list->items;
   switch (id) {
     case MethodId::kAppend:
-      CG_RETURN_IF_ERROR(MethodArity(id, a.size(), 1, 1, line));
-      CG_RETURN_IF_ERROR(in.CheckListSize(items.size() + 1, line));
+      LTLCG_RETURN_IF_ERROR(MethodArity(id, a.size(), 1, 1, line));
+      LTLCG_RETURN_IF_ERROR(in.CheckListSize(items.size() + 1, line));
       items.push_back(std::move(a[0]));
       return NoneValue{};
     case MethodId::kExtend: {
-      CG_RETURN_IF_ERROR(MethodArity(id, a.size(), 1, 1, line));
-      CG_ASSIGN_OR_RETURN(std::vector<Value> more, in.Materialize(a[0], line));
-      CG_RETURN_IF_ERROR(in.CheckListSize(items.size() + more.size(), line));
+      LTLCG_RETURN_IF_ERROR(MethodArity(id, a.size(), 1, 1, line));
+      LTLCG_ASSIGN_OR_RETURN(std::vector<Value> more, in.Materialize(a[0], line));
+      LTLCG_RETURN_IF_ERROR(in.CheckListSize(items.size() + more.size(), line));
       for (auto& v : more) items.push_back(std::move(v));
       return NoneValue{};
     }
     case MethodId::kPop: {
-      CG_RETURN_IF_ERROR(MethodArity(id, a.size(), 0, 1, line));
+      LTLCG_RETURN_IF_ERROR(MethodArity(id, a.size(), 0, 1, line));
       if (items.empty()) return PyError("IndexError", line, "pop from empty list");
       std::int64_t i = -1;
       if (!a.empty()) {
-        CG_ASSIGN_OR_RETURN(i, AsInt(a[0], "pop() index", line));
+        LTLCG_ASSIGN_OR_RETURN(i, AsInt(a[0], "pop() index", line));
       }
       const auto n = static_cast<std::int64_t>(items.size());
       if (i < 0) i += n;
       if (i < 0 || i >= n) return PyError("IndexError", line, "pop index out of range");
       Value v = std::move(items[static_cast<std::size_t>(i)]);
       items.erase(items.begin() + i);
-      CG_RETURN_IF_ERROR(in.Charge(line, n - i));
+      LTLCG_RETURN_IF_ERROR(in.Charge(line, n - i));
       return v;
     }
     case MethodId::kInsert: {
-      CG_RETURN_IF_ERROR(MethodArity(id, a.size(), 2, 2, line));
-      CG_ASSIGN_OR_RETURN(std::int64_t i, AsInt(a[0], "insert() index", line));
-      CG_RETURN_IF_ERROR(in.CheckListSize(items.size() + 1, line));
+      LTLCG_RETURN_IF_ERROR(MethodArity(id, a.size(), 2, 2, line));
+      LTLCG_ASSIGN_OR_RETURN(std::int64_t i, AsInt(a[0], "insert() index", line));
+      LTLCG_RETURN_IF_ERROR(in.CheckListSize(items.size() + 1, line));
       const auto n = static_cast<std::int64_t>(items.size());
       if (i < 0) i = std::max<std::int64_t>(0, i + n);
       i = std::min(i, n);
       items.insert(items.begin() + i, std::move(a[1]));
-      CG_RETURN_IF_ERROR(in.Charge(line, n - i));
+      LTLCG_RETURN_IF_ERROR(in.Charge(line, n - i));
       return NoneValue{};
     }
     case MethodId::kIndex:
     case MethodId::kCount: {
-      CG_RETURN_IF_ERROR(MethodArity(id, a.size(), 1, 1, line));
-      CG_RETURN_IF_ERROR(in.Charge(line, static_cast<std::int64_t>(items.size())));
+      LTLCG_RETURN_IF_ERROR(MethodArity(id, a.size(), 1, 1, line));
+      LTLCG_RETURN_IF_ERROR(in.Charge(line, static_cast<std::int64_t>(items.size())));
       std::int64_t count = 0;
       for (std::size_t i = 0; i < items.size(); ++i) {
-        CG_ASSIGN_OR_RETURN(bool eq, ValuesEqual(items[i], a[0]));
+        LTLCG_ASSIGN_OR_RETURN(bool eq, ValuesEqual(items[i], a[0]));
         if (eq && id == MethodId::kIndex) return static_cast<std::int64_t>(i);
         count += eq;
       }
@@ -530,7 +530,7 @@ absl::StatusOr<Value> StrMethod(Interpreter& in, MethodId id, const std::string&
                                 int line) {
   auto& a = args.positional;
   const std::string_view name = MethodName(id);
-  CG_RETURN_IF_ERROR(in.Charge(line, static_cast<std::int64_t>(s.size() / 16)));
+  LTLCG_RETURN_IF_ERROR(in.Charge(line, static_cast<std::int64_t>(s.size() / 16)));
   if (id != MethodId::kFormat && !args.keywords.empty()) {
     return PyError("TypeError", line, Cat(name, "() takes no keyword arguments"));
   }
@@ -539,40 +539,40 @@ absl::StatusOr<Value> StrMethod(Interpreter& in, MethodId id, const std::string&
     case MethodId::kFormat:
       return FormatString(in, s, args, line);
     case MethodId::kLower:
-      CG_RETURN_IF_ERROR(MethodArity(id, a.size(), 0, 0, line));
+      LTLCG_RETURN_IF_ERROR(MethodArity(id, a.size(), 0, 0, line));
       return absl::AsciiStrToLower(s);
     case MethodId::kUpper:
-      CG_RETURN_IF_ERROR(MethodArity(id, a.size(), 0, 0, line));
+      LTLCG_RETURN_IF_ERROR(MethodArity(id, a.size(), 0, 0, line));
       return absl::AsciiStrToUpper(s);
     case MethodId::kStrip: {
-      CG_RETURN_IF_ERROR(MethodArity(id, a.size(), 0, 1, line));
+      LTLCG_RETURN_IF_ERROR(MethodArity(id, a.size(), 0, 1, line));
       std::string chars = " \t\n\r\f\v";
       if (!a.empty()) {
-        CG_ASSIGN_OR_RETURN(chars, str_arg(0));
+        LTLCG_ASSIGN_OR_RETURN(chars, str_arg(0));
       }
       std::size_t b = s.find_first_not_of(chars);
       if (b == std::string::npos) return std::string();
       return s.substr(b, s.find_last_not_of(chars) - b + 1);
     }
     case MethodId::kReplace: {
-      CG_RETURN_IF_ERROR(MethodArity(id, a.size(), 2, 2, line));
-      CG_ASSIGN_OR_RETURN(std::string from, str_arg(0));
-      CG_ASSIGN_OR_RETURN(std::string to, str_arg(1));
+      LTLCG_RETURN_IF_ERROR(MethodArity(id, a.size(), 2, 2, line));
+      LTLCG_ASSIGN_OR_RETURN(std::string from, str_arg(0));
+      LTLCG_ASSIGN_OR_RETURN(std::string to, str_arg(1));
       if (from.empty()) return s;
       std::string out;
       std::size_t pos = 0;
       for (std::size_t hit; (hit = s.find(from, pos)) != std::string::npos;) {
         out.append(s, pos, hit - pos).append(to);
         pos = hit + from.size();
-        CG_RETURN_IF_ERROR(in.CheckStringSize(out.size(), line));
+        LTLCG_RETURN_IF_ERROR(in.CheckStringSize(out.size(), line));
       }
       out.append(s, pos);
-      CG_RETURN_IF_ERROR(in.CheckStringSize(out.size(), line));
+      LTLCG_RETURN_IF_ERROR(in.CheckStringSize(out.size(), line));
       return out;
     }
     case MethodId::kJoin: {
-      CG_RETURN_IF_ERROR(MethodArity(id, a.size(), 1, 1, line));
-      CG_ASSIGN_OR_RETURN(std::vector<Value> items, in.Materialize(a[0], line));
+      LTLCG_RETURN_IF_ERROR(MethodArity(id, a.size(), 1, 1, line));
+      LTLCG_ASSIGN_OR_RETURN(std::vector<Value> items, in.Materialize(a[0], line));
       std::string out;
       for (std::size_t i = 0; i < items.size(); ++i) {
         const auto* part = std::get_if<std::string>(&items[i]);
@@ -583,13 +583,13 @@ absl::StatusOr<Value> StrMethod(Interpreter& in, MethodId id, const std::string&
         }
         if (i) out += s;
         out += *part;
-        CG_RETURN_IF_ERROR(in.CheckStringSize(out.size(), line));
+        LTLCG_RETURN_IF_ERROR(in.CheckStringSize(out.size(), line));
       }
-      CG_RETURN_IF_ERROR(in.Charge(line, static_cast<std::int64_t>(out.size() / 16)));
+      LTLCG_RETURN_IF_ERROR(in.Charge(line, static_cast<std::int64_t>(out.size() / 16)));
       return out;
     }
     case MethodId::kSplit: {
-      CG_RETURN_IF_ERROR(MethodArity(id, a.size(), 0, 1, line));
+      LTLCG_RETURN_IF_ERROR(MethodArity(id, a.size(), 0, 1, line));
       std::vector<Value> parts;
       if (a.empty() || std::holds_alternative<NoneValue>(a[0])) {
         for (absl::string_view w :
@@ -597,18 +597,18 @@ absl::StatusOr<Value> StrMethod(Interpreter& in, MethodId id, const std::string&
           parts.emplace_back(std::string(w));
         }
       } else {
-        CG_ASSIGN_OR_RETURN(std::string sep, str_arg(0));
+        LTLCG_ASSIGN_OR_RETURN(std::string sep, str_arg(0));
         if (sep.empty()) return PyError("ValueError", line, "empty separator");
         for (absl::string_view w : absl::StrSplit(s, sep)) parts.emplace_back(std::string(w));
       }
-      CG_RETURN_IF_ERROR(in.CheckListSize(parts.size(), line));
+      LTLCG_RETURN_IF_ERROR(in.CheckListSize(parts.size(), line));
       ListObj* l = in.NewList();
       l->items = std::move(parts);
       return l;
     }
     case MethodId::kStartswith:
     case MethodId::kEndswith: {
-      CG_RETURN_IF_ERROR(MethodArity(id, a.size(), 1, 1, line));
+      LTLCG_RETURN_IF_ERROR(MethodArity(id, a.size(), 1, 1, line));
       std::vector<Value> options;
       if (const auto* t = std::get_if<ListObj*>(&a[0]); t && (*t)->is_tuple) {
         options = (*t)->items;
@@ -616,7 +616,7 @@ absl::StatusOr<Value> StrMethod(Interpreter& in, MethodId id, const std::string&
         options.push_back(a[0]);
       }
       for (const Value& o : options) {
-        CG_ASSIGN_OR_RETURN(std::string p, AsStr(o, name, "prefix", line));
+        LTLCG_ASSIGN_OR_RETURN(std::string p, AsStr(o, name, "prefix", line));
         if (id == MethodId::kStartswith ? absl::StartsWith(s, p) : absl::EndsWith(s, p)) {
           return true;
         }
@@ -659,7 +659,7 @@ const std::vector<std::string>& LtlModuleNames() {
 }
 
 absl::StatusOr<Value> CallBuiltin(Interpreter& in, int id, CallArgs args, int line) {
-  CG_ASSIGN_OR_RETURN(std::vector<Value> bound, Bind(kSpecs[id], std::move(args), line));
+  LTLCG_ASSIGN_OR_RETURN(std::vector<Value> bound, Bind(kSpecs[id], std::move(args), line));
   if (id == kAp) return MakeAp(in, bound, line);
   if (id < kLtlCount) return MakeFormula(in, id, std::move(bound), line);
   return PythonBuiltin(in, id, std::move(bound), line);

@@ -7,7 +7,7 @@
 #include "absl/strings/str_join.h"
 #include "core/codegen/builtins.h"
 #include "core/codegen/errors.h"
-#include "core/codegen/status_macros.h"
+#include "core/util/status_macros.h"
 
 namespace ltlcg::codegen {
 namespace {
@@ -130,7 +130,7 @@ absl::StatusOr<Value> Repeat(Interpreter& in, const Value& seq, std::int64_t n, 
     std::string out;
     out.reserve(s->size() * static_cast<std::size_t>(n));
     for (std::int64_t i = 0; i < n; ++i) out += *s;
-    CG_RETURN_IF_ERROR(in.Charge(line, static_cast<std::int64_t>(out.size() / 16)));
+    LTLCG_RETURN_IF_ERROR(in.Charge(line, static_cast<std::int64_t>(out.size() / 16)));
     return out;
   }
   const ListObj* l = std::get<ListObj*>(seq);
@@ -139,7 +139,7 @@ absl::StatusOr<Value> Repeat(Interpreter& in, const Value& seq, std::int64_t n, 
     return in.CheckListSize(in.limits().max_list_length + 1, line);
   }
   const std::int64_t total = n * static_cast<std::int64_t>(l->items.size());
-  CG_RETURN_IF_ERROR(in.Charge(line, total));
+  LTLCG_RETURN_IF_ERROR(in.Charge(line, total));
   ListObj* out = in.NewList(l->is_tuple);
   out->items.reserve(static_cast<std::size_t>(total));
   for (std::int64_t i = 0; i < n; ++i) {
@@ -161,18 +161,18 @@ absl::StatusOr<Value> ApplyBinary(Interpreter& in, BinaryOp op, const Value& a, 
     // bool op bool stays bool for the bitwise operators, as in Python.
     if (std::holds_alternative<bool>(a) && std::holds_alternative<bool>(b) &&
         (op == BinaryOp::kBitAnd || op == BinaryOp::kBitOr || op == BinaryOp::kBitXor)) {
-      CG_ASSIGN_OR_RETURN(std::int64_t r, IntArithmetic(op, x, y, line));
+      LTLCG_ASSIGN_OR_RETURN(std::int64_t r, IntArithmetic(op, x, y, line));
       return r != 0;
     }
-    CG_ASSIGN_OR_RETURN(std::int64_t r, IntArithmetic(op, x, y, line));
+    LTLCG_ASSIGN_OR_RETURN(std::int64_t r, IntArithmetic(op, x, y, line));
     return r;
   }
   if (op == BinaryOp::kAdd) {
     const auto* s1 = std::get_if<std::string>(&a);
     const auto* s2 = std::get_if<std::string>(&b);
     if (s1 && s2) {
-      CG_RETURN_IF_ERROR(in.CheckStringSize(s1->size() + s2->size(), line));
-      CG_RETURN_IF_ERROR(
+      LTLCG_RETURN_IF_ERROR(in.CheckStringSize(s1->size() + s2->size(), line));
+      LTLCG_RETURN_IF_ERROR(
           in.Charge(line, static_cast<std::int64_t>((s1->size() + s2->size()) / 16)));
       return *s1 + *s2;
     }
@@ -180,8 +180,8 @@ absl::StatusOr<Value> ApplyBinary(Interpreter& in, BinaryOp op, const Value& a, 
     const auto* l2 = std::get_if<ListObj*>(&b);
     if (l1 && l2 && (*l1)->is_tuple == (*l2)->is_tuple) {
       const std::size_t n = (*l1)->items.size() + (*l2)->items.size();
-      CG_RETURN_IF_ERROR(in.CheckListSize(n, line));
-      CG_RETURN_IF_ERROR(in.Charge(line, static_cast<std::int64_t>(n)));
+      LTLCG_RETURN_IF_ERROR(in.CheckListSize(n, line));
+      LTLCG_RETURN_IF_ERROR(in.Charge(line, static_cast<std::int64_t>(n)));
       ListObj* out = in.NewList((*l1)->is_tuple);
       out->items = (*l1)->items;
       out->items.insert(out->items.end(), (*l2)->items.begin(), (*l2)->items.end());
@@ -215,7 +215,7 @@ absl::StatusOr<Value> ApplyCompare(Interpreter& in, CompareOp op, const Value& a
   switch (op) {
     case CompareOp::kEq:
     case CompareOp::kNe: {
-      CG_ASSIGN_OR_RETURN(bool eq, ValuesEqual(a, b));
+      LTLCG_ASSIGN_OR_RETURN(bool eq, ValuesEqual(a, b));
       return eq == (op == CompareOp::kEq);
     }
     case CompareOp::kIs:
@@ -226,7 +226,7 @@ absl::StatusOr<Value> ApplyCompare(Interpreter& in, CompareOp op, const Value& a
       } else if (const auto* l = std::get_if<ListObj*>(&a)) {
         same = *l == std::get<ListObj*>(b);
       } else {
-        CG_ASSIGN_OR_RETURN(same, ValuesEqual(a, b));
+        LTLCG_ASSIGN_OR_RETURN(same, ValuesEqual(a, b));
       }
       return same == (op == CompareOp::kIs);
     }
@@ -239,12 +239,12 @@ absl::StatusOr<Value> ApplyCompare(Interpreter& in, CompareOp op, const Value& a
           return PyError("TypeError", line,
                          Cat("'in <string>' requires string as left operand, not ", TypeName(a)));
         }
-        CG_RETURN_IF_ERROR(in.Charge(line, static_cast<std::int64_t>(hay->size() / 16)));
+        LTLCG_RETURN_IF_ERROR(in.Charge(line, static_cast<std::int64_t>(hay->size() / 16)));
         found = hay->find(*needle) != std::string::npos;
       } else if (const auto* l = std::get_if<ListObj*>(&b)) {
-        CG_RETURN_IF_ERROR(in.Charge(line, static_cast<std::int64_t>((*l)->items.size())));
+        LTLCG_RETURN_IF_ERROR(in.Charge(line, static_cast<std::int64_t>((*l)->items.size())));
         for (const Value& item : (*l)->items) {
-          CG_ASSIGN_OR_RETURN(found, ValuesEqual(a, item));
+          LTLCG_ASSIGN_OR_RETURN(found, ValuesEqual(a, item));
           if (found) break;
         }
       } else if (const auto* r = std::get_if<RangeValue>(&b)) {
@@ -347,11 +347,11 @@ absl::StatusOr<Value> GetSlice(Interpreter& in, const Value& container, const Va
     return true;
   };
   std::int64_t st = 1, lo = 0, hi = 0;
-  CG_RETURN_IF_ERROR(bound(step, &st).status());
+  LTLCG_RETURN_IF_ERROR(bound(step, &st).status());
   if (st == 0) return PyError("ValueError", line, "slice step cannot be zero");
   const std::int64_t n = Length(container);
-  CG_ASSIGN_OR_RETURN(bool has_lo, bound(lower, &lo));
-  CG_ASSIGN_OR_RETURN(bool has_hi, bound(upper, &hi));
+  LTLCG_ASSIGN_OR_RETURN(bool has_lo, bound(lower, &lo));
+  LTLCG_ASSIGN_OR_RETURN(bool has_hi, bound(upper, &hi));
   // CPython's PySlice_AdjustIndices.
   auto adjust = [&](bool has, std::int64_t v, std::int64_t def) {
     if (!has) return def;
@@ -370,11 +370,11 @@ absl::StatusOr<Value> GetSlice(Interpreter& in, const Value& container, const Va
   if (st > 0 && lo < hi) count = (hi - lo - 1) / st + 1;
   if (st < 0 && lo > hi) count = (lo - hi - 1) / (-st) + 1;
   if (std::holds_alternative<std::string>(container)) {
-    CG_RETURN_IF_ERROR(in.CheckStringSize(static_cast<std::size_t>(count), line));
+    LTLCG_RETURN_IF_ERROR(in.CheckStringSize(static_cast<std::size_t>(count), line));
   } else {
-    CG_RETURN_IF_ERROR(in.CheckListSize(static_cast<std::size_t>(count), line));
+    LTLCG_RETURN_IF_ERROR(in.CheckListSize(static_cast<std::size_t>(count), line));
   }
-  CG_RETURN_IF_ERROR(in.Charge(line, count));
+  LTLCG_RETURN_IF_ERROR(in.Charge(line, count));
   std::vector<std::int64_t> picks;
   picks.reserve(static_cast<std::size_t>(count));
   for (std::int64_t k = 0, i = lo; k < count; ++k, i += st) picks.push_back(i);
@@ -443,18 +443,18 @@ absl::Status Interpreter::CheckFormula(const Formula& f, int line) const {
 absl::StatusOr<std::vector<Value>> Interpreter::Materialize(const Value& v, int line) {
   std::vector<Value> out;
   if (const auto* l = std::get_if<ListObj*>(&v)) {
-    CG_RETURN_IF_ERROR(Charge(line, static_cast<std::int64_t>((*l)->items.size())));
+    LTLCG_RETURN_IF_ERROR(Charge(line, static_cast<std::int64_t>((*l)->items.size())));
     return (*l)->items;
   }
   if (const auto* r = std::get_if<RangeValue>(&v)) {
     const std::int64_t n = r->size();
-    CG_RETURN_IF_ERROR(CheckListSize(static_cast<std::size_t>(n), line));
-    CG_RETURN_IF_ERROR(Charge(line, n));
+    LTLCG_RETURN_IF_ERROR(CheckListSize(static_cast<std::size_t>(n), line));
+    LTLCG_RETURN_IF_ERROR(Charge(line, n));
     for (std::int64_t i = 0; i < n; ++i) out.emplace_back(r->at(i));
     return out;
   }
   if (const auto* s = std::get_if<std::string>(&v)) {
-    CG_RETURN_IF_ERROR(Charge(line, static_cast<std::int64_t>(s->size())));
+    LTLCG_RETURN_IF_ERROR(Charge(line, static_cast<std::int64_t>(s->size())));
     // One element per UTF-8 code point, as Python iterates characters.
     for (std::size_t i = 0; i < s->size();) {
       std::size_t j = i + 1;
@@ -476,7 +476,7 @@ const Value* Interpreter::Global(std::string_view name) const {
 }
 
 absl::Status Interpreter::Run(const Module& module) {
-  CG_ASSIGN_OR_RETURN(Flow flow, ExecBlock(module.body, globals_));
+  LTLCG_ASSIGN_OR_RETURN(Flow flow, ExecBlock(module.body, globals_));
   if (flow == Flow::kNormal) return absl::OkStatus();
   // The parser accepts break/continue anywhere; Python rejects them outside loops.
   return PyError("SyntaxError", 0,
@@ -487,14 +487,14 @@ absl::Status Interpreter::Run(const Module& module) {
 
 absl::StatusOr<Interpreter::Flow> Interpreter::ExecBlock(const Block& block, Env& env) {
   for (const auto& s : block) {
-    CG_ASSIGN_OR_RETURN(Flow flow, Exec(*s, env));
+    LTLCG_ASSIGN_OR_RETURN(Flow flow, Exec(*s, env));
     if (flow != Flow::kNormal) return flow;
   }
   return Flow::kNormal;
 }
 
 absl::StatusOr<Interpreter::Flow> Interpreter::Exec(const Stmt& s, Env& env) {
-  CG_RETURN_IF_ERROR(Charge(s.line, 1));
+  LTLCG_RETURN_IF_ERROR(Charge(s.line, 1));
   if (++eval_depth_ > limits_.max_eval_depth) {
     --eval_depth_;
     return LimitError("RecursionError", s.line, "maximum recursion depth exceeded");
@@ -502,27 +502,27 @@ absl::StatusOr<Interpreter::Flow> Interpreter::Exec(const Stmt& s, Env& env) {
   absl::Cleanup leave = [this] { --eval_depth_; };
   switch (s.kind) {
     case StmtKind::kExpr: {
-      CG_RETURN_IF_ERROR(Eval(*s.value, env).status());
+      LTLCG_RETURN_IF_ERROR(Eval(*s.value, env).status());
       return Flow::kNormal;
     }
     case StmtKind::kAssign: {
-      CG_ASSIGN_OR_RETURN(Value v, Eval(*s.value, env));
-      for (const auto& t : s.targets) CG_RETURN_IF_ERROR(Assign(*t, v, env));
+      LTLCG_ASSIGN_OR_RETURN(Value v, Eval(*s.value, env));
+      for (const auto& t : s.targets) LTLCG_RETURN_IF_ERROR(Assign(*t, v, env));
       return Flow::kNormal;
     }
     case StmtKind::kAugAssign:
-      CG_RETURN_IF_ERROR(AugAssign(s, env));
+      LTLCG_RETURN_IF_ERROR(AugAssign(s, env));
       return Flow::kNormal;
     case StmtKind::kReturn:
       if (s.value) {
-        CG_ASSIGN_OR_RETURN(return_value_, Eval(*s.value, env));
+        LTLCG_ASSIGN_OR_RETURN(return_value_, Eval(*s.value, env));
       } else {
         return_value_ = NoneValue{};
       }
       if (&env == &globals_) return PyError("SyntaxError", s.line, "'return' outside function");
       return Flow::kReturn;
     case StmtKind::kIf: {
-      CG_ASSIGN_OR_RETURN(Value test, Eval(*s.test, env));
+      LTLCG_ASSIGN_OR_RETURN(Value test, Eval(*s.test, env));
       return ExecBlock(Truthy(test) ? s.body : s.orelse, env);
     }
     case StmtKind::kFor:
@@ -533,7 +533,7 @@ absl::StatusOr<Interpreter::Flow> Interpreter::Exec(const Stmt& s, Env& env) {
       fn->closure = &env;
       for (const auto& p : s.params) {
         if (p.default_value) {
-          CG_ASSIGN_OR_RETURN(Value d, Eval(*p.default_value, env));
+          LTLCG_ASSIGN_OR_RETURN(Value d, Eval(*p.default_value, env));
           fn->defaults.push_back(std::move(d));
         } else {
           fn->defaults.emplace_back(NoneValue{});
@@ -552,33 +552,33 @@ absl::StatusOr<Interpreter::Flow> Interpreter::Exec(const Stmt& s, Env& env) {
       return Flow::kContinue;
     case StmtKind::kImportFrom:
     case StmtKind::kImport:
-      CG_RETURN_IF_ERROR(ExecImport(s, env));
+      LTLCG_RETURN_IF_ERROR(ExecImport(s, env));
       return Flow::kNormal;
   }
   return absl::InternalError("unknown statement");
 }
 
 absl::StatusOr<Interpreter::Flow> Interpreter::ExecFor(const Stmt& s, Env& env) {
-  CG_ASSIGN_OR_RETURN(Value iterable, Eval(*s.value, env));
+  LTLCG_ASSIGN_OR_RETURN(Value iterable, Eval(*s.value, env));
   auto body = [&](Value item) -> absl::StatusOr<Flow> {
-    CG_RETURN_IF_ERROR(Assign(*s.target, std::move(item), env));
-    CG_ASSIGN_OR_RETURN(Flow flow, ExecBlock(s.body, env));
+    LTLCG_RETURN_IF_ERROR(Assign(*s.target, std::move(item), env));
+    LTLCG_ASSIGN_OR_RETURN(Flow flow, ExecBlock(s.body, env));
     return flow;
   };
   if (const auto* r = std::get_if<RangeValue>(&iterable)) {
     const RangeValue range = *r;
     for (std::int64_t i = 0, n = range.size(); i < n; ++i) {
-      CG_RETURN_IF_ERROR(Charge(s.line, 1));
-      CG_ASSIGN_OR_RETURN(Flow flow, body(range.at(i)));
+      LTLCG_RETURN_IF_ERROR(Charge(s.line, 1));
+      LTLCG_ASSIGN_OR_RETURN(Flow flow, body(range.at(i)));
       if (flow == Flow::kBreak) break;
       if (flow == Flow::kReturn) return flow;
     }
     return Flow::kNormal;
   }
-  CG_ASSIGN_OR_RETURN(std::vector<Value> items, Materialize(iterable, s.value->line));
+  LTLCG_ASSIGN_OR_RETURN(std::vector<Value> items, Materialize(iterable, s.value->line));
   for (Value& item : items) {
-    CG_RETURN_IF_ERROR(Charge(s.line, 1));
-    CG_ASSIGN_OR_RETURN(Flow flow, body(std::move(item)));
+    LTLCG_RETURN_IF_ERROR(Charge(s.line, 1));
+    LTLCG_ASSIGN_OR_RETURN(Flow flow, body(std::move(item)));
     if (flow == Flow::kBreak) break;
     if (flow == Flow::kReturn) return flow;
   }
@@ -633,7 +633,7 @@ absl::Status Interpreter::Assign(const Expr& target, Value value, Env& env) {
         return PyError("TypeError", target.line,
                        Cat("cannot unpack non-iterable ", TypeName(value), " object"));
       }
-      CG_ASSIGN_OR_RETURN(std::vector<Value> items, Materialize(value, target.line));
+      LTLCG_ASSIGN_OR_RETURN(std::vector<Value> items, Materialize(value, target.line));
       const std::size_t want = target.items.size();
       if (items.size() > want) {
         return PyError("ValueError", target.line,
@@ -645,13 +645,13 @@ absl::Status Interpreter::Assign(const Expr& target, Value value, Env& env) {
             Cat("not enough values to unpack (expected ", want, ", got ", items.size(), ")"));
       }
       for (std::size_t i = 0; i < want; ++i) {
-        CG_RETURN_IF_ERROR(Assign(*target.items[i], std::move(items[i]), env));
+        LTLCG_RETURN_IF_ERROR(Assign(*target.items[i], std::move(items[i]), env));
       }
       return absl::OkStatus();
     }
     case ExprKind::kSubscript: {
-      CG_ASSIGN_OR_RETURN(Value container, Eval(*target.a, env));
-      CG_ASSIGN_OR_RETURN(Value index, Eval(*target.b, env));
+      LTLCG_ASSIGN_OR_RETURN(Value container, Eval(*target.a, env));
+      LTLCG_ASSIGN_OR_RETURN(Value index, Eval(*target.b, env));
       auto* list = std::get_if<ListObj*>(&container);
       if (list == nullptr || (*list)->is_tuple) {
         return PyError("TypeError", target.line,
@@ -677,26 +677,26 @@ absl::Status Interpreter::Assign(const Expr& target, Value value, Env& env) {
 
 absl::Status Interpreter::AugAssign(const Stmt& s, Env& env) {
   const Expr& t = *s.target;
-  CG_ASSIGN_OR_RETURN(Value rhs, Eval(*s.value, env));
+  LTLCG_ASSIGN_OR_RETURN(Value rhs, Eval(*s.value, env));
   if (t.kind == ExprKind::kName) {
-    CG_ASSIGN_OR_RETURN(Value current, Lookup(t.text, env, t.line));
+    LTLCG_ASSIGN_OR_RETURN(Value current, Lookup(t.text, env, t.line));
     // `lst += iterable` extends the list in place, as in Python.
     if (auto* l = std::get_if<ListObj*>(&current);
         l && !(*l)->is_tuple && s.binary_op == BinaryOp::kAdd) {
-      CG_ASSIGN_OR_RETURN(std::vector<Value> more, Materialize(rhs, t.line));
-      CG_RETURN_IF_ERROR(CheckListSize((*l)->items.size() + more.size(), t.line));
+      LTLCG_ASSIGN_OR_RETURN(std::vector<Value> more, Materialize(rhs, t.line));
+      LTLCG_RETURN_IF_ERROR(CheckListSize((*l)->items.size() + more.size(), t.line));
       for (auto& v : more) (*l)->items.push_back(std::move(v));
       env.vars[t.text] = current;
       return absl::OkStatus();
     }
-    CG_ASSIGN_OR_RETURN(Value result, ApplyBinary(*this, s.binary_op, current, rhs, s.line));
+    LTLCG_ASSIGN_OR_RETURN(Value result, ApplyBinary(*this, s.binary_op, current, rhs, s.line));
     env.vars[t.text] = std::move(result);
     return absl::OkStatus();
   }
-  CG_ASSIGN_OR_RETURN(Value container, Eval(*t.a, env));
-  CG_ASSIGN_OR_RETURN(Value index, Eval(*t.b, env));
-  CG_ASSIGN_OR_RETURN(Value current, GetItem(*this, container, index, t.line));
-  CG_ASSIGN_OR_RETURN(Value result, ApplyBinary(*this, s.binary_op, current, rhs, s.line));
+  LTLCG_ASSIGN_OR_RETURN(Value container, Eval(*t.a, env));
+  LTLCG_ASSIGN_OR_RETURN(Value index, Eval(*t.b, env));
+  LTLCG_ASSIGN_OR_RETURN(Value current, GetItem(*this, container, index, t.line));
+  LTLCG_ASSIGN_OR_RETURN(Value result, ApplyBinary(*this, s.binary_op, current, rhs, s.line));
   auto* list = std::get_if<ListObj*>(&container);
   if (list == nullptr || (*list)->is_tuple) {
     return PyError("TypeError", t.line,
@@ -712,7 +712,7 @@ absl::Status Interpreter::AugAssign(const Stmt& s, Env& env) {
 // ---- expressions ----
 
 absl::StatusOr<Value> Interpreter::Eval(const Expr& e, Env& env) {
-  CG_RETURN_IF_ERROR(Charge(e.line, 1));
+  LTLCG_RETURN_IF_ERROR(Charge(e.line, 1));
   if (++eval_depth_ > limits_.max_eval_depth) {
     --eval_depth_;
     return LimitError("RecursionError", e.line, "maximum recursion depth exceeded");
@@ -739,13 +739,13 @@ absl::StatusOr<Value> Interpreter::EvalInner(const Expr& e, Env& env) {
         if (!part.expr) {
           out += part.literal;
         } else {
-          CG_ASSIGN_OR_RETURN(Value v, Eval(*part.expr, env));
+          LTLCG_ASSIGN_OR_RETURN(Value v, Eval(*part.expr, env));
           out += part.conversion == 'r' ? Repr(v, limits_.max_string_length)
                                         : Str(v, limits_.max_string_length);
         }
-        CG_RETURN_IF_ERROR(CheckStringSize(out.size(), e.line));
+        LTLCG_RETURN_IF_ERROR(CheckStringSize(out.size(), e.line));
       }
-      CG_RETURN_IF_ERROR(Charge(e.line, static_cast<std::int64_t>(out.size() / 16)));
+      LTLCG_RETURN_IF_ERROR(Charge(e.line, static_cast<std::int64_t>(out.size() / 16)));
       return out;
     }
     case ExprKind::kList:
@@ -753,7 +753,7 @@ absl::StatusOr<Value> Interpreter::EvalInner(const Expr& e, Env& env) {
       std::vector<Value> items;
       items.reserve(e.items.size());
       for (const auto& item : e.items) {
-        CG_ASSIGN_OR_RETURN(Value v, Eval(*item, env));
+        LTLCG_ASSIGN_OR_RETURN(Value v, Eval(*item, env));
         items.push_back(std::move(v));
       }
       ListObj* l = NewList(e.kind == ExprKind::kTuple);
@@ -763,7 +763,7 @@ absl::StatusOr<Value> Interpreter::EvalInner(const Expr& e, Env& env) {
     case ExprKind::kListComp:
       return EvalListComp(e, env);
     case ExprKind::kUnary: {
-      CG_ASSIGN_OR_RETURN(Value v, Eval(*e.a, env));
+      LTLCG_ASSIGN_OR_RETURN(Value v, Eval(*e.a, env));
       if (e.unary_op == UnaryOp::kNot) return !Truthy(v);
       std::int64_t x;
       if (!AsNumber(v, &x)) {
@@ -781,14 +781,14 @@ absl::StatusOr<Value> Interpreter::EvalInner(const Expr& e, Env& env) {
       return -x;
     }
     case ExprKind::kBinary: {
-      CG_ASSIGN_OR_RETURN(Value a, Eval(*e.a, env));
-      CG_ASSIGN_OR_RETURN(Value b, Eval(*e.b, env));
+      LTLCG_ASSIGN_OR_RETURN(Value a, Eval(*e.a, env));
+      LTLCG_ASSIGN_OR_RETURN(Value b, Eval(*e.b, env));
       return ApplyBinary(*this, e.binary_op, a, b, e.line);
     }
     case ExprKind::kBoolOp: {
       Value v;
       for (const auto& item : e.items) {
-        CG_ASSIGN_OR_RETURN(v, Eval(*item, env));
+        LTLCG_ASSIGN_OR_RETURN(v, Eval(*item, env));
         if (Truthy(v) != e.bool_and) return v;
       }
       return v;
@@ -796,23 +796,23 @@ absl::StatusOr<Value> Interpreter::EvalInner(const Expr& e, Env& env) {
     case ExprKind::kCompare:
       return EvalCompare(e, env);
     case ExprKind::kIfExp: {
-      CG_ASSIGN_OR_RETURN(Value test, Eval(*e.b, env));
+      LTLCG_ASSIGN_OR_RETURN(Value test, Eval(*e.b, env));
       return Eval(Truthy(test) ? *e.a : *e.c, env);
     }
     case ExprKind::kCall:
       return EvalCall(e, env);
     case ExprKind::kSubscript: {
-      CG_ASSIGN_OR_RETURN(Value c, Eval(*e.a, env));
-      CG_ASSIGN_OR_RETURN(Value i, Eval(*e.b, env));
+      LTLCG_ASSIGN_OR_RETURN(Value c, Eval(*e.a, env));
+      LTLCG_ASSIGN_OR_RETURN(Value i, Eval(*e.b, env));
       return GetItem(*this, c, i, e.line);
     }
     case ExprKind::kSlice: {
-      CG_ASSIGN_OR_RETURN(Value c, Eval(*e.a, env));
+      LTLCG_ASSIGN_OR_RETURN(Value c, Eval(*e.a, env));
       Value bounds[3];
       const Expr* exprs[3] = {e.b.get(), e.c.get(), e.d.get()};
       for (int k = 0; k < 3; ++k) {
         if (exprs[k]) {
-          CG_ASSIGN_OR_RETURN(bounds[k], Eval(*exprs[k], env));
+          LTLCG_ASSIGN_OR_RETURN(bounds[k], Eval(*exprs[k], env));
         }
       }
       return GetSlice(*this, c, &bounds[0], &bounds[1], &bounds[2], e.line);
@@ -826,10 +826,10 @@ absl::StatusOr<Value> Interpreter::EvalInner(const Expr& e, Env& env) {
 }
 
 absl::StatusOr<Value> Interpreter::EvalCompare(const Expr& e, Env& env) {
-  CG_ASSIGN_OR_RETURN(Value left, Eval(*e.items[0], env));
+  LTLCG_ASSIGN_OR_RETURN(Value left, Eval(*e.items[0], env));
   for (std::size_t i = 0; i < e.compare_ops.size(); ++i) {
-    CG_ASSIGN_OR_RETURN(Value right, Eval(*e.items[i + 1], env));
-    CG_ASSIGN_OR_RETURN(Value r, ApplyCompare(*this, e.compare_ops[i], left, right, e.line));
+    LTLCG_ASSIGN_OR_RETURN(Value right, Eval(*e.items[i + 1], env));
+    LTLCG_ASSIGN_OR_RETURN(Value r, ApplyCompare(*this, e.compare_ops[i], left, right, e.line));
     if (!std::get<bool>(r)) return false;
     left = std::move(right);
   }
@@ -840,23 +840,23 @@ absl::StatusOr<Value> Interpreter::EvalListComp(const Expr& e, Env& env) {
   Env scope;  // comprehension variables do not leak, as in Python 3
   scope.parent = &env;
   ListObj* out = NewList(false);
-  CG_RETURN_IF_ERROR(CompLoop(e, 0, scope, out));
+  LTLCG_RETURN_IF_ERROR(CompLoop(e, 0, scope, out));
   return out;
 }
 
 absl::Status Interpreter::CompLoop(const Expr& e, std::size_t gen, Env& scope, ListObj* out) {
   if (gen == e.generators.size()) {
-    CG_ASSIGN_OR_RETURN(Value v, Eval(*e.a, scope));
-    CG_RETURN_IF_ERROR(CheckListSize(out->items.size() + 1, e.line));
+    LTLCG_ASSIGN_OR_RETURN(Value v, Eval(*e.a, scope));
+    LTLCG_RETURN_IF_ERROR(CheckListSize(out->items.size() + 1, e.line));
     out->items.push_back(std::move(v));
     return absl::OkStatus();
   }
   const Comprehension& g = e.generators[gen];
-  CG_ASSIGN_OR_RETURN(Value iterable, Eval(*g.iter, scope));
+  LTLCG_ASSIGN_OR_RETURN(Value iterable, Eval(*g.iter, scope));
   auto one = [&](Value item) -> absl::Status {
-    CG_RETURN_IF_ERROR(Assign(*g.target, std::move(item), scope));
+    LTLCG_RETURN_IF_ERROR(Assign(*g.target, std::move(item), scope));
     for (const auto& cond : g.conditions) {
-      CG_ASSIGN_OR_RETURN(Value c, Eval(*cond, scope));
+      LTLCG_ASSIGN_OR_RETURN(Value c, Eval(*cond, scope));
       if (!Truthy(c)) return absl::OkStatus();
     }
     return CompLoop(e, gen + 1, scope, out);
@@ -864,18 +864,18 @@ absl::Status Interpreter::CompLoop(const Expr& e, std::size_t gen, Env& scope, L
   if (const auto* r = std::get_if<RangeValue>(&iterable)) {
     const RangeValue range = *r;
     for (std::int64_t i = 0, n = range.size(); i < n; ++i) {
-      CG_RETURN_IF_ERROR(Charge(e.line, 1));
-      CG_RETURN_IF_ERROR(one(range.at(i)));
+      LTLCG_RETURN_IF_ERROR(Charge(e.line, 1));
+      LTLCG_RETURN_IF_ERROR(one(range.at(i)));
     }
     return absl::OkStatus();
   }
-  CG_ASSIGN_OR_RETURN(std::vector<Value> items, Materialize(iterable, g.iter->line));
-  for (Value& item : items) CG_RETURN_IF_ERROR(one(std::move(item)));
+  LTLCG_ASSIGN_OR_RETURN(std::vector<Value> items, Materialize(iterable, g.iter->line));
+  for (Value& item : items) LTLCG_RETURN_IF_ERROR(one(std::move(item)));
   return absl::OkStatus();
 }
 
 absl::StatusOr<Value> Interpreter::EvalAttribute(const Expr& e, Env& env) {
-  CG_ASSIGN_OR_RETURN(Value receiver, Eval(*e.a, env));
+  LTLCG_ASSIGN_OR_RETURN(Value receiver, Eval(*e.a, env));
   if (std::optional<MethodId> m = FindMethod(receiver, e.text)) {
     BoundMethod bound;
     bound.id = *m;
@@ -901,25 +901,25 @@ absl::StatusOr<Value> Interpreter::EvalAttribute(const Expr& e, Env& env) {
 }
 
 absl::StatusOr<Value> Interpreter::EvalCall(const Expr& e, Env& env) {
-  CG_ASSIGN_OR_RETURN(Value callee, Eval(*e.a, env));
+  LTLCG_ASSIGN_OR_RETURN(Value callee, Eval(*e.a, env));
   CallArgs args;
   for (const auto& item : e.items) {
     if (item->kind == ExprKind::kStarred) {
-      CG_ASSIGN_OR_RETURN(Value seq, Eval(*item->a, env));
+      LTLCG_ASSIGN_OR_RETURN(Value seq, Eval(*item->a, env));
       if (!std::holds_alternative<ListObj*>(seq) && !std::holds_alternative<RangeValue>(seq) &&
           !std::holds_alternative<std::string>(seq)) {
         return PyError("TypeError", item->line,
                        Cat("argument after * must be an iterable, not ", TypeName(seq)));
       }
-      CG_ASSIGN_OR_RETURN(std::vector<Value> more, Materialize(seq, item->line));
+      LTLCG_ASSIGN_OR_RETURN(std::vector<Value> more, Materialize(seq, item->line));
       for (auto& v : more) args.positional.push_back(std::move(v));
     } else {
-      CG_ASSIGN_OR_RETURN(Value v, Eval(*item, env));
+      LTLCG_ASSIGN_OR_RETURN(Value v, Eval(*item, env));
       args.positional.push_back(std::move(v));
     }
   }
   for (const auto& k : e.keywords) {
-    CG_ASSIGN_OR_RETURN(Value v, Eval(*k.value, env));
+    LTLCG_ASSIGN_OR_RETURN(Value v, Eval(*k.value, env));
     args.keywords.emplace_back(k.name, std::move(v));
   }
   return Call(callee, std::move(args), e.line);

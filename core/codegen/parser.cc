@@ -6,7 +6,7 @@
 #include <optional>
 #include "core/codegen/errors.h"
 #include "core/codegen/lexer.h"
-#include "core/codegen/status_macros.h"
+#include "core/util/status_macros.h"
 
 namespace ltlcg::codegen {
 namespace {
@@ -57,14 +57,14 @@ class Parser {
       if (Peek().kind == TokenKind::kIndent) {
         return PyError("IndentationError", Peek().line, "unexpected indent");
       }
-      CG_RETURN_IF_ERROR(ParseStatement(module.body));
+      LTLCG_RETURN_IF_ERROR(ParseStatement(module.body));
     }
     return module;
   }
 
   // One expression filling a whole token stream (an f-string replacement field).
   absl::StatusOr<ExprPtr> ParseWholeExpression() {
-    CG_ASSIGN_OR_RETURN(ExprPtr e, ParseTestList());
+    LTLCG_ASSIGN_OR_RETURN(ExprPtr e, ParseTestList());
     if (Peek().kind != TokenKind::kEnd) return Unexpected("in f-string expression");
     return e;
   }
@@ -190,7 +190,7 @@ class Parser {
 
   absl::Status ParseSimpleStatements(Block& out) {
     while (true) {
-      CG_RETURN_IF_ERROR(ParseSmallStatement(out));
+      LTLCG_RETURN_IF_ERROR(ParseSmallStatement(out));
       if (!AcceptOp(";")) break;
       if (Peek().kind == TokenKind::kNewline) break;
     }
@@ -220,7 +220,7 @@ class Parser {
     if (AcceptKeyword("return")) {
       auto s = NewStmt(StmtKind::kReturn, line);
       if (StartsExpression()) {
-        CG_ASSIGN_OR_RETURN(s->value, ParseTestListStar());
+        LTLCG_ASSIGN_OR_RETURN(s->value, ParseTestListStar());
       }
       out.push_back(std::move(s));
       return absl::OkStatus();
@@ -228,14 +228,14 @@ class Parser {
     if (IsKeyword("from")) return ParseFromImport(out);
     if (IsKeyword("import")) return ParseImport(out);
 
-    CG_ASSIGN_OR_RETURN(ExprPtr first, ParseTestListStar());
+    LTLCG_ASSIGN_OR_RETURN(ExprPtr first, ParseTestListStar());
     if (IsOp("=")) {
       auto s = NewStmt(StmtKind::kAssign, line);
       ExprPtr value = std::move(first);
       while (AcceptOp("=")) {
-        CG_RETURN_IF_ERROR(CheckTarget(*value));
+        LTLCG_RETURN_IF_ERROR(CheckTarget(*value));
         s->targets.push_back(std::move(value));
-        CG_ASSIGN_OR_RETURN(value, ParseTestListStar());
+        LTLCG_ASSIGN_OR_RETURN(value, ParseTestListStar());
       }
       s->value = std::move(value);
       out.push_back(std::move(s));
@@ -255,7 +255,7 @@ class Parser {
       auto s = NewStmt(StmtKind::kAugAssign, line);
       s->binary_op = bin;
       s->target = std::move(first);
-      CG_ASSIGN_OR_RETURN(s->value, ParseTestList());
+      LTLCG_ASSIGN_OR_RETURN(s->value, ParseTestList());
       out.push_back(std::move(s));
       return absl::OkStatus();
     }
@@ -264,14 +264,14 @@ class Parser {
       if (first->kind != ExprKind::kName) {
         return PyError("SyntaxError", line, "only single names can be annotated");
       }
-      CG_ASSIGN_OR_RETURN(ExprPtr annotation, ParseTest());
+      LTLCG_ASSIGN_OR_RETURN(ExprPtr annotation, ParseTest());
       if (!AcceptOp("=")) {
         out.push_back(NewStmt(StmtKind::kPass, line));
         return absl::OkStatus();
       }
       auto s = NewStmt(StmtKind::kAssign, line);
       s->targets.push_back(std::move(first));
-      CG_ASSIGN_OR_RETURN(s->value, ParseTestListStar());
+      LTLCG_ASSIGN_OR_RETURN(s->value, ParseTestListStar());
       out.push_back(std::move(s));
       return absl::OkStatus();
     }
@@ -290,7 +290,7 @@ class Parser {
         return absl::OkStatus();
       case ExprKind::kTuple:
       case ExprKind::kList:
-        for (const auto& item : e.items) CG_RETURN_IF_ERROR(CheckTarget(*item));
+        for (const auto& item : e.items) LTLCG_RETURN_IF_ERROR(CheckTarget(*item));
         return absl::OkStatus();
       case ExprKind::kSlice:
         return PyError("SyntaxError", e.line, "assignment to a slice is not supported");
@@ -322,9 +322,9 @@ class Parser {
   }
 
   absl::StatusOr<std::string> DottedName() {
-    CG_ASSIGN_OR_RETURN(std::string name, ExpectName("a module name"));
+    LTLCG_ASSIGN_OR_RETURN(std::string name, ExpectName("a module name"));
     while (AcceptOp(".")) {
-      CG_ASSIGN_OR_RETURN(std::string part, ExpectName("a module name"));
+      LTLCG_ASSIGN_OR_RETURN(std::string part, ExpectName("a module name"));
       Append(&name, ".", part);
     }
     return name;
@@ -334,7 +334,7 @@ class Parser {
     auto s = NewStmt(StmtKind::kImportFrom, Peek().line);
     ++pos_;  // from
     if (IsOp(".")) return PyError("SyntaxError", s->line, "relative imports are not supported");
-    CG_ASSIGN_OR_RETURN(s->name, DottedName());
+    LTLCG_ASSIGN_OR_RETURN(s->name, DottedName());
     if (!AcceptKeyword("import")) {
       return PyError("SyntaxError", Peek().line, "expected 'import'", DescribeFound());
     }
@@ -345,14 +345,14 @@ class Parser {
       do {
         if (parenthesized && IsOp(")")) break;
         ImportName n;
-        CG_ASSIGN_OR_RETURN(n.name, ExpectName("a name to import"));
+        LTLCG_ASSIGN_OR_RETURN(n.name, ExpectName("a name to import"));
         n.alias = n.name;
         if (AcceptKeyword("as")) {
-          CG_ASSIGN_OR_RETURN(n.alias, ExpectName("a name after 'as'"));
+          LTLCG_ASSIGN_OR_RETURN(n.alias, ExpectName("a name after 'as'"));
         }
         s->names.push_back(std::move(n));
       } while (AcceptOp(","));
-      if (parenthesized) CG_RETURN_IF_ERROR(ExpectOp(")"));
+      if (parenthesized) LTLCG_RETURN_IF_ERROR(ExpectOp(")"));
     }
     out.push_back(std::move(s));
     return absl::OkStatus();
@@ -361,16 +361,16 @@ class Parser {
   absl::Status ParseImport(Block& out) {
     auto s = NewStmt(StmtKind::kImport, Peek().line);
     ++pos_;  // import
-    CG_ASSIGN_OR_RETURN(s->name, DottedName());
-    if (AcceptKeyword("as")) CG_RETURN_IF_ERROR(ExpectName("a name after 'as'").status());
-    while (AcceptOp(",")) CG_RETURN_IF_ERROR(DottedName().status());
+    LTLCG_ASSIGN_OR_RETURN(s->name, DottedName());
+    if (AcceptKeyword("as")) LTLCG_RETURN_IF_ERROR(ExpectName("a name after 'as'").status());
+    while (AcceptOp(",")) LTLCG_RETURN_IF_ERROR(DottedName().status());
     out.push_back(std::move(s));
     return absl::OkStatus();
   }
 
   // `:` then either statements on the same line or NEWLINE INDENT statements DEDENT.
   absl::Status ParseBlock(Block& out, std::string_view owner, int owner_line) {
-    CG_RETURN_IF_ERROR(ExpectOp(":"));
+    LTLCG_RETURN_IF_ERROR(ExpectOp(":"));
     if (Peek().kind != TokenKind::kNewline) return ParseSimpleStatements(out);
     ++pos_;
     if (Peek().kind != TokenKind::kIndent) {
@@ -378,7 +378,7 @@ class Parser {
                      Cat("expected an indented block after ", owner, " on line ", owner_line));
     }
     ++pos_;
-    CG_RETURN_IF_ERROR(Enter());
+    LTLCG_RETURN_IF_ERROR(Enter());
     while (Peek().kind != TokenKind::kDedent && Peek().kind != TokenKind::kEnd) {
       if (Peek().kind == TokenKind::kNewline) {
         ++pos_;
@@ -387,7 +387,7 @@ class Parser {
       if (Peek().kind == TokenKind::kIndent) {
         return PyError("IndentationError", Peek().line, "unexpected indent");
       }
-      CG_RETURN_IF_ERROR(ParseStatement(out));
+      LTLCG_RETURN_IF_ERROR(ParseStatement(out));
     }
     Leave();
     if (Peek().kind == TokenKind::kDedent) ++pos_;
@@ -397,8 +397,8 @@ class Parser {
   absl::Status ParseDef(Block& out) {
     auto s = NewStmt(StmtKind::kDef, Peek().line);
     ++pos_;  // def
-    CG_ASSIGN_OR_RETURN(s->name, ExpectName("a function name"));
-    CG_RETURN_IF_ERROR(ExpectOp("("));
+    LTLCG_ASSIGN_OR_RETURN(s->name, ExpectName("a function name"));
+    LTLCG_RETURN_IF_ERROR(ExpectOp("("));
     std::set<std::string> seen;
     while (!IsOp(")")) {
       if (IsOp("*") || IsOp("**")) {
@@ -408,14 +408,14 @@ class Parser {
         ++pos_;
       } else {
         Param p;
-        CG_ASSIGN_OR_RETURN(p.name, ExpectName("a parameter name"));
+        LTLCG_ASSIGN_OR_RETURN(p.name, ExpectName("a parameter name"));
         if (!seen.insert(p.name).second) {
           return PyError("SyntaxError", s->line,
                          Cat("duplicate argument '", p.name, "' in function definition"));
         }
-        if (AcceptOp(":")) CG_RETURN_IF_ERROR(ParseTest().status());  // annotation: ignored
+        if (AcceptOp(":")) LTLCG_RETURN_IF_ERROR(ParseTest().status());  // annotation: ignored
         if (AcceptOp("=")) {
-          CG_ASSIGN_OR_RETURN(p.default_value, ParseTest());
+          LTLCG_ASSIGN_OR_RETURN(p.default_value, ParseTest());
         } else if (!s->params.empty() && s->params.back().default_value) {
           return PyError("SyntaxError", s->line, "non-default argument follows default argument");
         }
@@ -423,9 +423,9 @@ class Parser {
       }
       if (!AcceptOp(",")) break;
     }
-    CG_RETURN_IF_ERROR(ExpectOp(")"));
-    if (AcceptOp("->")) CG_RETURN_IF_ERROR(ParseTest().status());  // return annotation
-    CG_RETURN_IF_ERROR(ParseBlock(s->body, "function definition", s->line));
+    LTLCG_RETURN_IF_ERROR(ExpectOp(")"));
+    if (AcceptOp("->")) LTLCG_RETURN_IF_ERROR(ParseTest().status());  // return annotation
+    LTLCG_RETURN_IF_ERROR(ParseBlock(s->body, "function definition", s->line));
     out.push_back(std::move(s));
     return absl::OkStatus();
   }
@@ -434,16 +434,16 @@ class Parser {
     auto s = NewStmt(StmtKind::kIf, Peek().line);
     std::string owner = Cat("'", Peek().text, "' statement");
     ++pos_;  // if / elif
-    CG_ASSIGN_OR_RETURN(s->test, ParseNamedTest());
-    CG_RETURN_IF_ERROR(ParseBlock(s->body, owner, s->line));
+    LTLCG_ASSIGN_OR_RETURN(s->test, ParseNamedTest());
+    LTLCG_RETURN_IF_ERROR(ParseBlock(s->body, owner, s->line));
     if (IsKeyword("elif")) {
-      CG_RETURN_IF_ERROR(Enter());
-      CG_RETURN_IF_ERROR(ParseIf(s->orelse));
+      LTLCG_RETURN_IF_ERROR(Enter());
+      LTLCG_RETURN_IF_ERROR(ParseIf(s->orelse));
       Leave();
     } else if (IsKeyword("else")) {
       int line = Peek().line;
       ++pos_;
-      CG_RETURN_IF_ERROR(ParseBlock(s->orelse, "'else' statement", line));
+      LTLCG_RETURN_IF_ERROR(ParseBlock(s->orelse, "'else' statement", line));
     }
     out.push_back(std::move(s));
     return absl::OkStatus();
@@ -452,13 +452,13 @@ class Parser {
   absl::Status ParseFor(Block& out) {
     auto s = NewStmt(StmtKind::kFor, Peek().line);
     ++pos_;  // for
-    CG_ASSIGN_OR_RETURN(s->target, ParseTargetList());
-    CG_RETURN_IF_ERROR(CheckTarget(*s->target));
+    LTLCG_ASSIGN_OR_RETURN(s->target, ParseTargetList());
+    LTLCG_RETURN_IF_ERROR(CheckTarget(*s->target));
     if (!AcceptKeyword("in")) {
       return PyError("SyntaxError", Peek().line, "expected 'in'", DescribeFound());
     }
-    CG_ASSIGN_OR_RETURN(s->value, ParseTestList());
-    CG_RETURN_IF_ERROR(ParseBlock(s->body, "'for' statement", s->line));
+    LTLCG_ASSIGN_OR_RETURN(s->value, ParseTestList());
+    LTLCG_RETURN_IF_ERROR(ParseBlock(s->body, "'for' statement", s->line));
     if (IsKeyword("else")) {
       return PyError("SyntaxError", Peek().line, "'for ... else' is not supported");
     }
@@ -497,20 +497,20 @@ class Parser {
       }
       return targets ? ParseBitOr() : ParseTest();
     };
-    CG_ASSIGN_OR_RETURN(ExprPtr first, item());
+    LTLCG_ASSIGN_OR_RETURN(ExprPtr first, item());
     if (!IsOp(",")) return first;
     auto tuple = NewExpr(ExprKind::kTuple, line);
     tuple->items.push_back(std::move(first));
     while (AcceptOp(",")) {
       if (!StartsExpression()) break;
-      CG_ASSIGN_OR_RETURN(ExprPtr next, item());
+      LTLCG_ASSIGN_OR_RETURN(ExprPtr next, item());
       tuple->items.push_back(std::move(next));
     }
     return Finish(std::move(tuple));
   }
 
   absl::StatusOr<ExprPtr> ParseNamedTest() {
-    CG_ASSIGN_OR_RETURN(ExprPtr e, ParseTest());
+    LTLCG_ASSIGN_OR_RETURN(ExprPtr e, ParseTest());
     if (IsOp(":=")) return PyError("SyntaxError", Peek().line, "':=' is not supported");
     return e;
   }
@@ -524,20 +524,20 @@ class Parser {
       return PyError("SyntaxError", Peek().line,
                      Cat("'", Peek().text, "' is not supported in this sandbox"));
     }
-    CG_RETURN_IF_ERROR(Enter());
-    CG_ASSIGN_OR_RETURN(ExprPtr e, ParseOr());
+    LTLCG_RETURN_IF_ERROR(Enter());
+    LTLCG_ASSIGN_OR_RETURN(ExprPtr e, ParseOr());
     if (IsKeyword("if")) {
       const int line = Peek().line;
       ++pos_;
       auto cond = NewExpr(ExprKind::kIfExp, line);
-      CG_ASSIGN_OR_RETURN(cond->b, ParseOr());
+      LTLCG_ASSIGN_OR_RETURN(cond->b, ParseOr());
       if (!AcceptKeyword("else")) {
         return PyError("SyntaxError", Peek().line, "expected 'else' after 'if' expression",
                        DescribeFound());
       }
-      CG_ASSIGN_OR_RETURN(cond->c, ParseTest());
+      LTLCG_ASSIGN_OR_RETURN(cond->c, ParseTest());
       cond->a = std::move(e);
-      CG_ASSIGN_OR_RETURN(e, Finish(std::move(cond)));
+      LTLCG_ASSIGN_OR_RETURN(e, Finish(std::move(cond)));
     }
     Leave();
     return e;
@@ -546,14 +546,14 @@ class Parser {
   absl::StatusOr<ExprPtr> ParseOr() { return ParseBoolOp(false); }
 
   absl::StatusOr<ExprPtr> ParseBoolOp(bool is_and) {
-    CG_ASSIGN_OR_RETURN(ExprPtr first, is_and ? ParseNot() : ParseBoolOp(true));
+    LTLCG_ASSIGN_OR_RETURN(ExprPtr first, is_and ? ParseNot() : ParseBoolOp(true));
     std::string_view kw = is_and ? "and" : "or";
     if (!IsKeyword(kw)) return first;
     auto op = NewExpr(ExprKind::kBoolOp, first->line);
     op->bool_and = is_and;
     op->items.push_back(std::move(first));
     while (AcceptKeyword(kw)) {
-      CG_ASSIGN_OR_RETURN(ExprPtr next, is_and ? ParseNot() : ParseBoolOp(true));
+      LTLCG_ASSIGN_OR_RETURN(ExprPtr next, is_and ? ParseNot() : ParseBoolOp(true));
       op->items.push_back(std::move(next));
     }
     return Finish(std::move(op));
@@ -563,10 +563,10 @@ class Parser {
     if (!IsKeyword("not")) return ParseComparison();
     const int line = Peek().line;
     ++pos_;
-    CG_RETURN_IF_ERROR(Enter());
+    LTLCG_RETURN_IF_ERROR(Enter());
     auto e = NewExpr(ExprKind::kUnary, line);
     e->unary_op = UnaryOp::kNot;
-    CG_ASSIGN_OR_RETURN(e->a, ParseNot());
+    LTLCG_ASSIGN_OR_RETURN(e->a, ParseNot());
     Leave();
     return Finish(std::move(e));
   }
@@ -588,14 +588,14 @@ class Parser {
   }
 
   absl::StatusOr<ExprPtr> ParseComparison() {
-    CG_ASSIGN_OR_RETURN(ExprPtr first, ParseBitOr());
+    LTLCG_ASSIGN_OR_RETURN(ExprPtr first, ParseBitOr());
     std::optional<CompareOp> op = AcceptCompareOp();
     if (!op) return first;
     auto cmp = NewExpr(ExprKind::kCompare, first->line);
     cmp->items.push_back(std::move(first));
     while (op) {
       cmp->compare_ops.push_back(*op);
-      CG_ASSIGN_OR_RETURN(ExprPtr next, ParseBitOr());
+      LTLCG_ASSIGN_OR_RETURN(ExprPtr next, ParseBitOr());
       cmp->items.push_back(std::move(next));
       op = AcceptCompareOp();
     }
@@ -625,7 +625,7 @@ class Parser {
 
   absl::StatusOr<ExprPtr> ParseLevel(std::size_t level) {
     if (level == Levels().size()) return ParseFactor();
-    CG_ASSIGN_OR_RETURN(ExprPtr left, ParseLevel(level + 1));
+    LTLCG_ASSIGN_OR_RETURN(ExprPtr left, ParseLevel(level + 1));
     while (true) {
       if (Peek().kind != TokenKind::kOp) return left;
       const BinaryOp* found = nullptr;
@@ -638,8 +638,8 @@ class Parser {
       auto e = NewExpr(ExprKind::kBinary, line);
       e->binary_op = *found;
       e->a = std::move(left);
-      CG_ASSIGN_OR_RETURN(e->b, ParseLevel(level + 1));
-      CG_ASSIGN_OR_RETURN(left, Finish(std::move(e)));
+      LTLCG_ASSIGN_OR_RETURN(e->b, ParseLevel(level + 1));
+      LTLCG_ASSIGN_OR_RETURN(left, Finish(std::move(e)));
     }
   }
 
@@ -651,42 +651,42 @@ class Parser {
     if (!op) return ParsePower();
     const int line = Peek().line;
     ++pos_;
-    CG_RETURN_IF_ERROR(Enter());
+    LTLCG_RETURN_IF_ERROR(Enter());
     auto e = NewExpr(ExprKind::kUnary, line);
     e->unary_op = *op;
-    CG_ASSIGN_OR_RETURN(e->a, ParseFactor());
+    LTLCG_ASSIGN_OR_RETURN(e->a, ParseFactor());
     Leave();
     return Finish(std::move(e));
   }
 
   absl::StatusOr<ExprPtr> ParsePower() {
-    CG_ASSIGN_OR_RETURN(ExprPtr base, ParsePrimary());
+    LTLCG_ASSIGN_OR_RETURN(ExprPtr base, ParsePrimary());
     if (!IsOp("**")) return base;
     const int line = Peek().line;
     ++pos_;
-    CG_RETURN_IF_ERROR(Enter());
+    LTLCG_RETURN_IF_ERROR(Enter());
     auto e = NewExpr(ExprKind::kBinary, line);
     e->binary_op = BinaryOp::kPow;
     e->a = std::move(base);
-    CG_ASSIGN_OR_RETURN(e->b, ParseFactor());
+    LTLCG_ASSIGN_OR_RETURN(e->b, ParseFactor());
     Leave();
     return Finish(std::move(e));
   }
 
   absl::StatusOr<ExprPtr> ParsePrimary() {
-    CG_ASSIGN_OR_RETURN(ExprPtr e, ParseAtom());
+    LTLCG_ASSIGN_OR_RETURN(ExprPtr e, ParseAtom());
     while (true) {
       if (IsOp("(")) {
-        CG_ASSIGN_OR_RETURN(e, ParseCall(std::move(e)));
+        LTLCG_ASSIGN_OR_RETURN(e, ParseCall(std::move(e)));
       } else if (IsOp("[")) {
-        CG_ASSIGN_OR_RETURN(e, ParseSubscript(std::move(e)));
+        LTLCG_ASSIGN_OR_RETURN(e, ParseSubscript(std::move(e)));
       } else if (IsOp(".")) {
         const int line = Peek().line;
         ++pos_;
         auto attr = NewExpr(ExprKind::kAttribute, line);
-        CG_ASSIGN_OR_RETURN(attr->text, ExpectName("an attribute name after '.'"));
+        LTLCG_ASSIGN_OR_RETURN(attr->text, ExpectName("an attribute name after '.'"));
         attr->a = std::move(e);
-        CG_ASSIGN_OR_RETURN(e, Finish(std::move(attr)));
+        LTLCG_ASSIGN_OR_RETURN(e, Finish(std::move(attr)));
       } else {
         return e;
       }
@@ -696,7 +696,7 @@ class Parser {
   absl::StatusOr<ExprPtr> ParseCall(ExprPtr callee) {
     auto call = NewExpr(ExprKind::kCall, callee->line);
     ++pos_;  // (
-    CG_RETURN_IF_ERROR(Enter());
+    LTLCG_RETURN_IF_ERROR(Enter());
     call->a = std::move(callee);
     while (!IsOp(")")) {
       if (IsOp("**")) {
@@ -705,8 +705,8 @@ class Parser {
       if (IsOp("*")) {
         auto star = NewExpr(ExprKind::kStarred, Peek().line);
         ++pos_;
-        CG_ASSIGN_OR_RETURN(star->a, ParseTest());
-        CG_ASSIGN_OR_RETURN(star, Finish(std::move(star)));
+        LTLCG_ASSIGN_OR_RETURN(star->a, ParseTest());
+        LTLCG_ASSIGN_OR_RETURN(star, Finish(std::move(star)));
         call->items.push_back(std::move(star));
       } else if (Peek().kind == TokenKind::kName && IsOp("=", 1) && !Peek().keyword) {
         Keyword k;
@@ -717,25 +717,25 @@ class Parser {
             return PyError("SyntaxError", Peek().line, Cat("keyword argument repeated: ", k.name));
           }
         }
-        CG_ASSIGN_OR_RETURN(k.value, ParseTest());
+        LTLCG_ASSIGN_OR_RETURN(k.value, ParseTest());
         call->keywords.push_back(std::move(k));
       } else {
         if (!call->keywords.empty()) {
           return PyError("SyntaxError", Peek().line,
                          "positional argument follows keyword argument");
         }
-        CG_ASSIGN_OR_RETURN(ExprPtr arg, ParseTest());
+        LTLCG_ASSIGN_OR_RETURN(ExprPtr arg, ParseTest());
         if (IsKeyword("for")) {  // f(x for x in xs): a generator, evaluated as a list
           if (!call->items.empty()) {
             return PyError("SyntaxError", arg->line, "generator expression must be parenthesized");
           }
-          CG_ASSIGN_OR_RETURN(arg, ParseComprehension(std::move(arg)));
+          LTLCG_ASSIGN_OR_RETURN(arg, ParseComprehension(std::move(arg)));
         }
         call->items.push_back(std::move(arg));
       }
       if (!AcceptOp(",")) break;
     }
-    CG_RETURN_IF_ERROR(ExpectOp(")"));
+    LTLCG_RETURN_IF_ERROR(ExpectOp(")"));
     Leave();
     return Finish(std::move(call));
   }
@@ -743,18 +743,18 @@ class Parser {
   absl::StatusOr<ExprPtr> ParseSubscript(ExprPtr container) {
     const int line = Peek().line;
     ++pos_;  // [
-    CG_RETURN_IF_ERROR(Enter());
+    LTLCG_RETURN_IF_ERROR(Enter());
     ExprPtr lower, upper, step;
     if (!IsOp(":")) {
-      CG_ASSIGN_OR_RETURN(lower, ParseTest());
+      LTLCG_ASSIGN_OR_RETURN(lower, ParseTest());
     }
     ExprPtr result;
     if (AcceptOp(":")) {
       if (!IsOp(":") && !IsOp("]")) {
-        CG_ASSIGN_OR_RETURN(upper, ParseTest());
+        LTLCG_ASSIGN_OR_RETURN(upper, ParseTest());
       }
       if (AcceptOp(":") && !IsOp("]")) {
-        CG_ASSIGN_OR_RETURN(step, ParseTest());
+        LTLCG_ASSIGN_OR_RETURN(step, ParseTest());
       }
       result = NewExpr(ExprKind::kSlice, line);
       result->b = std::move(lower);
@@ -767,7 +767,7 @@ class Parser {
       result = NewExpr(ExprKind::kSubscript, line);
       result->b = std::move(lower);
     }
-    CG_RETURN_IF_ERROR(ExpectOp("]"));
+    LTLCG_RETURN_IF_ERROR(ExpectOp("]"));
     Leave();
     result->a = std::move(container);
     return Finish(std::move(result));
@@ -779,14 +779,14 @@ class Parser {
     comp->a = std::move(element);
     while (AcceptKeyword("for")) {
       Comprehension g;
-      CG_ASSIGN_OR_RETURN(g.target, ParseTargetList());
-      CG_RETURN_IF_ERROR(CheckTarget(*g.target));
+      LTLCG_ASSIGN_OR_RETURN(g.target, ParseTargetList());
+      LTLCG_RETURN_IF_ERROR(CheckTarget(*g.target));
       if (!AcceptKeyword("in")) {
         return PyError("SyntaxError", Peek().line, "expected 'in'", DescribeFound());
       }
-      CG_ASSIGN_OR_RETURN(g.iter, ParseOr());
+      LTLCG_ASSIGN_OR_RETURN(g.iter, ParseOr());
       while (AcceptKeyword("if")) {
-        CG_ASSIGN_OR_RETURN(ExprPtr cond, ParseOr());
+        LTLCG_ASSIGN_OR_RETURN(ExprPtr cond, ParseOr());
         g.conditions.push_back(std::move(cond));
       }
       comp->generators.push_back(std::move(g));
@@ -848,17 +848,17 @@ class Parser {
     const int line = Peek().line;
     const std::string_view close = is_list ? "]" : ")";
     ++pos_;
-    CG_RETURN_IF_ERROR(Enter());
+    LTLCG_RETURN_IF_ERROR(Enter());
     auto seq = NewExpr(is_list ? ExprKind::kList : ExprKind::kTuple, line);
     bool comma = false;
     while (!IsOp(close)) {
       if (IsOp("*")) {
         return PyError("SyntaxError", Peek().line, "starred expressions are not supported here");
       }
-      CG_ASSIGN_OR_RETURN(ExprPtr item, ParseTest());
+      LTLCG_ASSIGN_OR_RETURN(ExprPtr item, ParseTest());
       if (seq->items.empty() && IsKeyword("for")) {
-        CG_ASSIGN_OR_RETURN(item, ParseComprehension(std::move(item)));
-        CG_RETURN_IF_ERROR(ExpectOp(close));
+        LTLCG_ASSIGN_OR_RETURN(item, ParseComprehension(std::move(item)));
+        LTLCG_RETURN_IF_ERROR(ExpectOp(close));
         Leave();
         return item;
       }
@@ -866,7 +866,7 @@ class Parser {
       if (!AcceptOp(",")) break;
       comma = true;
     }
-    CG_RETURN_IF_ERROR(ExpectOp(close));
+    LTLCG_RETURN_IF_ERROR(ExpectOp(close));
     Leave();
     if (!is_list && seq->items.size() == 1 && !comma) return std::move(seq->items[0]);
     return Finish(std::move(seq));
@@ -894,7 +894,7 @@ class Parser {
         continue;
       }
       any_f = true;
-      CG_RETURN_IF_ERROR(SplitFString(t, parts));
+      LTLCG_RETURN_IF_ERROR(SplitFString(t, parts));
     }
     if (!any_f) {
       auto e = NewExpr(ExprKind::kStr, line);
@@ -915,7 +915,7 @@ class Parser {
       if (t.raw) {
         p.literal = std::move(literal);
       } else {
-        CG_ASSIGN_OR_RETURN(p.literal, DecodeEscapes(literal, t.line));
+        LTLCG_ASSIGN_OR_RETURN(p.literal, DecodeEscapes(literal, t.line));
       }
       literal.clear();
       parts.push_back(std::move(p));
@@ -992,11 +992,11 @@ class Parser {
       if (j >= body.size() || body[j] != '}') {
         return PyError("SyntaxError", t.line, "f-string: expecting '}'");
       }
-      CG_RETURN_IF_ERROR(flush());
-      CG_ASSIGN_OR_RETURN(std::vector<Token> tokens,
-                          Tokenize(source, limits_, t.line, /*expression_only=*/true));
+      LTLCG_RETURN_IF_ERROR(flush());
+      LTLCG_ASSIGN_OR_RETURN(std::vector<Token> tokens,
+                             Tokenize(source, limits_, t.line, /*expression_only=*/true));
       Parser sub(std::move(tokens), limits_, depth_ + 1);
-      CG_ASSIGN_OR_RETURN(field.expr, sub.ParseWholeExpression());
+      LTLCG_ASSIGN_OR_RETURN(field.expr, sub.ParseWholeExpression());
       parts.push_back(std::move(field));
       i = j + 1;
     }
@@ -1012,7 +1012,7 @@ class Parser {
 }  // namespace
 
 absl::StatusOr<Module> ParseModule(std::string_view code, const SandboxLimits& limits) {
-  CG_ASSIGN_OR_RETURN(std::vector<Token> tokens, Tokenize(code, limits));
+  LTLCG_ASSIGN_OR_RETURN(std::vector<Token> tokens, Tokenize(code, limits));
   return Parser(std::move(tokens), limits, 0).ParseFile();
 }
 

@@ -4,7 +4,7 @@
 #include "core/codegen/extract.h"
 #include "core/codegen/interpreter.h"
 #include "core/codegen/parser.h"
-#include "core/codegen/status_macros.h"
+#include "core/util/status_macros.h"
 
 namespace ltlcg::codegen {
 namespace {
@@ -34,15 +34,15 @@ absl::StatusOr<ltl::Formula> RunCode(std::string_view code, const SandboxLimits&
     return LimitError("MemoryError", 0,
                       Cat("the code is longer than ", limits.max_code_bytes, " bytes"));
   }
-  CG_ASSIGN_OR_RETURN(Module module, ParseModule(code, limits));
+  LTLCG_ASSIGN_OR_RETURN(Module module, ParseModule(code, limits));
   Interpreter interpreter(limits);
-  CG_RETURN_IF_ERROR(interpreter.Run(module));
+  LTLCG_RETURN_IF_ERROR(interpreter.Run(module));
   const Value* question = interpreter.Global("question");
   if (question == nullptr || !std::holds_alternative<FunctionObj*>(*question)) {
     return absl::InvalidArgumentError(std::string(kNoQuestion));
   }
   const int line = std::get<FunctionObj*>(*question)->def->line;
-  CG_ASSIGN_OR_RETURN(Value result, interpreter.Call(*question, CallArgs{}, line));
+  LTLCG_ASSIGN_OR_RETURN(Value result, interpreter.Call(*question, CallArgs{}, line));
   if (const auto* f = std::get_if<ltl::Formula>(&result)) return *f;
   return WrongResult(result);
 }
@@ -54,8 +54,8 @@ absl::StatusOr<CodegenOutput> RunGeneratedCode(std::string_view llm_reply,
                       Cat("the reply is longer than ", limits.max_reply_bytes, " bytes"));
   }
   CodegenOutput out;
-  CG_ASSIGN_OR_RETURN(out.code, ExtractCode(llm_reply));
-  CG_ASSIGN_OR_RETURN(out.formula, RunCode(out.code, limits));
+  LTLCG_ASSIGN_OR_RETURN(out.code, ExtractCode(llm_reply));
+  LTLCG_ASSIGN_OR_RETURN(out.formula, RunCode(out.code, limits));
   return out;
 }
 

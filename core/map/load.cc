@@ -11,7 +11,7 @@
 #include "absl/strings/str_cat.h"
 #include "core/map/map_json.h"
 #include "core/map/ros_map.h"
-#include "core/map/status_macros.h"
+#include "core/util/status_macros.h"
 
 namespace ltlcg::map {
 
@@ -47,7 +47,7 @@ absl::StatusOr<SemanticGrid> LoadMapFile(const std::string& path,
   const std::string lower = absl::AsciiStrToLower(path);
   if (absl::EndsWith(lower, ".json")) {
     // A JSON cell costs at least two bytes ("0,"), so the cell limit bounds the file size.
-    LTLCG_MAP_ASSIGN_OR_RETURN(
+    LTLCG_ASSIGN_OR_RETURN(
         std::string bytes,
         ReadFileBytes(path, std::min<std::int64_t>(options.limits.max_cells * 16 + (1 << 20),
                                                    std::int64_t{1} << 32)));

@@ -12,7 +12,7 @@
 #include "absl/status/status.h"
 #include "absl/strings/ascii.h"
 #include "absl/strings/str_cat.h"
-#include "core/map/status_macros.h"
+#include "core/util/status_macros.h"
 #include "nlohmann/json.hpp"
 
 namespace ltlcg::map {
@@ -228,14 +228,14 @@ absl::StatusOr<ParsedDocument> ParseDocument(std::string_view text) {
 }  // namespace
 
 absl::StatusOr<SemanticGrid> ParseMapJson(std::string_view text, const MapLimits& limits) {
-  LTLCG_MAP_ASSIGN_OR_RETURN(ParsedDocument parsed, ParseDocument(text));
+  LTLCG_ASSIGN_OR_RETURN(ParsedDocument parsed, ParseDocument(text));
   const Json& doc = parsed.doc;
   if (!doc.is_object()) {
     return absl::InvalidArgumentError(
         absl::StrCat("map JSON: expected an object at the top level, got ", TypeName(doc)));
   }
 
-  LTLCG_MAP_ASSIGN_OR_RETURN(auto resolution, GetNumber(doc, "resolution", ""));
+  LTLCG_ASSIGN_OR_RETURN(auto resolution, GetNumber(doc, "resolution", ""));
   if (!std::isfinite(resolution) || resolution <= 0) {
     return FieldError("resolution", absl::StrCat("must be finite and positive, got ", resolution));
   }
@@ -244,13 +244,13 @@ absl::StatusOr<SemanticGrid> ParseMapJson(std::string_view text, const MapLimits
     if (!it->is_object()) {
       return FieldError("origin", absl::StrCat("expected an object, got ", TypeName(*it)));
     }
-    LTLCG_MAP_ASSIGN_OR_RETURN(auto ox, GetNumber(*it, "x", "origin."));
-    LTLCG_MAP_ASSIGN_OR_RETURN(auto oy, GetNumber(*it, "y", "origin."));
+    LTLCG_ASSIGN_OR_RETURN(auto ox, GetNumber(*it, "x", "origin."));
+    LTLCG_ASSIGN_OR_RETURN(auto oy, GetNumber(*it, "y", "origin."));
     origin_x = ox;
     origin_y = oy;
   }
-  LTLCG_MAP_ASSIGN_OR_RETURN(auto width, GetInt(doc, "width", "", 1, kInt32Max));
-  LTLCG_MAP_ASSIGN_OR_RETURN(auto height, GetInt(doc, "height", "", 1, kInt32Max));
+  LTLCG_ASSIGN_OR_RETURN(auto width, GetInt(doc, "width", "", 1, kInt32Max));
+  LTLCG_ASSIGN_OR_RETURN(auto height, GetInt(doc, "height", "", 1, kInt32Max));
   if (width * height > limits.max_cells) {
     return absl::ResourceExhaustedError(absl::StrCat("map JSON: ", width, " x ", height, " = ",
                                                      width * height, " cells, over the limit of ",
@@ -277,8 +277,8 @@ absl::StatusOr<SemanticGrid> ParseMapJson(std::string_view text, const MapLimits
                         absl::StrCat("expected an object, got ", TypeName(c)));
     }
     SemanticClass sc;
-    LTLCG_MAP_ASSIGN_OR_RETURN(auto id, GetInt(c, "id", where, kInt32Min, kInt32Max));
-    LTLCG_MAP_ASSIGN_OR_RETURN(auto name, GetString(c, "name", where));
+    LTLCG_ASSIGN_OR_RETURN(auto id, GetInt(c, "id", where, kInt32Min, kInt32Max));
+    LTLCG_ASSIGN_OR_RETURN(auto name, GetString(c, "name", where));
     sc.id = static_cast<std::int32_t>(id);
     sc.name = std::move(name);
     if (auto t = c.find("traversable"); t != c.end()) {
@@ -290,7 +290,7 @@ absl::StatusOr<SemanticGrid> ParseMapJson(std::string_view text, const MapLimits
     } else {
       sc.traversable = absl::AsciiStrToLower(sc.name) == "free";
     }
-    LTLCG_MAP_ASSIGN_OR_RETURN(auto radius, GetRadius(c, where, default_radius));
+    LTLCG_ASSIGN_OR_RETURN(auto radius, GetRadius(c, where, default_radius));
     sc.radius = radius;
     classes.push_back(std::move(sc));
   }
@@ -325,9 +325,9 @@ absl::StatusOr<SemanticGrid> ParseMapJson(std::string_view text, const MapLimits
                           absl::StrCat("expected an object, got ", TypeName(o)));
       }
       ObjectInstance obj;
-      LTLCG_MAP_ASSIGN_OR_RETURN(auto name, GetString(o, "name", where));
+      LTLCG_ASSIGN_OR_RETURN(auto name, GetString(o, "name", where));
       obj.name = std::move(name);
-      LTLCG_MAP_ASSIGN_OR_RETURN(auto radius, GetRadius(o, where, default_radius));
+      LTLCG_ASSIGN_OR_RETURN(auto radius, GetRadius(o, where, default_radius));
       obj.radius = radius;
       auto oc = o.find("cells");
       if (oc == o.end()) return FieldError(absl::StrCat(where, "cells"), "missing");
@@ -342,8 +342,8 @@ absl::StatusOr<SemanticGrid> ParseMapJson(std::string_view text, const MapLimits
           return FieldError(cw,
                             absl::StrCat("expected {\"col\":..,\"row\":..}, got ", TypeName(cell)));
         }
-        LTLCG_MAP_ASSIGN_OR_RETURN(auto col, GetInt(cell, "col", cw + ".", kInt32Min, kInt32Max));
-        LTLCG_MAP_ASSIGN_OR_RETURN(auto row, GetInt(cell, "row", cw + ".", kInt32Min, kInt32Max));
+        LTLCG_ASSIGN_OR_RETURN(auto col, GetInt(cell, "col", cw + ".", kInt32Min, kInt32Max));
+        LTLCG_ASSIGN_OR_RETURN(auto row, GetInt(cell, "row", cw + ".", kInt32Min, kInt32Max));
         obj.cells.push_back({static_cast<std::int32_t>(col), static_cast<std::int32_t>(row)});
       }
       objects.push_back(std::move(obj));

@@ -14,7 +14,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_split.h"
 #include "core/map/load.h"
-#include "core/map/status_macros.h"
+#include "core/util/status_macros.h"
 #include "octomap/ColorOcTree.h"
 #include "octomap/OcTree.h"
 
@@ -147,7 +147,7 @@ absl::StatusOr<std::int64_t> ValidateBinaryStream(std::string_view data, std::in
     stack[++top] = {depth, inner};
     return absl::OkStatus();
   };
-  LTLCG_MAP_RETURN_IF_ERROR(read_node(0));
+  LTLCG_RETURN_IF_ERROR(read_node(0));
   while (top >= 0) {
     Frame& f = stack[top];
     if (f.pending == 0) {
@@ -155,7 +155,7 @@ absl::StatusOr<std::int64_t> ValidateBinaryStream(std::string_view data, std::in
       continue;
     }
     --f.pending;
-    LTLCG_MAP_RETURN_IF_ERROR(read_node(f.depth + 1));
+    LTLCG_RETURN_IF_ERROR(read_node(f.depth + 1));
   }
   return nodes;
 }
@@ -188,7 +188,7 @@ absl::StatusOr<std::int64_t> ValidateFullStream(std::string_view data, std::size
     stack[++top] = {depth, children};
     return absl::OkStatus();
   };
-  LTLCG_MAP_RETURN_IF_ERROR(read_node(0));
+  LTLCG_RETURN_IF_ERROR(read_node(0));
   while (top >= 0) {
     Frame& f = stack[top];
     if (f.pending == 0) {
@@ -196,7 +196,7 @@ absl::StatusOr<std::int64_t> ValidateFullStream(std::string_view data, std::size
       continue;
     }
     f.pending &= f.pending - 1;  // children are read in increasing child index
-    LTLCG_MAP_RETURN_IF_ERROR(read_node(f.depth + 1));
+    LTLCG_RETURN_IF_ERROR(read_node(f.depth + 1));
   }
   return nodes;
 }
@@ -238,15 +238,15 @@ void VisitLeaves(const Tree& tree, const std::vector<PaletteEntry>& palette, dou
 
 absl::StatusOr<std::unique_ptr<octomap::AbstractOccupancyOcTree>> ReadOctree(
     std::string_view bytes, std::int64_t max_nodes) {
-  LTLCG_MAP_ASSIGN_OR_RETURN(Header h, ParseHeader(bytes));
+  LTLCG_ASSIGN_OR_RETURN(Header h, ParseHeader(bytes));
   const std::string_view data = bytes.substr(h.data_offset);
   if (h.size == 0) return OctreeError("the octree is empty (size 0)");
   std::int64_t nodes = 0;
   if (h.format == OctreeFormat::kBinary) {
-    LTLCG_MAP_ASSIGN_OR_RETURN(nodes, ValidateBinaryStream(data, max_nodes));
+    LTLCG_ASSIGN_OR_RETURN(nodes, ValidateBinaryStream(data, max_nodes));
   } else {
     const std::size_t value_bytes = h.id == "ColorOcTree" ? 7 : 4;
-    LTLCG_MAP_ASSIGN_OR_RETURN(nodes, ValidateFullStream(data, value_bytes, max_nodes));
+    LTLCG_ASSIGN_OR_RETURN(nodes, ValidateFullStream(data, value_bytes, max_nodes));
   }
   if (nodes != h.size) {
     return OctreeError(
@@ -302,8 +302,8 @@ VoxelSource OctreeVoxels(const octomap::AbstractOccupancyOcTree& tree,
 
 absl::StatusOr<SemanticGrid> ImportOctomap(std::string_view bytes,
                                            const OctomapImportOptions& options) {
-  LTLCG_MAP_RETURN_IF_ERROR(ValidateProjectionOptions(options.projection));
-  LTLCG_MAP_ASSIGN_OR_RETURN(auto tree, ReadOctree(bytes, options.max_nodes));
+  LTLCG_RETURN_IF_ERROR(ValidateProjectionOptions(options.projection));
+  LTLCG_ASSIGN_OR_RETURN(auto tree, ReadOctree(bytes, options.max_nodes));
   try {
     return ProjectToGrid(OctreeVoxels(*tree, options), options.projection, options.limits);
   } catch (const std::exception& e) {
@@ -313,7 +313,7 @@ absl::StatusOr<SemanticGrid> ImportOctomap(std::string_view bytes,
 
 absl::StatusOr<SemanticGrid> LoadOctomapFile(const std::string& path,
                                              const OctomapImportOptions& options) {
-  LTLCG_MAP_ASSIGN_OR_RETURN(std::string bytes, ReadFileBytes(path));
+  LTLCG_ASSIGN_OR_RETURN(std::string bytes, ReadFileBytes(path));
   return ImportOctomap(bytes, options);
 }
 

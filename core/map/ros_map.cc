@@ -12,7 +12,7 @@
 #include "absl/strings/str_cat.h"
 #include "core/map/class_table.h"
 #include "core/map/load.h"
-#include "core/map/status_macros.h"
+#include "core/util/status_macros.h"
 #include "yaml-cpp/yaml.h"
 
 namespace ltlcg::map {
@@ -57,7 +57,7 @@ absl::StatusOr<RosParams> ParseParams(std::string_view text) {
     }
     p.image = root["image"].Scalar();
     if (!root["resolution"]) return YamlError("resolution", "missing");
-    LTLCG_MAP_ASSIGN_OR_RETURN(p.resolution, Number(root, "resolution"));
+    LTLCG_ASSIGN_OR_RETURN(p.resolution, Number(root, "resolution"));
     if (p.resolution <= 0) return YamlError("resolution", "must be positive");
     const YAML::Node origin = root["origin"];
     if (!origin) return YamlError("origin", "missing");
@@ -78,15 +78,15 @@ absl::StatusOr<RosParams> ParseParams(std::string_view text) {
     p.origin_x = o[0];
     p.origin_y = o[1];
     if (root["negate"]) {
-      LTLCG_MAP_ASSIGN_OR_RETURN(double negate, Number(root, "negate"));
+      LTLCG_ASSIGN_OR_RETURN(double negate, Number(root, "negate"));
       if (negate != 0 && negate != 1) return YamlError("negate", "expected 0 or 1");
       p.negate = negate == 1;
     }
     if (root["occupied_thresh"]) {
-      LTLCG_MAP_ASSIGN_OR_RETURN(p.occupied_thresh, Number(root, "occupied_thresh"));
+      LTLCG_ASSIGN_OR_RETURN(p.occupied_thresh, Number(root, "occupied_thresh"));
     }
     if (root["free_thresh"]) {
-      LTLCG_MAP_ASSIGN_OR_RETURN(p.free_thresh, Number(root, "free_thresh"));
+      LTLCG_ASSIGN_OR_RETURN(p.free_thresh, Number(root, "free_thresh"));
     }
     if (p.free_thresh < 0 || p.occupied_thresh > 1 || p.free_thresh > p.occupied_thresh) {
       return YamlError("free_thresh/occupied_thresh",
@@ -114,7 +114,7 @@ absl::StatusOr<RosParams> ParseParams(std::string_view text) {
       if (sc.IsScalar()) {
         p.classes_file = sc.Scalar();
       } else {
-        LTLCG_MAP_ASSIGN_OR_RETURN(p.classes, ParseClassTableYaml(YAML::Dump(sc)));
+        LTLCG_ASSIGN_OR_RETURN(p.classes, ParseClassTableYaml(YAML::Dump(sc)));
       }
     }
     if (!p.semantic_image.empty() && !p.classes && p.classes_file.empty()) {
@@ -152,15 +152,15 @@ Occ Classify(const RosParams& p, const PnmImage& img, std::int32_t col, std::int
 
 absl::StatusOr<SemanticGrid> ParseRosMap(std::string_view yaml, const FileReader& read,
                                          const MapLimits& limits) {
-  LTLCG_MAP_ASSIGN_OR_RETURN(RosParams p, ParseParams(yaml));
-  LTLCG_MAP_ASSIGN_OR_RETURN(std::string image_bytes, read(p.image));
+  LTLCG_ASSIGN_OR_RETURN(RosParams p, ParseParams(yaml));
+  LTLCG_ASSIGN_OR_RETURN(std::string image_bytes, read(p.image));
   auto image = ParsePnm(image_bytes, limits.max_cells);
   if (!image.ok()) {
     return absl::InvalidArgumentError(
         absl::StrCat("ROS map ", p.image, ": ", image.status().message()));
   }
   if (!p.classes_file.empty()) {
-    LTLCG_MAP_ASSIGN_OR_RETURN(std::string text, read(p.classes_file));
+    LTLCG_ASSIGN_OR_RETURN(std::string text, read(p.classes_file));
     auto table = ParseClassTableYaml(text);
     if (!table.ok()) {
       return absl::InvalidArgumentError(
@@ -170,7 +170,7 @@ absl::StatusOr<SemanticGrid> ParseRosMap(std::string_view yaml, const FileReader
   }
   std::optional<PnmImage> semantic;
   if (!p.semantic_image.empty()) {
-    LTLCG_MAP_ASSIGN_OR_RETURN(std::string bytes, read(p.semantic_image));
+    LTLCG_ASSIGN_OR_RETURN(std::string bytes, read(p.semantic_image));
     auto s = ParsePnm(bytes, limits.max_cells);
     if (!s.ok()) {
       return absl::InvalidArgumentError(
@@ -246,7 +246,7 @@ absl::StatusOr<SemanticGrid> ParseRosMap(std::string_view yaml, const FileReader
 }
 
 absl::StatusOr<SemanticGrid> LoadRosMap(const std::string& yaml_path, const MapLimits& limits) {
-  LTLCG_MAP_ASSIGN_OR_RETURN(std::string yaml, ReadFileBytes(yaml_path, 1 << 20));
+  LTLCG_ASSIGN_OR_RETURN(std::string yaml, ReadFileBytes(yaml_path, 1 << 20));
   const std::filesystem::path dir = std::filesystem::path(yaml_path).parent_path();
   // Images can be large; the pixel limit is enforced again when the header is read.
   const std::int64_t max_bytes =
