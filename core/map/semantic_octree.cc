@@ -31,14 +31,21 @@ std::size_t KeyRayCapacity() {
   return capacity;
 }
 
-bool RayFitsKeyRay(const octomap::point3d& origin, const octomap::point3d& end, double max_range,
-                   double resolution) {
+// Voxels a ray from origin to end may visit (one per boundary crossed on each axis, plus the
+// first), after insertPointCloud's cut at max_range (> 0).
+double RayVoxels(const octomap::point3d& origin, const octomap::point3d& end, double max_range,
+                 double resolution) {
   octomap::point3d d = end - origin;
   const double length = d.norm();
   if (max_range > 0 && length > max_range) d *= static_cast<float>(max_range / length);
   double keys = 1;
   for (int i = 0; i < 3; ++i) keys += std::fabs(d(i)) / resolution + 1;
-  return keys < static_cast<double>(KeyRayCapacity());
+  return keys;
+}
+
+bool RayFitsKeyRay(const octomap::point3d& origin, const octomap::point3d& end, double max_range,
+                   double resolution) {
+  return RayVoxels(origin, end, max_range, resolution) < static_cast<double>(KeyRayCapacity());
 }
 
 // OctoMap computes a ray's length in float: between points closer than ~1e-19 m (possible only
@@ -48,6 +55,22 @@ bool RayFitsKeyRay(const octomap::point3d& origin, const octomap::point3d& end, 
 float Snap(double v) { return std::fabs(v) < 1e-9 ? 0.0f : static_cast<float>(v); }
 
 }  // namespace
+
+std::int64_t RayCastVoxels(const std::vector<LabelledPoint>& points,
+                           const std::array<double, 3>& origin, double resolution,
+                           double max_range) {
+  const octomap::point3d o(Snap(origin[0]), Snap(origin[1]), Snap(origin[2]));
+  // A ray never costs more than OctoMap's KeyRay holds (longer ones are refused anyway), which
+  // also keeps a non-finite or huge coordinate from overflowing the sum.
+  const double cap = static_cast<double>(KeyRayCapacity());
+  double total = 0;
+  for (const LabelledPoint& p : points) {
+    const double v =
+        RayVoxels(o, octomap::point3d(Snap(p.x), Snap(p.y), Snap(p.z)), max_range, resolution);
+    total += v < cap ? v : cap;  // false for NaN, which counts as the cap
+  }
+  return static_cast<std::int64_t>(std::ceil(total));
+}
 
 SemanticOctree::SemanticOctree(SemanticOctree&&) noexcept = default;
 SemanticOctree& SemanticOctree::operator=(SemanticOctree&&) noexcept = default;
@@ -98,6 +121,15 @@ absl::Status SemanticOctree::InsertScan(const std::vector<LabelledPoint>& points
   if (static_cast<std::int64_t>(points.size()) > options_.max_points_per_scan) {
     return absl::ResourceExhaustedError(absl::StrCat(
         "scan has ", points.size(), " points, over the limit of ", options_.max_points_per_scan));
+  }
+  // Cheap to compute, so it runs before the per-point validation and bounds what follows.
+  const std::int64_t ray_voxels =
+      RayCastVoxels(points, origin, tree_->getResolution(), options_.max_range);
+  if (ray_voxels > options_.max_ray_voxels_per_scan) {
+    return absl::ResourceExhaustedError(
+        absl::StrCat("scan: its rays would cross up to ", ray_voxels, " voxels, over the limit of ",
+                     options_.max_ray_voxels_per_scan,
+                     "; use a larger voxel_size, a max_range, or fewer or nearer points"));
   }
   octomap::OcTreeKey key;
   const octomap::point3d o(Snap(origin[0]), Snap(origin[1]), Snap(origin[2]));

@@ -5,8 +5,12 @@
 // (the table's "null", or any reserved id) votes for "occupied, class unknown".
 //
 // Every scan is validated before it changes anything (finite coordinates inside the tree's
-// addressable cube, known class ids, size limit), so a bad scan is rejected whole.
+// addressable cube, known class ids, size limit, ray-casting budget), so a bad scan is
+// rejected whole.
 // Cost per scan: OctoMap's ray casting, O(points x range / resolution), plus O(points) votes.
+// RayCastVoxels bounds the first term before any of it is spent; max_ray_voxels_per_scan caps
+// it, so a hostile scan (millions of points kilometres away at centimetre voxels) is refused
+// instead of taking hours.
 // Not thread-safe; callers serialise access (a session owns one).
 #pragma once
 
@@ -38,7 +42,19 @@ struct SemanticOctreeOptions {
   std::vector<SemanticClass> classes;  // class table (radii for the projected grid)
   double max_range = -1;               // metres; < 0: unlimited (OctoMap's convention)
   std::int64_t max_points_per_scan = 5'000'000;
+  // Upper bound of the voxel steps one scan's ray casting may take (RayCastVoxels). OctoMap
+  // walks some 20 to 50 million voxel steps per second, so the default is seconds of work; a
+  // 64-beam lidar scan (130 k points, 50 m at 10 cm) needs about 7 x 10^7.
+  std::int64_t max_ray_voxels_per_scan = 200'000'000;
 };
+
+// An upper bound of the voxels OctoMap's ray casting visits for `points` seen from `origin`
+// with voxel edge `resolution` (rays cut at max_range > 0): per ray one voxel per boundary
+// crossed on each axis, plus the first. O(points); +inf-free (points are not validated here,
+// a non-finite point counts as the most a ray can cost).
+std::int64_t RayCastVoxels(const std::vector<LabelledPoint>& points,
+                           const std::array<double, 3>& origin, double resolution,
+                           double max_range);
 
 class SemanticOctree {
  public:

@@ -43,6 +43,8 @@ ABSL_FLAG(absl::Duration, session_ttl, absl::InfiniteDuration(),
 ABSL_FLAG(int, max_sessions, 1000, "maximum number of sessions");
 ABSL_FLAG(int64_t, max_map_cells, 16000000, "maximum cells of one map");
 ABSL_FLAG(int64_t, max_total_cells, 200000000, "maximum cells over all sessions (memory)");
+ABSL_FLAG(int64_t, max_ray_voxels, 200000000,
+          "maximum voxel steps the ray casting of one StreamPointCloud call may take (CPU)");
 ABSL_FLAG(double, default_safety_margin, 0, "safety margin (m) when a session gives none");
 ABSL_FLAG(int, max_message_bytes, 64 << 20, "maximum gRPC message size in bytes");
 ABSL_FLAG(int, max_instruction_bytes, 4096, "maximum instruction length in bytes");
@@ -81,6 +83,7 @@ constexpr const char* kFlagNames[] = {
     "max_sessions",
     "max_map_cells",
     "max_total_cells",
+    "max_ray_voxels",
     "default_safety_margin",
     "max_message_bytes",
     "max_instruction_bytes",
@@ -156,6 +159,7 @@ absl::StatusOr<ServerConfig> LoadConfig(int argc, char** argv) {
   c.max_sessions = absl::GetFlag(FLAGS_max_sessions);
   c.max_map_cells = absl::GetFlag(FLAGS_max_map_cells);
   c.max_total_cells = absl::GetFlag(FLAGS_max_total_cells);
+  c.max_ray_voxels = absl::GetFlag(FLAGS_max_ray_voxels);
   c.default_safety_margin = absl::GetFlag(FLAGS_default_safety_margin);
   c.max_message_bytes = absl::GetFlag(FLAGS_max_message_bytes);
   c.max_instruction_bytes = absl::GetFlag(FLAGS_max_instruction_bytes);
@@ -165,7 +169,7 @@ absl::StatusOr<ServerConfig> LoadConfig(int argc, char** argv) {
   c.shutdown_grace = absl::GetFlag(FLAGS_shutdown_grace);
 
   if (c.llm.retry.max_attempts < 1) return absl::InvalidArgumentError("--llm_max_attempts < 1");
-  if (c.max_sessions < 1 || c.max_map_cells < 1 || c.max_total_cells < 1 ||
+  if (c.max_sessions < 1 || c.max_map_cells < 1 || c.max_total_cells < 1 || c.max_ray_voxels < 1 ||
       c.max_message_bytes < 1024 || c.max_instruction_bytes < 1 || c.max_formula_nodes < 1 ||
       c.max_threads < 4 || c.max_concurrent_translations < 1 || c.translate_retries < 0) {
     return absl::InvalidArgumentError("a limit flag is out of range (see --help)");

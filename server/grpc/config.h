@@ -29,6 +29,7 @@ struct ServerConfig {
   int max_sessions = 1000;
   std::int64_t max_map_cells = 16'000'000;
   std::int64_t max_total_cells = 200'000'000;
+  std::int64_t max_ray_voxels = 200'000'000;  // per StreamPointCloud call (RayCastVoxels)
   double default_safety_margin = 0;
 
   int max_message_bytes = 64 << 20;

@@ -21,10 +21,26 @@ bool SameClasses(const std::vector<map::SemanticClass>& a,
 
 absl::StatusOr<std::unique_ptr<map::SemanticOctree>> FuseScans(
     const map::SemanticOctree* current, const ::ltlcodegen::v1::PointCloudOptions& options,
-    const std::vector<Scan>& scans, const CancelToken& cancel) {
-  const map::SemanticOctreeOptions wanted = OctreeOptionsFromProto(options);
+    const std::vector<Scan>& scans, std::int64_t max_ray_voxels, const CancelToken& cancel) {
+  map::SemanticOctreeOptions wanted = OctreeOptionsFromProto(options);
+  wanted.max_ray_voxels_per_scan = max_ray_voxels;
+  const bool keep = current != nullptr && !options.reset();
+  {
+    // The whole stream's ray-casting budget, checked before the copy and before any scan.
+    const map::SemanticOctreeOptions& voxels = keep ? current->options() : wanted;
+    std::int64_t total = 0;
+    for (const Scan& scan : scans) {
+      total += map::RayCastVoxels(scan.points, scan.origin, voxels.resolution, voxels.max_range);
+      if (total > max_ray_voxels) {
+        return absl::ResourceExhaustedError(absl::StrCat(
+            "the scans' rays would cross more than ", max_ray_voxels,
+            " voxels (--max_ray_voxels); use a larger voxel_size, a max_range, or fewer or "
+            "nearer points"));
+      }
+    }
+  }
   std::unique_ptr<map::SemanticOctree> octree;
-  if (current != nullptr && !options.reset()) {
+  if (keep) {
     const map::SemanticOctreeOptions& have = current->options();
     if (options.voxel_size() > 0 && options.voxel_size() != have.resolution) {
       return absl::InvalidArgumentError(

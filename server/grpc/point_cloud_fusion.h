@@ -9,6 +9,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -26,10 +27,12 @@ struct Scan {
 
 // `current` is the session's octree (null if none). Options of a later stream must agree with
 // the octree they fuse into: voxel_size 0 or equal, projection.classes empty or equal; else
-// INVALID_ARGUMENT naming the mismatch and `reset`. Errors of a scan (InsertScan) pass
-// through; CANCELLED / DEADLINE_EXCEEDED from `cancel` between scans.
+// INVALID_ARGUMENT naming the mismatch and `reset`. RESOURCE_EXHAUSTED, before any work, when
+// the scans' rays together may cross more than `max_ray_voxels` voxels (map::RayCastVoxels).
+// Errors of a scan (InsertScan) pass through; CANCELLED / DEADLINE_EXCEEDED from `cancel`
+// between scans.
 absl::StatusOr<std::unique_ptr<map::SemanticOctree>> FuseScans(
     const map::SemanticOctree* current, const ::ltlcodegen::v1::PointCloudOptions& options,
-    const std::vector<Scan>& scans, const CancelToken& cancel);
+    const std::vector<Scan>& scans, std::int64_t max_ray_voxels, const CancelToken& cancel);
 
 }  // namespace ltlcg::server

@@ -178,7 +178,8 @@ grpc::Status PlannerServiceImpl::StreamPointCloud(grpc::ServerContext* ctx,
     if (grpc::Status s = CheckMargin(opts.safety_margin_m()); !s.ok()) return s;
     // The whole stream is read first (bounded by the point limit), so the session's fusion
     // lock is held for the computation only, never while waiting on a slow client.
-    // Ray casting costs O(points x range / voxel): bound the points per stream.
+    // Ray casting costs O(points x range / voxel): bound the points per stream here, and the
+    // voxel steps of all its rays in FuseScans (--max_ray_voxels).
     const std::int64_t max_points = std::max<std::int64_t>(env_->config.max_map_cells, 1 << 20);
     std::int64_t points = 0;
     std::vector<Scan> scans;
@@ -206,7 +207,8 @@ grpc::Status PlannerServiceImpl::StreamPointCloud(grpc::ServerContext* ctx,
 
     FusedPointCloud& fused = (*session)->point_cloud();
     std::lock_guard<std::mutex> lock(fused.mu);
-    auto octree = FuseScans(fused.octree.get(), opts, scans, call.token());
+    auto octree =
+        FuseScans(fused.octree.get(), opts, scans, env_->config.max_ray_voxels, call.token());
     if (!octree.ok()) return ToGrpc(octree.status());
     auto grid = ProjectPointCloud(**octree, opts, Limits(*env_));
     if (!grid.ok()) return ToGrpc(grid.status());

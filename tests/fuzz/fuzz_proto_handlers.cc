@@ -38,6 +38,9 @@ using namespace ltlcg;
 constexpr int kMaxFormulaBytes = 16384;
 constexpr int kMaxFormulaNodes = 2000;
 constexpr int kMaxPointsPerInput = 512;
+// The fusion's ray-casting budget (ltlcg-server --max_ray_voxels): small, so the fuzzer also
+// reaches the refusal path.
+constexpr std::int64_t kMaxRayVoxels = 2'000'000;
 
 [[noreturn]] void Fail(const char* what, const std::string& detail) {
   std::fprintf(stderr, "%s\n%s\n", what, detail.c_str());
@@ -153,7 +156,7 @@ void PointCloud(const std::string& bytes) {
   const std::size_t half = scans.size() / 2;
   const std::vector<server::Scan> first(scans.begin(), scans.begin() + half);
   const std::vector<server::Scan> second(scans.begin() + half, scans.end());
-  auto session = server::FuseScans(nullptr, chunk.options(), first, never);
+  auto session = server::FuseScans(nullptr, chunk.options(), first, kMaxRayVoxels, never);
   if (!session.ok()) return;  // the handler ends the stream with this status
   if (!first.empty()) {
     PublishChecks(server::ProjectPointCloud(**session, chunk.options(), Limits()),
@@ -162,7 +165,7 @@ void PointCloud(const std::string& bytes) {
   const std::size_t nodes = (*session)->octree().size();
   const std::string before = map::MapToJson(
       server::ProjectPointCloud(**session, chunk.options(), Limits()).value_or(PoseGrid()));
-  auto fused = server::FuseScans(session->get(), chunk.options(), second, never);
+  auto fused = server::FuseScans(session->get(), chunk.options(), second, kMaxRayVoxels, never);
   if ((*session)->octree().size() != nodes ||
       map::MapToJson(
           server::ProjectPointCloud(**session, chunk.options(), Limits()).value_or(PoseGrid())) !=

@@ -15,9 +15,9 @@ class ServerRpcs : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new TempDir();
-    server_ = new Server(
-        *dir_, {.flags = {"--max_map_cells", "5000", "--max_formula_nodes", "50",
-                          "--max_instruction_bytes", "200", "--max_message_bytes", "1048576"}});
+    server_ = new Server(*dir_, {.flags = {"--max_map_cells", "5000", "--max_formula_nodes", "50",
+                                           "--max_instruction_bytes", "200", "--max_message_bytes",
+                                           "1048576", "--max_ray_voxels", "100000"}});
     ASSERT_TRUE(server_->ok());
   }
   static void TearDownTestSuite() {
@@ -396,6 +396,16 @@ TEST_F(ServerRpcs, StreamPointCloudAccumulatesIntoTheSessionOctree) {
   fine.mutable_projection()->set_resolution(0.01);
   st = StreamScans(stub(), s.session_id(), &fine, {Scan(0.25, 0.25, {{3.25, 3.25, 5}})}, &resp);
   EXPECT_EQ(st.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED) << st.error_message();
+  // Over --max_ray_voxels (100000): two scans of 30 rays of 40 m at 1 cm voxels, about 4000
+  // voxel steps each, refused before any ray is cast.
+  pb::PointCloudOptions tiny_voxels = options;
+  tiny_voxels.set_reset(true);
+  tiny_voxels.set_voxel_size(0.01);
+  std::vector<std::array<double, 3>> far(30, {40.25, 0.25, 5});
+  st = StreamScans(stub(), s.session_id(), &tiny_voxels,
+                   {Scan(0.25, 0.25, far), Scan(0.25, 0.25, far)}, &resp);
+  EXPECT_EQ(st.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED) << st.error_message();
+  EXPECT_NE(st.error_message().find("--max_ray_voxels"), std::string::npos) << st.error_message();
 }
 
 TEST_F(ServerRpcs, PlanAFormula) {

@@ -334,6 +334,35 @@ TEST(SemanticOctreeTest, WallSeenFromASensor) {
           .ok());
 }
 
+TEST(SemanticOctreeTest, RayCastingBudget) {
+  // From (0.05, 0.05, 0.55) to (2.05, 0.05, 0.55) at 10 cm: the first voxel, 20 (+1) boundaries
+  // along x, 0 (+1) along y and z: 24 (float rounding may add one).
+  const std::int64_t one = RayCastVoxels({{2.05, 0.05, 0.55, 3}}, {0.05, 0.05, 0.55}, 0.1, -1);
+  EXPECT_GE(one, 24);
+  EXPECT_LE(one, 25);
+  // max_range cuts the ray as insertPointCloud does: 1 m, 10 boundaries.
+  const std::int64_t cut = RayCastVoxels({{2.05, 0.05, 0.55, 3}}, {0.05, 0.05, 0.55}, 0.1, 1.0);
+  EXPECT_GE(cut, 14);
+  EXPECT_LE(cut, 15);
+  // A non-finite point counts as the longest ray OctoMap can cast, never as nothing.
+  EXPECT_GT(RayCastVoxels({{std::nan(""), 0, 0, 3}}, {0, 0, 0}, 0.1, -1), 1000);
+
+  SemanticOctreeOptions opt;
+  opt.resolution = 0.1;
+  opt.classes = {{3, "wall", false, 0.1, Reserved::kNone}};
+  opt.max_ray_voxels_per_scan = 100;
+  auto tree = SemanticOctree::Create(opt);
+  ASSERT_TRUE(tree.ok()) << tree.status();
+  const std::vector<LabelledPoint> four(4, {2.05, 0.05, 0.55, 3});  // about 4 x 24 <= 100
+  ASSERT_TRUE(tree->InsertScan(four, {0.05, 0.05, 0.55}).ok());
+  const std::size_t size_before = tree->octree().size();
+  const std::vector<LabelledPoint> ten(10, {2.05, 0.05, 0.55, 3});  // about 240 > 100
+  const absl::Status s = tree->InsertScan(ten, {0.05, 0.05, 0.55});
+  EXPECT_EQ(s.code(), absl::StatusCode::kResourceExhausted);
+  EXPECT_THAT(s.message(), HasSubstr("over the limit of 100"));
+  EXPECT_EQ(tree->octree().size(), size_before);
+}
+
 TEST(SemanticOctreeTest, EmptyTreeCannotBeProjected) {
   auto tree = SemanticOctree::Create({});
   ASSERT_TRUE(tree.ok());
