@@ -5,7 +5,8 @@
 //                    [--rounds 3] [--json]
 //
 // One line per case: product A* total (map prepare + task prepare + search), expansions (and
-// those of the heuristic's lazy reverse searches, part of search time),
+// those of the heuristic's lazy reverse searches, part of search time), the heuristic at the
+// start over the optimal cost (how much of the task the bound foresaw),
 // product Dijkstra (time, expansions, same cost?), the chained 2D bound (time, cost), the
 // plain 8-connected Dijkstra flood, and the ratios the targets are stated in: total / flood
 // (target <= 1 on the bench maps), A* / Dijkstra expansions (target <= 0.2 on open maps) and
@@ -39,6 +40,10 @@ void PrintRow(const plan::BenchRow& r) {
             << " Q=" << r.automaton_states << "  A* " << r.total_ms() << " ms (map "
             << r.map_prepare_ms << " + task " << r.task_prepare_ms << " + search " << r.search_ms
             << "), " << r.expanded << " exp + " << r.heuristic_expanded << " h-exp";
+  if (r.cost > 0) {
+    std::cout << std::setprecision(2) << ", h(start)/cost " << r.heuristic_at_start / r.cost
+              << std::setprecision(1);
+  }
   if (r.dijkstra_run) {
     std::cout << " | Dijkstra " << r.dijkstra_ms << " ms, " << r.dijkstra_expanded << " exp, "
               << (r.dijkstra_cost == r.cost ? "same cost" : "COST DIFFERS");

@@ -214,6 +214,7 @@ absl::StatusOr<BenchRow> RunBenchCase(const BenchCase& c, const BenchOptions& op
       row.automaton_states = astar->dfa->num_states;
       row.expanded = astar->expanded;
       row.heuristic_expanded = astar->heuristic_expanded;
+      row.heuristic_at_start = astar->heuristic_at_start;
       row.cost = astar->cost;
       row.first_total_ms = map_ms.back() + task_ms.back() + search_ms.back();
     } else if (astar->expanded != row.expanded || astar->cost != row.cost) {
@@ -271,6 +272,7 @@ nlohmann::ordered_json BenchRowToJson(const BenchRow& r) {
                 {"total_ms", r.total_ms()},
                 {"expanded", r.expanded},
                 {"heuristic_expanded", r.heuristic_expanded},
+                {"heuristic_at_start", r.heuristic_at_start},
                 {"cost", r.cost}};
   if (r.dijkstra_run) {
     j["product_dijkstra"] = {{"ms", r.dijkstra_ms},
@@ -282,6 +284,7 @@ nlohmann::ordered_json BenchRowToJson(const BenchRow& r) {
       {"ms", r.chained_ms}, {"expanded", r.chained_expanded}, {"cost", r.chained_cost}};
   j["flood"] = {{"ms", r.flood_ms}, {"settled", r.flood_settled}};
   j["total_over_flood"] = r.flood_ms > 0 ? r.total_ms() / r.flood_ms : 0;
+  j["start_h_over_cost"] = r.cost > 0 ? r.heuristic_at_start / r.cost : 0;
   j["rounds"] = r.rounds;
   j["first_round"] = {
       {"astar_total_ms", r.first_total_ms},

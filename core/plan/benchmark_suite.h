@@ -56,6 +56,7 @@ struct BenchRow {
   double map_prepare_ms = 0, task_prepare_ms = 0, search_ms = 0;
   std::int64_t expanded = 0;
   std::int64_t heuristic_expanded = 0;  // cells expanded by the heuristic's reverse searches
+  double heuristic_at_start = 0;        // h at the start node (m); <= cost
   double cost = 0;
   bool dijkstra_run = false;
   double dijkstra_ms = 0, dijkstra_cost = 0;

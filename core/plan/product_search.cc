@@ -96,6 +96,7 @@ absl::StatusOr<ProductPath> Search(const ProductProblem& problem, Heuristic& heu
   if (graph.Safe(start) && !lc.IsSink(q0)) {
     out.reached[q0] = 1;
     const float h0 = heuristic.Value(start, q0, cls[start]);
+    out.stats.start_h = h0;
     if (h0 != std::numeric_limits<float>::infinity()) {
       table.Get(q0, start).g = 0;
       open.push_back({h0, 0.0, start, q0});

@@ -35,6 +35,7 @@ struct SearchStats {
   std::int64_t generated = 0;       // successor nodes whose cost improved (pushed)
   std::int64_t reopened = 0;        // closed nodes pushed again (float rounding only)
   std::int64_t distinct_cells = 0;  // cells expanded in at least one state
+  double start_h = 0;               // the heuristic at the start node (cell units)
   double search_ms = 0;
 };
 

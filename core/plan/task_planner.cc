@@ -109,6 +109,7 @@ absl::StatusOr<PlanResult> PlanTask(const PreparedMap& map, const PlanRequest& r
   out.expanded = path->stats.expanded;
   out.heuristic_fields = astar ? heuristic->fields_computed() : 0;
   out.heuristic_expanded = astar ? heuristic->field_expanded() : 0;
+  out.heuristic_at_start = grid.resolution() * path->stats.start_h;
   out.states_per_cell = path->stats.distinct_cells > 0
                             ? static_cast<double>(path->stats.expanded) / path->stats.distinct_cells
                             : 0;

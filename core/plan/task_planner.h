@@ -74,8 +74,10 @@ struct PlanResult {
     double search_ms = 0;
   } timings;
   // Additions: average automaton states per expanded cell, heuristic fields built and the
-  // cells their reverse searches expanded (cost_to_go_field.h).
+  // cells their reverse searches expanded (cost_to_go_field.h), and the heuristic's value at
+  // the start (m; 0 for Dijkstra): over `cost`, how much of the task the bound saw in advance.
   double states_per_cell = 0;
+  double heuristic_at_start = 0;
   std::int32_t heuristic_fields = 0;
   std::int64_t heuristic_expanded = 0;
 };

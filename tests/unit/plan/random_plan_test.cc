@@ -45,6 +45,10 @@ TEST(RandomPlans, AStarMatchesProductDijkstraAndPathsCheckOut) {
     // Costs are recomputed from move counts, so equal-cost paths give identical doubles.
     EXPECT_EQ(astar->cost, dijkstra->cost) << what;
     EXPECT_LE(astar->expanded, dijkstra->expanded) << what;
+    // The bound at the start is admissible, and Dijkstra reports none.
+    EXPECT_LE(astar->heuristic_at_start, astar->cost) << what;
+    EXPECT_GE(astar->heuristic_at_start, 0.0) << what;
+    EXPECT_EQ(dijkstra->heuristic_at_start, 0.0) << what;
     const auto letters = map->labels.LetterNames();
     PathCheckInput in{w, h, 1.0, map->safe, map->labels.cell_label, &letters, req.connectivity};
     EXPECT_TRUE(CheckPlan(in, req.formula, astar->cells, astar->cost).ok())
