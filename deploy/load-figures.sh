@@ -3,7 +3,9 @@
 #
 #   1. zero errors at 64 concurrent clients for LTLCG_LOAD_SECONDS (default 60) with the mix
 #      plan:70,translate:20,upload:10, the mock LLM adding 1 s to every translation;
-#   2. Plan p99 alone vs while 100 translations wait on the LLM (two loadtest processes);
+#   2. Plan p99 alone vs while 100 translations wait on the LLM (two loadtest processes):
+#      a. replies after 1 s (translations complete and restart, about 95 a second),
+#      b. replies after 30 s (all 100 only wait during the Plan run);
 #   3. server RSS (from /proc) under a session flood, for two --max_sessions values.
 #
 # The LLM is ltlcg-mock-llm with tests/data/loadtest_mock_fixtures.jsonl: a TEST tool that
@@ -49,10 +51,12 @@ wait_listening() {
   return 1
 }
 
+# start_mock [NAME]: an ltlcg-mock-llm on $FIXTURES; sets MOCK_PORT.
 start_mock() {
-  "$BIN/ltlcg-mock-llm" --port 0 --fixtures "$FIXTURES" >"$OUT/mock.out" 2>"$OUT/mock.err" &
+  local name=${1:-mock}
+  "$BIN/ltlcg-mock-llm" --port 0 --fixtures "$FIXTURES" >"$OUT/$name.out" 2>"$OUT/$name.err" &
   PIDS+=($!)
-  MOCK_PORT=$(wait_listening "$OUT/mock.out")
+  MOCK_PORT=$(wait_listening "$OUT/$name.out")
 }
 
 # start_server NAME [FLAGS...]: sets SERVER_PID, PORT, METRICS_PORT.
@@ -106,32 +110,53 @@ if [[ " $STEPS " == *" 1 "* ]]; then
   stop_server
 fi
 
-if [[ " $STEPS " == *" 2 "* ]]; then
-  echo "== 2. Plan p99 alone vs with 100 translations waiting on the LLM"
-  start_server p99
-  loadtest --clients 4 --duration 20 --mix plan:1 >"$OUT/plan_alone.json"
-  loadtest --clients 100 --connections 8 --duration 32 --mix translate:1 \
-    >"$OUT/translate100.json" &
+# plan_p99_while_translating NAME TRANSLATE_FLAGS...: Plan (4 clients, 20 s) alone, then while
+# 100 translation clients keep translations in flight (started 6 s earlier), on one server.
+plan_p99_while_translating() {
+  local name=$1
+  shift
+  start_server "$name" --llm_attempt_timeout 90s --llm_total_timeout 120s
+  loadtest --clients 4 --duration 20 --mix plan:1 >"$OUT/${name}_plan_alone.json"
+  loadtest --clients 100 --connections 8 --mix translate:1 "$@" >"$OUT/${name}_translate100.json" &
   TRANSLATE_PID=$!
   PIDS+=("$TRANSLATE_PID")
   sleep 6
   inflight=$(curl -s "http://127.0.0.1:$METRICS_PORT/metrics" |
     awk '/^ltlcg_inflight_translations/ {print $2}')
-  loadtest --clients 4 --duration 20 --mix plan:1 >"$OUT/plan_with_translations.json"
+  loadtest --clients 4 --duration 20 --mix plan:1 >"$OUT/${name}_plan_with_translations.json"
   inflight_end=$(curl -s "http://127.0.0.1:$METRICS_PORT/metrics" |
     awk '/^ltlcg_inflight_translations/ {print $2}')
   wait "$TRANSLATE_PID" || true
   echo "translations in flight at the start / end of the plan run: ${inflight:-?} / ${inflight_end:-?}"
-  summary "$OUT/plan_alone.json" Plan
-  summary "$OUT/plan_with_translations.json" Plan
-  summary "$OUT/translate100.json" Translate
-  python3 - "$OUT/plan_alone.json" "$OUT/plan_with_translations.json" <<'EOF'
+  summary "$OUT/${name}_plan_alone.json" Plan
+  summary "$OUT/${name}_plan_with_translations.json" Plan
+  summary "$OUT/${name}_translate100.json" Translate
+  python3 - "$OUT/${name}_plan_alone.json" "$OUT/${name}_plan_with_translations.json" <<'EOF2'
 import json, sys
 a, b = (json.load(open(f))["rpcs"]["Plan"]["latency_ms"] for f in sys.argv[1:3])
 print(f'Plan p99 with / without: {b["p99"] / a["p99"]:.3f}; p50: {b["p50"] / a["p50"]:.3f} '
       '(target: p99 within 1.20)')
-EOF
+EOF2
   stop_server
+}
+
+if [[ " $STEPS " == *" 2 "* ]]; then
+  # a. Every reply after 1 s: the 100 clients finish and restart about 95 translations a
+  #    second, so this also measures what that translation work (prompts, sandbox, HTTP, in
+  #    three processes) takes from Plan on the shared cores.
+  echo "== 2a. Plan p99 alone vs with 100 translations in flight, replies after 1 s (churn)"
+  plan_p99_while_translating p99 --duration 32
+  # b. Every reply after 30 s: the 100 translations are all waiting through the whole Plan
+  #    run and none completes, which isolates waiting itself (threads, queues, locks).
+  echo "== 2b. Plan p99 alone vs with 100 translations waiting, replies after 30 s (no churn)"
+  sed 's/"delay_ms": 1000/"delay_ms": 30000/' "$FIXTURES" >"$OUT/slow_fixtures.jsonl"
+  FIXTURES_FAST=$FIXTURES
+  FIXTURES=$OUT/slow_fixtures.jsonl
+  MOCK_PORT_FAST=$MOCK_PORT
+  start_mock slow
+  plan_p99_while_translating p99_slow --duration 8 --timeout 60
+  FIXTURES=$FIXTURES_FAST
+  MOCK_PORT=$MOCK_PORT_FAST
 fi
 
 if [[ " $STEPS " == *" 3 "* ]]; then

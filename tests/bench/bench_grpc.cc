@@ -8,14 +8,33 @@
 //                     watcher) running in this process: serialization, HTTP/2, the server's
 //                     thread pool, the RPC envelope (auth, metrics, log line) on top.
 //
+//   BM_PlanGrpcRemote the same RPC to the same service running in a child process (forked at
+//                     start-up, before any gRPC thread exists), as for robots on other
+//                     machines. Its counter server_us is the child's CPU time per plan
+//                     (CLOCK_PROCESS_CPUTIME_ID, read over a pipe before and after the timed
+//                     loop): the service's own cost, which bounds its throughput.
+//
 // for three maps (the loadtest's 48 x 32 sample apartment, a generated 100 x 100 map and the
 // 211 x 117 office of ../shared/bench) and 1 and 4 concurrent callers (threads in both cases,
 // each gRPC thread on its own connection). Items per second are plans per second. After the
-// run it prints, per map and concurrency, grpc/in-process throughput (target >= 0.70) and the
-// added latency per call.
+// run it prints, per map and concurrency, grpc/in-process throughput (target >= 0.70), the
+// added latency per call, and the server process's CPU per plan of the remote variant.
+//
+// Why both: in one process the client's and the server's gRPC threads share one epoll set
+// (gRPC's epoll1 engine), so server threads also read the client's replies and wake its
+// threads; the whole-process CPU of BM_PlanGrpc is client + server + those hand-offs.
 #include <benchmark/benchmark.h>
 
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdint>
 #include <cstdio>
+#include <cstdlib>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -26,6 +45,7 @@
 #include "core/ltl/printer.h"
 #include "core/map/map_json.h"
 #include "core/plan/benchmark_suite.h"
+#include "core/plan/memory_policy.h"
 #include "grpcpp/grpcpp.h"
 #include "server/grpc/convert.h"
 #include "server/grpc/service.h"
@@ -42,23 +62,16 @@ struct Workload {
   std::vector<std::string> formulas;  // Spot infix
   ltlcg::map::Cell start;
   double margin = 0;
-  std::string session_id;  // on the in-process server
+  std::string session_id;         // on the in-process server
+  std::string remote_session_id;  // on the child's server (empty without one)
   std::shared_ptr<const ltlcg::plan::PreparedMap> prepared;
 };
 
-// One in-process ltlcg-server service on 127.0.0.1 and the workloads uploaded into it.
-class Fixture {
+// An ltlcg-server service (PlannerServiceImpl with its session store, metrics and cancel
+// watcher) listening on 127.0.0.1, built the same way in this process and in the child.
+class ServiceHost {
  public:
-  static Fixture& Get() {
-    static Fixture* f = new Fixture();  // never destroyed: threads of the last run may linger
-    return *f;
-  }
-  const std::vector<Workload>& workloads() const { return workloads_; }
-  ServiceEnv& env() { return env_; }
-  std::string target() const { return "127.0.0.1:" + std::to_string(port_); }
-
- private:
-  Fixture() : store_(StoreOptions()), planner_(&env_) {
+  ServiceHost() : store_(ltlcg::server::SessionStoreOptions{}), planner_(&env_) {
     env_.metrics = &metrics_;
     env_.sessions = &store_;
     env_.cancels = &watcher_;
@@ -70,28 +83,126 @@ class Fixture {
     builder.SetMaxSendMessageSize(env_.config.max_message_bytes);
     server_ = builder.BuildAndStart();
     if (!server_ || port_ == 0) {
-      std::fprintf(stderr, "bench_grpc: cannot start the in-process server\n");
+      std::fprintf(stderr, "bench_grpc: cannot start the server\n");
       std::abort();
     }
+  }
+  ServiceEnv& env() { return env_; }
+  int port() const { return port_; }
+
+ private:
+  ServiceEnv env_;
+  ltlcg::server::Metrics metrics_;
+  ltlcg::server::SessionStore store_;
+  ltlcg::server::CancelWatcher watcher_;
+  ltlcg::server::PlannerServiceImpl planner_;
+  std::unique_ptr<grpc::Server> server_;
+  int port_ = 0;
+};
+
+// The service in a child process. Protocol on two pipes: the child writes its port (int)
+// once; then for each byte the parent writes it answers its own CPU time in ns (int64); EOF
+// (the parent exited) ends it, and PR_SET_PDEATHSIG covers a parent that crashed.
+class RemoteService {
+ public:
+  // Must run before this process starts any thread (fork). Get() stays null if it fails.
+  static void Start() {
+    int to_child[2], from_child[2];
+    if (pipe(to_child) != 0 || pipe(from_child) != 0) return;
+    const pid_t pid = fork();
+    if (pid < 0) return;
+    if (pid == 0) {
+      close(to_child[1]);
+      close(from_child[0]);
+      prctl(PR_SET_PDEATHSIG, SIGKILL);
+      ServeChild(to_child[0], from_child[1]);  // never returns
+    }
+    close(to_child[0]);
+    close(from_child[1]);
+    auto* r = new RemoteService();
+    r->pid_ = pid;
+    r->request_fd_ = to_child[1];
+    r->reply_fd_ = from_child[0];
+    if (!ReadAll(r->reply_fd_, &r->port_, sizeof(r->port_))) {
+      std::fprintf(stderr, "bench_grpc: the child server did not start\n");
+      std::abort();
+    }
+    instance_ = r;
+  }
+  static RemoteService* Get() { return instance_; }
+  // Closes the request pipe (the child exits on EOF) and reaps the child.
+  static void Stop() {
+    if (instance_ == nullptr) return;
+    close(instance_->request_fd_);
+    waitpid(instance_->pid_, nullptr, 0);
+  }
+
+  std::string target() const { return "127.0.0.1:" + std::to_string(port_); }
+  // The child's process CPU time (every thread, exited ones included), in ns.
+  std::int64_t CpuNanos() {
+    std::lock_guard<std::mutex> lock(mu_);
+    const char c = 'c';
+    std::int64_t ns = 0;
+    if (write(request_fd_, &c, 1) != 1 || !ReadAll(reply_fd_, &ns, sizeof(ns))) {
+      std::fprintf(stderr, "bench_grpc: lost the child server\n");
+      std::abort();
+    }
+    return ns;
+  }
+
+ private:
+  static bool ReadAll(int fd, void* data, std::size_t size) {
+    auto* p = static_cast<char*>(data);
+    while (size > 0) {
+      const ssize_t n = read(fd, p, size);
+      if (n <= 0) return false;
+      p += n;
+      size -= static_cast<std::size_t>(n);
+    }
+    return true;
+  }
+  [[noreturn]] static void ServeChild(int request_fd, int reply_fd) {
+    auto* host = new ServiceHost();  // lives until _exit
+    const int port = host->port();
+    if (write(reply_fd, &port, sizeof(port)) != sizeof(port)) _exit(1);
+    char c;
+    while (read(request_fd, &c, 1) == 1) {
+      timespec ts{};
+      clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+      const std::int64_t ns = std::int64_t{ts.tv_sec} * 1'000'000'000 + ts.tv_nsec;
+      if (write(reply_fd, &ns, sizeof(ns)) != sizeof(ns)) break;
+    }
+    std::fflush(stderr);
+    _exit(0);  // no destructors: the server's threads may still be polling
+  }
+
+  static inline RemoteService* instance_ = nullptr;
+  std::mutex mu_;
+  pid_t pid_ = -1;
+  int request_fd_ = -1, reply_fd_ = -1, port_ = 0;
+};
+
+// The in-process service and the workloads uploaded into it (and into the child's).
+class Fixture {
+ public:
+  static Fixture& Get() {
+    static Fixture* f = new Fixture();  // never destroyed: threads of the last run may linger
+    return *f;
+  }
+  const std::vector<Workload>& workloads() const { return workloads_; }
+  ServiceEnv& env() { return host_.env(); }
+  std::string target() const { return "127.0.0.1:" + std::to_string(host_.port()); }
+
+ private:
+  Fixture() {
     MakeWorkloads();
-    auto channel = grpc::CreateChannel(target(), grpc::InsecureChannelCredentials());
-    auto stub = pb::PlannerService::NewStub(channel);
     for (Workload& w : workloads_) {
-      pb::CreateSessionRequest create;
-      create.set_name("bench_grpc " + w.name);
-      create.set_safety_margin_m(w.margin);
-      pb::Session session;
-      grpc::ClientContext c1;
-      Check(stub->CreateSession(&c1, create, &session), "CreateSession");
-      w.session_id = session.session_id();
-      pb::UploadMapRequest upload;
-      upload.set_session_id(w.session_id);
-      upload.set_grid_json(w.map_json);
-      pb::UploadMapResponse uploaded;
-      grpc::ClientContext c2;
-      Check(stub->UploadMap(&c2, upload, &uploaded), "UploadMap");
+      w.session_id = Upload(target(), w);
+      if (RemoteService* remote = RemoteService::Get()) {
+        w.remote_session_id = Upload(remote->target(), w);
+      }
       // The in-process side prepares the same bytes the same way the upload did.
-      auto prepared = ltlcg::server::PrepareGridJson(env_, w.map_json, w.margin);
+      auto prepared = ltlcg::server::PrepareGridJson(env(), w.map_json, w.margin);
       if (!prepared.ok()) {
         std::fprintf(stderr, "bench_grpc: %s\n", std::string(prepared.status().message()).c_str());
         std::abort();
@@ -100,7 +211,24 @@ class Fixture {
     }
   }
 
-  static ltlcg::server::SessionStoreOptions StoreOptions() { return {}; }
+  // Creates a session for `w` on the service at `target`, uploads its map; the session id.
+  static std::string Upload(const std::string& target, const Workload& w) {
+    auto channel = grpc::CreateChannel(target, grpc::InsecureChannelCredentials());
+    auto stub = pb::PlannerService::NewStub(channel);
+    pb::CreateSessionRequest create;
+    create.set_name("bench_grpc " + w.name);
+    create.set_safety_margin_m(w.margin);
+    pb::Session session;
+    grpc::ClientContext c1;
+    Check(stub->CreateSession(&c1, create, &session), "CreateSession");
+    pb::UploadMapRequest upload;
+    upload.set_session_id(session.session_id());
+    upload.set_grid_json(w.map_json);
+    pb::UploadMapResponse uploaded;
+    grpc::ClientContext c2;
+    Check(stub->UploadMap(&c2, upload, &uploaded), "UploadMap");
+    return session.session_id();
+  }
 
   static void Check(const grpc::Status& s, const char* what) {
     if (!s.ok()) {
@@ -145,13 +273,7 @@ class Fixture {
     }
   }
 
-  ServiceEnv env_;
-  ltlcg::server::Metrics metrics_;
-  ltlcg::server::SessionStore store_;
-  ltlcg::server::CancelWatcher watcher_;
-  ltlcg::server::PlannerServiceImpl planner_;
-  std::unique_ptr<grpc::Server> server_;
-  int port_ = 0;
+  ServiceHost host_;
   std::vector<Workload> workloads_;
 };
 
@@ -193,19 +315,18 @@ void BM_PlanInProcess(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
-void BM_PlanGrpc(benchmark::State& state) {
-  Fixture& f = Fixture::Get();
-  const Workload* found = WorkloadOrSkip(state);
-  if (found == nullptr) return;
-  const Workload& w = *found;
+// Plan over gRPC to the service at `target`, where `w` is session `session_id`. Thread 0
+// calls `at_start` in the first timed iteration (after every thread has connected).
+void RunPlanGrpc(benchmark::State& state, const Workload& w, const std::string& target,
+                 const std::string& session_id, const std::function<void()>& at_start = {}) {
   // One connection per calling thread, like separate robots.
   grpc::ChannelArguments args;
   args.SetInt(GRPC_ARG_USE_LOCAL_SUBCHANNEL_POOL, 1);
   args.SetMaxReceiveMessageSize(64 << 20);
-  auto channel = grpc::CreateCustomChannel(f.target(), grpc::InsecureChannelCredentials(), args);
+  auto channel = grpc::CreateCustomChannel(target, grpc::InsecureChannelCredentials(), args);
   auto stub = pb::PlannerService::NewStub(channel);
   pb::PlanRequest req;
-  req.set_session_id(w.session_id);
+  req.set_session_id(session_id);
   req.mutable_start()->mutable_cell()->set_col(w.start.col);
   req.mutable_start()->mutable_cell()->set_row(w.start.row);
   {  // connect outside the timed loop
@@ -215,7 +336,12 @@ void BM_PlanGrpc(benchmark::State& state) {
     (void)stub->Plan(&ctx, req, &resp);
   }
   std::size_t next = static_cast<std::size_t>(state.thread_index());
+  bool first = state.thread_index() == 0 && at_start;
   for (auto _ : state) {
+    if (first) {
+      at_start();
+      first = false;
+    }
     req.set_formula(w.formulas[next++ % w.formulas.size()]);
     grpc::ClientContext ctx;
     pb::PlanResponse resp;
@@ -229,6 +355,34 @@ void BM_PlanGrpc(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
+void BM_PlanGrpc(benchmark::State& state) {
+  Fixture& f = Fixture::Get();
+  const Workload* found = WorkloadOrSkip(state);
+  if (found == nullptr) return;
+  RunPlanGrpc(state, *found, f.target(), found->session_id);
+}
+
+// The child's CPU is read by thread 0 in the first timed iteration and after the last one
+// (Google Benchmark's threads start and stop the timed loop at a barrier).
+void BM_PlanGrpcRemote(benchmark::State& state) {
+  const Workload* found = WorkloadOrSkip(state);
+  if (found == nullptr) return;
+  RemoteService* remote = RemoteService::Get();
+  if (remote == nullptr || found->remote_session_id.empty()) {
+    state.SkipWithError("no child server");
+    return;
+  }
+  std::int64_t before = 0;
+  RunPlanGrpc(state, *found, remote->target(), found->remote_session_id,
+              [&] { before = remote->CpuNanos(); });
+  if (state.thread_index() == 0) {
+    const double plans = static_cast<double>(state.iterations()) * state.threads();
+    // Summed over threads; only thread 0 contributes.
+    state.counters["server_us"] =
+        static_cast<double>(remote->CpuNanos() - before) / 1e3 / std::max(plans, 1.0);
+  }
+}
+
 // Arg: the workload (0 apartment, 1 generated, 2 office; a missing one is skipped).
 // Wall time gives plans/s; the CPU column is the whole process's CPU time (client, server and
 // gRPC threads), which other tenants of a shared machine do not inflate.
@@ -239,6 +393,13 @@ BENCHMARK(BM_PlanInProcess)
     ->UseRealTime()
     ->MeasureProcessCPUTime();
 BENCHMARK(BM_PlanGrpc)
+    ->DenseRange(0, 2)
+    ->Threads(1)
+    ->Threads(4)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
+// CPU column: this process only (the clients); server_us: the child's CPU per plan.
+BENCHMARK(BM_PlanGrpcRemote)
     ->DenseRange(0, 2)
     ->Threads(1)
     ->Threads(4)
@@ -258,10 +419,17 @@ class RatioReporter : public benchmark::ConsoleReporter {
       } else if (r.repetitions > 1) {
         continue;
       }
-      const bool grpc = r.benchmark_name().rfind("BM_PlanGrpc", 0) == 0;
+      const std::string name = r.benchmark_name();
       auto it = r.counters.find("items_per_second");
       if (it == r.counters.end()) continue;
       Entry& e = entries_[r.report_label + " threads:" + std::to_string(r.threads)];
+      if (name.rfind("BM_PlanGrpcRemote", 0) == 0) {
+        auto server = r.counters.find("server_us");
+        if (server != r.counters.end()) e.remote_server_us = server->second.value;
+        e.remote_client_us = r.GetAdjustedCPUTime() / 1e3;
+        continue;
+      }
+      const bool grpc = name.rfind("BM_PlanGrpc", 0) == 0;
       (grpc ? e.grpc_rate : e.local_rate) = it->second.value;
       (grpc ? e.grpc_ns : e.local_ns) = r.GetAdjustedRealTime();
       (grpc ? e.grpc_cpu_ns : e.local_cpu_ns) = r.GetAdjustedCPUTime();
@@ -269,8 +437,9 @@ class RatioReporter : public benchmark::ConsoleReporter {
   }
   void Finalize() override {
     ConsoleReporter::Finalize();
-    std::printf("\n%-30s %12s %9s %7s %12s %12s %9s %10s\n", "map / concurrent callers",
-                "in-proc/s", "gRPC/s", "ratio", "cpu us in", "cpu us rpc", "cpu ratio", "added us");
+    std::printf("\n%-30s %10s %8s %6s %10s %10s %9s %8s | %10s %10s %9s\n",
+                "map / concurrent callers", "in-proc/s", "gRPC/s", "ratio", "cpu us in",
+                "cpu us rpc", "cpu ratio", "added us", "server us", "client us", "srv ratio");
     for (const auto& [key, e] : entries_) {
       if (e.local_rate <= 0 || e.grpc_rate <= 0) continue;
       // Added wall latency per call only for one caller (with several, time per iteration is
@@ -280,19 +449,28 @@ class RatioReporter : public benchmark::ConsoleReporter {
       const bool one = key.size() > 10 && key.compare(key.size() - 10, 10, " threads:1") == 0;
       const std::string added =
           one ? std::to_string(static_cast<long>((e.grpc_ns - e.local_ns) / 1e3)) : "-";
-      std::printf("%-30s %12.1f %9.1f %7.3f %12.1f %12.1f %9.3f %10s\n", key.c_str(), e.local_rate,
+      std::printf("%-30s %10.1f %8.1f %6.3f %10.1f %10.1f %9.3f %8s", key.c_str(), e.local_rate,
                   e.grpc_rate, e.grpc_rate / e.local_rate, e.local_cpu_ns / 1e3,
                   e.grpc_cpu_ns / 1e3, e.local_cpu_ns / e.grpc_cpu_ns, added.c_str());
+      if (e.remote_server_us > 0) {
+        std::printf(" | %10.1f %10.1f %9.3f\n", e.remote_server_us, e.remote_client_us,
+                    e.local_cpu_ns / 1e3 / e.remote_server_us);
+      } else {
+        std::printf(" | %10s %10s %9s\n", "-", "-", "-");
+      }
     }
     std::printf(
         "ratio = gRPC / in-process plans per second (wall); cpu ratio = in-process / gRPC "
-        "process CPU per plan; same requests, one run; target >= 0.70\n");
+        "process CPU per plan (client and server in one process); same requests, one run; "
+        "target >= 0.70\n"
+        "server us / client us = CPU per plan of the server process / of the calling process "
+        "when the service runs in a child process; srv ratio = cpu us in / server us\n");
   }
 
  private:
   struct Entry {
     double local_rate = 0, grpc_rate = 0, local_ns = 0, grpc_ns = 0, local_cpu_ns = 0,
-           grpc_cpu_ns = 0;
+           grpc_cpu_ns = 0, remote_server_us = 0, remote_client_us = 0;
   };
   std::map<std::string, Entry> entries_;
 };
@@ -300,10 +478,18 @@ class RatioReporter : public benchmark::ConsoleReporter {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // ltlcg-server's allocator policy, for the in-process plans, the in-process service and
+  // the forked one alike.
+  ltlcg::plan::KeepFreedMemoryMapped();
+  RemoteService::Start();  // first: fork only while this process has one thread
   benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) {
+    RemoteService::Stop();
+    return 1;
+  }
   RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
+  RemoteService::Stop();
   return 0;
 }
