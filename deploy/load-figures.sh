@@ -51,12 +51,12 @@ wait_listening() {
   return 1
 }
 
-# start_mock [NAME]: an ltlcg-mock-llm on $FIXTURES; sets MOCK_PORT.
+# start_mock NAME FIXTURES: an ltlcg-mock-llm replaying FIXTURES; sets MOCK_PORT, which the
+# servers started after it talk to.
 start_mock() {
-  local name=${1:-mock}
-  "$BIN/ltlcg-mock-llm" --port 0 --fixtures "$FIXTURES" >"$OUT/$name.out" 2>"$OUT/$name.err" &
+  "$BIN/ltlcg-mock-llm" --port 0 --fixtures "$2" >"$OUT/$1.out" 2>"$OUT/$1.err" &
   PIDS+=($!)
-  MOCK_PORT=$(wait_listening "$OUT/$name.out")
+  MOCK_PORT=$(wait_listening "$OUT/$1.out")
 }
 
 # start_server NAME [FLAGS...]: sets SERVER_PID, PORT, METRICS_PORT.
@@ -93,7 +93,7 @@ print(f'{sys.argv[2]}: {rpc.get("calls", 0)} calls, {rpc.get("errors", 0)} error
 EOF
 }
 
-start_mock
+start_mock mock "$FIXTURES"
 echo "machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)," \
   "load average $(cut -d' ' -f1-3 /proc/loadavg)"
 
@@ -150,13 +150,10 @@ if [[ " $STEPS " == *" 2 "* ]]; then
   #    run and none completes, which isolates waiting itself (threads, queues, locks).
   echo "== 2b. Plan p99 alone vs with 100 translations waiting, replies after 30 s (no churn)"
   sed 's/"delay_ms": 1000/"delay_ms": 30000/' "$FIXTURES" >"$OUT/slow_fixtures.jsonl"
-  FIXTURES_FAST=$FIXTURES
-  FIXTURES=$OUT/slow_fixtures.jsonl
-  MOCK_PORT_FAST=$MOCK_PORT
-  start_mock slow
+  fast_mock_port=$MOCK_PORT
+  start_mock slow "$OUT/slow_fixtures.jsonl"
   plan_p99_while_translating p99_slow --duration 8 --timeout 60
-  FIXTURES=$FIXTURES_FAST
-  MOCK_PORT=$MOCK_PORT_FAST
+  MOCK_PORT=$fast_mock_port  # step 3 talks to the 1 s mock again
 fi
 
 if [[ " $STEPS " == *" 3 "* ]]; then
