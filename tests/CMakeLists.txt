@@ -19,7 +19,7 @@ function(ltlcg_test name)
 endfunction()
 
 if(LTLCG_BUILD_TESTS)
-  foreach(module ltl automaton codegen map plan llm translate eval server client)
+  foreach(module util ltl automaton codegen map plan llm translate eval server client)
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${module}/CMakeLists.txt)
       add_subdirectory(unit/${module})
     endif()

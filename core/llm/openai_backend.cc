@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <condition_variable>
 #include <fstream>
 #include <mutex>
 #include <random>
-#include <thread>
 
 #include "absl/status/status.h"
 #include "absl/strings/ascii.h"
@@ -23,8 +23,10 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using std::chrono::milliseconds;
 
-// How often a blocked transfer or a back-off sleep looks at the CancelToken.
-constexpr milliseconds kCancelPoll{20};
+// A transfer or a back-off sleep sleeps until its data, its deadline or a cancel (which
+// wakes it through a CancelToken::Subscription); this bounds each sleep anyway, as a safety
+// net. Waking every 20 ms instead cost 100 waiting calls 5,000 poll(2) calls a second.
+constexpr milliseconds kMaxSleep{1000};
 
 double MsSince(Clock::time_point t) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
@@ -250,9 +252,12 @@ class OpenAiBackend final : public LlmBackend {
     curl_easy_setopt(h, CURLOPT_USERAGENT, "ltlcodegen/0.1");
     curl_easy_setopt(h, CURLOPT_ACCEPT_ENCODING, "");  // whatever curl can decompress
 
-    // The multi interface lets this thread wake every kCancelPoll to look at the token; the
-    // easy interface would only call back about once a second on a silent connection.
+    // The multi interface lets a cancel wake this thread at once (curl_multi_wakeup); the
+    // easy interface would only call back about once a second on a silent connection. curl
+    // shortens each poll to its own timers (CURLOPT_TIMEOUT_MS carries the deadline).
     curl_multi_add_handle(multi.get(), h);
+    CURLM* m = multi.get();
+    const CancelToken::Subscription wake_on_cancel(cancel, [m] { curl_multi_wakeup(m); });
     for (;;) {
       int running = 0;
       if (curl_multi_perform(multi.get(), &running) != CURLM_OK) break;
@@ -261,7 +266,7 @@ class OpenAiBackend final : public LlmBackend {
         result.cancelled = true;
         break;
       }
-      curl_multi_poll(multi.get(), nullptr, 0, static_cast<int>(kCancelPoll.count()), nullptr);
+      curl_multi_poll(m, nullptr, 0, static_cast<int>(kMaxSleep.count()), nullptr);
     }
     int pending = 0;
     bool finished = false;
@@ -381,11 +386,16 @@ class OpenAiBackend final : public LlmBackend {
   }
 
   static bool SleepUnlessCancelled(milliseconds delay, const CancelToken& cancel) {
-    const auto wake = Clock::now() + delay;
-    for (auto now = Clock::now(); now < wake; now = Clock::now()) {
-      if (cancel.cancelled()) return false;
-      std::this_thread::sleep_for(std::min<Clock::duration>(kCancelPoll, wake - now));
-    }
+    std::mutex mu;
+    std::condition_variable cv;
+    bool woken = false;
+    const CancelToken::Subscription wake_on_cancel(cancel, [&] {
+      std::lock_guard<std::mutex> lock(mu);
+      woken = true;
+      cv.notify_all();
+    });
+    std::unique_lock<std::mutex> lock(mu);
+    cv.wait_for(lock, delay, [&] { return woken; });
     return !cancel.cancelled();
   }
 
