@@ -15,6 +15,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -35,6 +36,29 @@ inline constexpr double kSqrt2 = 1.41421356237309504880;
 inline double FreeGridDistance(double dx, double dy, Connectivity connectivity) {
   return connectivity == Connectivity::k4 ? dx + dy
                                           : std::max(dx, dy) + (kSqrt2 - 1) * std::min(dx, dy);
+}
+
+// The bounding box of some cells (a single cell is a box too).
+struct CellBox {
+  std::int32_t min_col = std::numeric_limits<std::int32_t>::max(), max_col = -1;
+  std::int32_t min_row = std::numeric_limits<std::int32_t>::max(), max_row = -1;
+
+  static CellBox Of(map::Cell c) { return {c.col, c.col, c.row, c.row}; }
+  bool empty() const { return max_col < 0; }
+  void Add(map::Cell c) {
+    min_col = std::min(min_col, c.col);
+    max_col = std::max(max_col, c.col);
+    min_row = std::min(min_row, c.row);
+    max_row = std::max(max_row, c.row);
+  }
+};
+
+// FreeGridDistance between the closest cells of two non-empty boxes (0 if they overlap): a
+// lower bound of every grid path from a cell of one to a cell of the other.
+inline double BoxGap(const CellBox& a, const CellBox& b, Connectivity connectivity) {
+  const double dx = std::max({0, a.min_col - b.max_col, b.min_col - a.max_col});
+  const double dy = std::max({0, a.min_row - b.max_row, b.min_row - a.max_row});
+  return FreeGridDistance(dx, dy, connectivity);
 }
 
 class GridGraph {

@@ -87,23 +87,15 @@ absl::StatusOr<GridAStar::SetCost> GridAStar::Cost(std::span<const PaddedIndex> 
   constexpr std::uint32_t kMask = (1u << kPageBits) - 1;
   auto flags = [&](PaddedIndex p) -> std::uint8_t& { return PageOf(p).flags[p & kMask]; };
   auto g = [&](PaddedIndex p) -> double& { return PageOf(p).g[p & kMask]; };
-  std::int32_t min_col = std::numeric_limits<std::int32_t>::max(), max_col = -1;
-  std::int32_t min_row = min_col, max_row = -1;
+  CellBox target_box;
   for (PaddedIndex t : targets) {
     if (t >= graph.padded_size() || !graph.Safe(t)) continue;
     flags(t) |= kTarget;
-    const map::Cell c = graph.Unpad(t);
-    min_col = std::min(min_col, c.col);
-    max_col = std::max(max_col, c.col);
-    min_row = std::min(min_row, c.row);
-    max_row = std::max(max_row, c.row);
+    target_box.Add(graph.Unpad(t));
   }
-  if (max_col < 0) return SetCost{kInf, true};
+  if (target_box.empty()) return SetCost{kInf, true};
   auto h = [&](PaddedIndex p) {
-    const map::Cell c = graph.Unpad(p);
-    const double dx = std::max({0, min_col - c.col, c.col - max_col});
-    const double dy = std::max({0, min_row - c.row, c.row - max_row});
-    return FreeGridDistance(dx, dy, connectivity_);
+    return BoxGap(CellBox::Of(graph.Unpad(p)), target_box, connectivity_);
   };
   std::vector<Entry> open;
   const EntryAfter after;

@@ -205,14 +205,11 @@ void LtlHeuristic::PrepareLabelCosts(std::vector<std::vector<PaddedIndex>> bound
   boxes_.clear();
   for (std::size_t a = 0; a < n; ++a) {
     label_cost_[a * n + a] = 0;
-    Box& box = boxes_.emplace_back();
+    CellBox& box = boxes_.emplace_back();
     for (PaddedIndex x : boundary_[a]) {
       const map::Cell c = graph.Unpad(x);
       boundary_coords_[a].push_back(c);
-      box.min_col = std::min(box.min_col, c.col);
-      box.max_col = std::max(box.max_col, c.col);
-      box.min_row = std::min(box.min_row, c.row);
-      box.max_row = std::max(box.max_row, c.row);
+      box.Add(c);
     }
   }
 }
@@ -245,10 +242,7 @@ double LtlHeuristic::LabelCost(std::size_t a, std::size_t b) {
   // when the exact scan would be long, the octile gap of the bounding boxes is used (tight for
   // the compact regions objects and doorways make).
   if (boundary_coords_[a].size() * boundary_coords_[b].size() > kMaxExactPairs) {
-    const Box &ba = boxes_[a], &bb = boxes_[b];
-    const int dx = std::max({0, ba.min_col - bb.max_col, bb.min_col - ba.max_col});
-    const int dy = std::max({0, ba.min_row - bb.max_row, bb.min_row - ba.max_row});
-    const double gap = FreeGridDistance(dx, dy, Connectivity::k8);
+    const double gap = BoxGap(boxes_[a], boxes_[b], Connectivity::k8);
     label_cost_[a * n + b] = label_cost_[b * n + a] = gap;
     return gap;
   }
@@ -324,10 +318,7 @@ absl::Status LtlHeuristic::TightenChainCosts(const CancelToken& cancel) {
   std::vector<double> start_cost(n);
   std::vector<std::uint8_t> start_tight(n, 0);
   for (std::size_t r = 0; r < n; ++r) {
-    const Box& b = boxes_[r];
-    const double dx = std::max({0, b.min_col - s.col, s.col - b.max_col});
-    const double dy = std::max({0, b.min_row - s.row, s.row - b.max_row});
-    start_cost[r] = FreeGridDistance(dx, dy, problem_->connectivity);
+    start_cost[r] = BoxGap(CellBox::Of(s), boxes_[r], problem_->connectivity);
   }
   std::vector<std::uint8_t> tight(n * n, 0);
   for (std::size_t r = 0; r < n; ++r) tight[r * n + r] = 1;

@@ -71,7 +71,6 @@
 #pragma once
 
 #include <cstdint>
-#include <limits>
 #include <memory>
 #include <vector>
 
@@ -142,11 +141,7 @@ class LtlHeuristic {
   std::vector<double> label_cost_;                  // R x R, -1 = not computed yet
   std::vector<std::vector<PaddedIndex>> boundary_;  // per region
   std::vector<std::vector<map::Cell>> boundary_coords_;
-  struct Box {
-    std::int32_t min_col = std::numeric_limits<std::int32_t>::max(), max_col = -1;
-    std::int32_t min_row = std::numeric_limits<std::int32_t>::max(), max_row = -1;
-  };
-  std::vector<Box> boxes_;  // per region, of its boundary cells
+  std::vector<CellBox> boxes_;  // per region, of its boundary cells
   // Above this many boundary cell pairs c(a, b) is the bounding boxes' octile gap.
   static constexpr std::size_t kMaxExactPairs = 256;
   // Rounds of TightenChainCosts (each tightens the untightened hops of the cheapest chain).
