@@ -5,8 +5,8 @@
 //
 // Polling is not free: in gRPC's sync server IsCancelled() plucks the call's completion queue
 // (a zero-timeout poll of the pollset, with its futex hand-offs), tens of microseconds each.
-// At a fixed 10 ms tick, 100 translations waiting on the LLM cost half a core and held the
-// watcher's mutex, which every Plan registering its token waits for, for milliseconds. So:
+// At a fixed 10 ms tick, 100 translations waiting on the LLM cost a third of the server's CPU and
+// held the watcher's mutex, which every Plan registering its token waits for, for milliseconds. So:
 //  - each call is polled on its own schedule, 10 ms after it registered, then at doubling
 //    intervals up to kMaxInterval: short calls still see a cancel within milliseconds, a call
 //    waiting on the LLM for seconds costs a few polls per second;
