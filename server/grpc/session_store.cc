@@ -147,13 +147,23 @@ absl::StatusOr<std::shared_ptr<Session>> SessionStore::Create(const std::string&
     return absl::InvalidArgumentError("safety_margin_m must be a finite number >= 0");
   }
   if (name.size() > 256) return absl::InvalidArgumentError("name longer than 256 bytes");
-  std::lock_guard<std::mutex> lock(mu_);
-  if (static_cast<int>(sessions_.size()) >= options_.max_sessions) {
-    return absl::ResourceExhaustedError(
-        absl::StrCat("session limit reached (--max_sessions=", options_.max_sessions, ")"));
+  // The slot is reserved under the store's lock, the record is written (and fsynced) outside
+  // it, so lookups by every other call never wait for a disk; the session becomes visible
+  // once it is durable.
+  std::shared_ptr<Session> session;
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    if (static_cast<int>(sessions_.size()) + creating_ >= options_.max_sessions) {
+      return absl::ResourceExhaustedError(
+          absl::StrCat("session limit reached (--max_sessions=", options_.max_sessions, ")"));
+    }
+    ++creating_;
+    session = std::make_shared<Session>(NewId(), name, safety_margin, absl::Now());
   }
-  auto session = std::make_shared<Session>(NewId(), name, safety_margin, absl::Now());
-  if (absl::Status s = WriteRecord(*session, nullptr, nullptr); !s.ok()) return s;
+  const absl::Status written = WriteRecord(*session, nullptr, nullptr);
+  std::lock_guard<std::mutex> lock(mu_);
+  --creating_;
+  if (!written.ok()) return written;
   sessions_[session->id()] = session;
   NotifySize();
   return session;

@@ -142,6 +142,7 @@ class SessionStore {
   SessionStoreOptions options_;
   mutable std::mutex mu_;
   std::map<std::string, std::shared_ptr<Session>> sessions_;
+  int creating_ = 0;  // Create()s that hold a slot while their record is written
   std::int64_t total_cells_ = 0;
   std::uint64_t id_state_[2];
   std::function<void(std::size_t)> size_observer_;

@@ -2,8 +2,11 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <thread>
+#include <vector>
 
 #include "core/map/map_json.h"
 #include "gtest/gtest.h"
@@ -89,6 +92,36 @@ TEST_F(SessionStoreTest, LimitsRefuseAndChangeNothing) {
   // A deleted session cannot be given a map.
   EXPECT_EQ(store.SetMap(**a, Prepare(m100), "grid_json", m100).code(),
             absl::StatusCode::kNotFound);
+}
+
+// Create() writes its record outside the store's lock: concurrent creations must still never
+// exceed the limit, and every acknowledged one is on disk.
+TEST_F(SessionStoreTest, ConcurrentCreatesKeepTheLimit) {
+  SessionStoreOptions o = Options();
+  o.max_sessions = 5;
+  SessionStore store(o);
+  std::atomic<int> created{0}, refused{0};
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 8; ++t) {
+    threads.emplace_back([&] {
+      for (int i = 0; i < 4; ++i) {
+        auto s = store.Create("c", 0);
+        if (s.ok()) {
+          ++created;
+        } else {
+          EXPECT_EQ(s.status().code(), absl::StatusCode::kResourceExhausted) << s.status();
+          ++refused;
+        }
+      }
+    });
+  }
+  for (std::thread& t : threads) t.join();
+  EXPECT_EQ(created.load(), 5);
+  EXPECT_EQ(refused.load(), 27);
+  EXPECT_EQ(store.size(), 5u);
+  SessionStore reloaded(o);
+  ASSERT_TRUE(reloaded.Load(Loader, nullptr).ok());
+  EXPECT_EQ(reloaded.size(), 5u);
 }
 
 TEST_F(SessionStoreTest, EveryAcknowledgedSessionSurvivesARestart) {
