@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <condition_variable>
 #include <fstream>
 #include <mutex>
 #include <random>
@@ -205,7 +204,7 @@ class OpenAiBackend final : public LlmBackend {
       report.will_retry = true;
       report.backoff = delay;
       Report(report);
-      if (!SleepUnlessCancelled(delay, cancel)) {
+      if (!cancel.SleepUntil(Clock::now() + delay)) {
         return Redact(absl::CancelledError("LLM call cancelled during retry back-off"));
       }
     }
@@ -260,7 +259,7 @@ class OpenAiBackend final : public LlmBackend {
     const CancelToken::Subscription wake_on_cancel(cancel, [m] { curl_multi_wakeup(m); });
     for (;;) {
       int running = 0;
-      if (curl_multi_perform(multi.get(), &running) != CURLM_OK) break;
+      if (curl_multi_perform(m, &running) != CURLM_OK) break;
       if (running == 0) break;
       if (cancel.cancelled()) {
         result.cancelled = true;
@@ -383,20 +382,6 @@ class OpenAiBackend final : public LlmBackend {
   double Uniform01() {
     std::lock_guard<std::mutex> lock(rng_mu_);
     return std::uniform_real_distribution<double>(0.0, 1.0)(rng_);
-  }
-
-  static bool SleepUnlessCancelled(milliseconds delay, const CancelToken& cancel) {
-    std::mutex mu;
-    std::condition_variable cv;
-    bool woken = false;
-    const CancelToken::Subscription wake_on_cancel(cancel, [&] {
-      std::lock_guard<std::mutex> lock(mu);
-      woken = true;
-      cv.notify_all();
-    });
-    std::unique_lock<std::mutex> lock(mu);
-    cv.wait_for(lock, delay, [&] { return woken; });
-    return !cancel.cancelled();
   }
 
   const OpenAiConfig config_;

@@ -1,7 +1,6 @@
 #include "core/llm/scripted_backend.h"
 
 #include <algorithm>
-#include <thread>
 
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
@@ -50,14 +49,9 @@ absl::StatusOr<Completion> ScriptedBackend::Complete(const ChatRequest& request,
   }
   if (responder) step.reply = responder(request);  // outside the lock: it may call back in
 
-  const auto wake = start + step.delay;
-  for (;;) {
-    if (auto s = cancel.Check(); !s.ok()) return s;
-    const auto now = std::chrono::steady_clock::now();
-    if (now >= wake) break;
-    std::this_thread::sleep_for(
-        std::min<std::chrono::steady_clock::duration>(std::chrono::milliseconds(5), wake - now));
-  }
+  // The reply's delay, cut short by a cancel or the deadline.
+  cancel.SleepUntil(std::min(start + step.delay, cancel.deadline()));
+  if (auto s = cancel.Check(); !s.ok()) return s;
   if (!step.reply.ok()) return step.reply.status();
 
   Completion c;

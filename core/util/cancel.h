@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -50,6 +51,11 @@ class CancelToken {
     std::shared_ptr<State> state_;
     std::uint64_t id_ = 0;
   };
+  // Sleeps until `wake` or a cancel, whichever comes first (a cancel wakes it at once, from
+  // the cancelling thread); true unless cancelled. The deadline does not end the sleep: pass
+  // std::min(wake, deadline()) for that.
+  bool SleepUntil(Clock::time_point wake) const;
+
   Clock::time_point deadline() const { return state_->deadline; }
   bool cancelled() const { return state_->cancelled.load(std::memory_order_relaxed); }
   bool expired() const { return Clock::now() >= state_->deadline; }
@@ -84,6 +90,20 @@ inline CancelToken::Subscription::Subscription(const CancelToken& token, std::fu
 inline CancelToken::Subscription::~Subscription() {
   std::lock_guard<std::mutex> lock(state_->mu);
   state_->on_cancel.erase(id_);
+}
+
+inline bool CancelToken::SleepUntil(Clock::time_point wake) const {
+  std::mutex mu;
+  std::condition_variable cv;
+  bool woken = false;
+  const Subscription wake_on_cancel(*this, [&] {
+    std::lock_guard<std::mutex> lock(mu);
+    woken = true;
+    cv.notify_all();
+  });
+  std::unique_lock<std::mutex> lock(mu);
+  cv.wait_until(lock, wake, [&] { return woken; });
+  return !cancelled();
 }
 
 }  // namespace ltlcg

@@ -75,5 +75,17 @@ TEST(CancelToken, WakesABlockedWaiter) {
   EXPECT_TRUE(woken);
 }
 
+TEST(CancelToken, SleepUntilEndsAtTheTimeOrAtACancel) {
+  CancelToken t;
+  EXPECT_TRUE(t.SleepUntil(CancelToken::Clock::now() + 5ms)) << "not cancelled";
+  std::thread canceller([t] {
+    std::this_thread::sleep_for(10ms);
+    t.Cancel();
+  });
+  EXPECT_FALSE(t.SleepUntil(CancelToken::Clock::now() + 600s));  // the test's timeout if lost
+  canceller.join();
+  EXPECT_FALSE(t.SleepUntil(CancelToken::Clock::now() + 600s)) << "already cancelled: at once";
+}
+
 }  // namespace
 }  // namespace ltlcg
