@@ -7,7 +7,6 @@ ltlcg_library(ltlcg_plan
     grid_graph.cc
     letter_classes.cc
     product_problem.cc
-    octile_distance.cc
     cost_to_go_field.cc
     ltl_heuristic.cc
     product_search.cc

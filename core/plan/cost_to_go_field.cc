@@ -21,11 +21,12 @@ struct EntryAfter {
 
 CostToGoField::CostToGoField(const GridGraph& graph, Connectivity connectivity,
                              std::span<const std::int32_t> cell_class, std::vector<Kind> class_kind,
-                             std::span<const Seed> seeds, PaddedIndex target)
+                             std::span<const Seed> seeds, PaddedIndex target, SeedRefiner refiner)
     : graph_(&graph),
       connectivity_(connectivity),
       cell_class_(cell_class),
       class_kind_(std::move(class_kind)),
+      refiner_(std::move(refiner)),
       pages_((graph.padded_size() >> kPageBits) + 1) {
   const map::Cell t = graph.Unpad(target);
   target_col_ = t.col;
@@ -41,7 +42,7 @@ CostToGoField::CostToGoField(const GridGraph& graph, Connectivity connectivity,
 void CostToGoField::NewPage(std::unique_ptr<Page>& page) {
   page = std::make_unique_for_overwrite<Page>();
   std::fill(std::begin(page->f), std::end(page->f), kInf);
-  std::fill(std::begin(page->closed), std::end(page->closed), std::uint8_t{0});
+  std::fill(std::begin(page->closed), std::end(page->closed), std::uint8_t{kOpen});
   ++pages_allocated_;
 }
 
@@ -57,23 +58,37 @@ void CostToGoField::Push(PaddedIndex p, double value) {
   std::push_heap(open_.begin(), open_.end(), EntryAfter{});
 }
 
-void CostToGoField::Resume(PaddedIndex query, std::int64_t budget) {
+void CostToGoField::Resume(PaddedIndex query, std::int64_t budget, double need) {
   const double query_h = TargetDistance(query);
   const EntryAfter after;
   const std::int64_t stop_at = budget < 0 ? -1 : expanded_ + budget;
   while (!open_.empty() && expanded_ != stop_at) {
-    if (open_.front().key >= F(query) + query_h) return;  // F(query) can no longer improve
+    // F(query) can no longer improve, or its bound is as high as asked.
+    if (open_.front().key >= std::min(F(query), need) + query_h) return;
     std::pop_heap(open_.begin(), open_.end(), after);
     const Entry e = open_.back();
     open_.pop_back();
     Page& page = PageOf(e.cell);
     const std::uint32_t off = e.cell & kPageMask;
     // Entries of pass-through cells carry F, superseded when F improved since; terminal
-    // entries carry the seed and are pushed once.
-    if (page.closed[off]) continue;
+    // entries carry the seed, pushed once and again each time a refinement raised it.
+    if (page.closed[off] == kClosed) continue;
     const Kind kind = class_kind_[cell_class_[e.cell]];
     if (kind == Kind::kPass && e.value > page.f[off]) continue;
-    page.closed[off] = 1;
+    if (kind == Kind::kTerminal && refiner_ && page.closed[off] == kOpen) {
+      // Worth refining only up to where the seed would be behind the next entry or past what
+      // this question needs (plus a step, so a seed is not asked again for every expansion).
+      const double next = open_.empty() ? kInf : open_.front().key;
+      const double enough = std::min(next, std::min(F(query), need) + query_h);
+      const double seed_need = enough - TargetDistance(e.cell) + kRefineStep;
+      const Refined refined = refiner_(e.cell, seed_need);  // may resume other states' fields
+      if (refined.final) page.closed[off] = kRefined;
+      if (refined.value > e.value) {
+        if (refined.value < kInf) Push(e.cell, refined.value);
+        continue;
+      }
+    }
+    page.closed[off] = kClosed;
     ++expanded_;
     // Moves are symmetric (grid_graph.h), so the predecessors of e.cell are its neighbours.
     graph_->ForEachMove(e.cell, connectivity_, [&](PaddedIndex x, int dir) {

@@ -23,12 +23,24 @@
 // open map the frontier bound is exact on every cell of an optimal path to the target, so a
 // forward A* that follows those paths pays little more than one 2D A* per task segment.
 //
+// Lazy seeds: a seed's value may be only a cheap lower bound of V (the heuristic's eq. 5 g of
+// the seed's region). With a refiner, whenever the search is about to expand a seed it asks
+// the refiner for a better lower bound of V at that cell (the cost-to-go of the next task
+// segment there), as high as needed to put the seed behind the next entry, and if that is
+// higher puts the seed back with it, until the refiner says its answer is final: a seed whose
+// region only looked cheap then costs a few questions instead of a flood of the area around
+// it. The field is then F under the refined seeds, still a lower bound of every product path
+// (the refined values are), and the frontier bounds stay valid and growing, since a seed's key
+// only rises before the seed is expanded.
+//
 // Complexity: O(S + E log E) for S seeds and E cells expanded (at most the reachable cells,
-// one full Dijkstra flood); memory: 9 bytes per cell in pages of 1024 cells allocated on first
-// touch, so proportional to what the questions explored.
+// one full Dijkstra flood), plus the refiner's cost, once per seed expanded; memory: 9 bytes
+// per cell in pages of 1024 cells allocated on first touch, so proportional to what the
+// questions explored.
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <span>
@@ -46,11 +58,24 @@ class CostToGoField {
     double value;  // V of a terminal cell (finite; terminal cells without a seed are blocked)
   };
 
+  // A lower bound of V at a seed cell, asked when the seed is about to be expanded: `value`
+  // below the seed's own is ignored, +inf drops the seed (no accepting path from there).
+  // Unless `final`, the refiner may be asked again the next time the seed comes up, so each
+  // answer can be cheap and partial; it must answer `final` after finitely many questions
+  // (the heuristic's does: its own search runs out of cells).
+  struct Refined {
+    double value;
+    bool final;
+  };
+  // `need`: the value past which the seed would no longer be next in line; the refiner may
+  // stop once its bound reaches it.
+  using SeedRefiner = std::function<Refined(PaddedIndex seed, double need)>;
+
   // class_kind[k] classifies the cells of class k; terminal cells not listed in `seeds` act as
   // blocked. `target` steers the search (the cell the first question will be about).
   CostToGoField(const GridGraph& graph, Connectivity connectivity,
                 std::span<const std::int32_t> cell_class, std::vector<Kind> class_kind,
-                std::span<const Seed> seeds, PaddedIndex target);
+                std::span<const Seed> seeds, PaddedIndex target, SeedRefiner refiner = {});
 
   // Exact F(p) for a cell p of the grid (+inf: no terminal cell is reachable through
   // pass-through cells).
@@ -75,8 +100,18 @@ class CostToGoField {
     double& f = F(p);
     if (open_.empty() || open_.front().key >= f + h) return f;
     Resume(p, budget);
-    if (open_.empty()) return f;
-    return std::max(0.0, std::min(f, open_.front().key - h));
+    return FrontierBound(p, h);
+  }
+
+  // A lower bound of F(p) that is at least `need` unless it is exact: resumes until p is
+  // settled or the frontier bound at p reaches `need`.
+  double BoundAtLeast(PaddedIndex p, double need) {
+    if (!graph_->Safe(p)) return std::numeric_limits<double>::infinity();
+    const double h = TargetDistance(p);
+    double& f = F(p);
+    if (open_.empty() || open_.front().key >= std::min(f, need) + h) return FrontierBound(p, h);
+    Resume(p, -1, need);
+    return FrontierBound(p, h);
   }
 
   // F(p) can no longer change (Exact(p) would return at once).
@@ -92,6 +127,12 @@ class CostToGoField {
  private:
   static constexpr int kPageBits = 10;
   static constexpr std::uint32_t kPageMask = (1u << kPageBits) - 1;
+  // closed[]: kOpen, kClosed (expanded), or kRefined (a seed whose refinement is final: it is
+  // expanded when it next comes up, without asking again).
+  enum : std::uint8_t { kOpen, kClosed, kRefined };
+  // How far past the next entry a refinement is asked to push a seed (one orthogonal move):
+  // smaller steps ask again more often, larger ones refine further than needed.
+  static constexpr double kRefineStep = 1;
   struct Page {
     double f[1u << kPageBits];
     std::uint8_t closed[1u << kPageBits];
@@ -109,13 +150,21 @@ class CostToGoField {
   }
   void NewPage(std::unique_ptr<Page>& page);
   void Push(PaddedIndex p, double value);
-  // Expands until F(p) is settled or `budget` cells were expanded (budget < 0: no limit).
-  void Resume(PaddedIndex p, std::int64_t budget);
+  // Expands until F(p) is settled, its frontier bound reaches `need`, or `budget` cells were
+  // expanded (budget < 0: no limit).
+  void Resume(PaddedIndex p, std::int64_t budget,
+              double need = std::numeric_limits<double>::infinity());
+  double FrontierBound(PaddedIndex p, double target_distance) {
+    const double f = F(p);
+    if (open_.empty()) return f;
+    return std::max(0.0, std::min(f, open_.front().key - target_distance));
+  }
 
   const GridGraph* graph_;
   Connectivity connectivity_;
   std::span<const std::int32_t> cell_class_;
   std::vector<Kind> class_kind_;
+  SeedRefiner refiner_;
   std::int32_t target_col_ = 0, target_row_ = 0;
   std::vector<std::unique_ptr<Page>> pages_;
   std::vector<Entry> open_;  // binary min-heap on key, ties: larger value first

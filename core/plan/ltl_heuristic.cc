@@ -6,14 +6,10 @@
 #include <functional>
 #include <queue>
 
-#include "core/plan/grid_search.h"
-#include "core/plan/octile_distance.h"
-
 namespace ltlcg::plan {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kUnknownCost = -1;  // label_cost_ entry not computed yet
 
 double MsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -43,10 +39,8 @@ absl::StatusOr<LtlHeuristic> LtlHeuristic::Build(const ProductProblem& problem,
   const LetterClasses& lc = *problem.classes;
   const GridGraph& graph = *problem.graph;
 
-  // Event classes, their regions (8-connected components of safe event cells of one class)
-  // and each region's boundary: the closest pair of two disjoint regions always lies on their
-  // boundaries (the cell after the first one on a shortest octile path would otherwise be a
-  // closer member).
+  // Event classes and their regions (8-connected components of safe event cells of one
+  // class).
   // Only states the search can reach matter (successors of reachable states are reachable,
   // so the bound stays consistent on them); this keeps the pre-read initial state, for which
   // every letter is an event, out of the tables.
@@ -96,7 +90,6 @@ absl::StatusOr<LtlHeuristic> LtlHeuristic::Build(const ProductProblem& problem,
     return graph.Safe(n) && problem.cell_class[n] == k;
   };
   h.region_of_.assign(graph.padded_size(), -1);
-  std::vector<std::vector<PaddedIndex>> region_boundary;
   std::vector<PaddedIndex> stack;
   bool whole_classes = false;
   for (std::int32_t r = 0; r < graph.height() && !whole_classes; ++r) {
@@ -111,15 +104,8 @@ absl::StatusOr<LtlHeuristic> LtlHeuristic::Build(const ProductProblem& problem,
         if (class_region[k] < 0) {
           class_region[k] = static_cast<std::int32_t>(h.region_class_.size());
           h.region_class_.push_back(k);
-          region_boundary.emplace_back();
         }
         h.region_of_[p] = class_region[k];
-        for (std::int32_t off : offsets) {
-          if (!in_class(p + off, k)) {
-            region_boundary[class_region[k]].push_back(p);
-            break;
-          }
-        }
         continue;
       }
       if (static_cast<std::int32_t>(h.region_class_.size()) == kMaxRegions) {
@@ -128,30 +114,24 @@ absl::StatusOr<LtlHeuristic> LtlHeuristic::Build(const ProductProblem& problem,
       }
       const std::int32_t id = static_cast<std::int32_t>(h.region_class_.size());
       h.region_class_.push_back(k);
-      region_boundary.emplace_back();
       h.region_of_[p] = id;
       stack.assign(1, p);
       while (!stack.empty()) {
         const PaddedIndex x = stack.back();
         stack.pop_back();
-        bool on_boundary = false;
         for (std::int32_t off : offsets) {
           const PaddedIndex n = x + off;
-          if (!in_class(n, k)) {
-            on_boundary = true;
-          } else if (h.region_of_[n] < 0) {
+          if (in_class(n, k) && h.region_of_[n] < 0) {
             h.region_of_[n] = id;
             stack.push_back(n);
           }
         }
-        if (on_boundary) region_boundary[id].push_back(x);
       }
     }
   }
   if (whole_classes) {
     class_region.assign(lc.num_classes, -1);
     h.region_class_.clear();
-    region_boundary.clear();
     for (PaddedIndex p = 0; p < graph.padded_size(); ++p) {
       h.region_of_[p] = -1;
       if (!graph.Safe(p) || !h.is_event_[problem.cell_class[p]]) continue;
@@ -159,18 +139,11 @@ absl::StatusOr<LtlHeuristic> LtlHeuristic::Build(const ProductProblem& problem,
       if (class_region[k] < 0) {
         class_region[k] = static_cast<std::int32_t>(h.region_class_.size());
         h.region_class_.push_back(k);
-        region_boundary.emplace_back();
       }
       h.region_of_[p] = class_region[k];
-      for (std::int32_t off : offsets) {
-        if (!in_class(p + off, k)) {
-          region_boundary[class_region[k]].push_back(p);
-          break;
-        }
-      }
     }
   }
-  // Each region's cells (the seeds of the per-state fields), in one pass.
+  // Each region's cells (the seeds of the per-state fields) and bounding box, in one pass.
   const std::size_t num_regions = h.region_class_.size();
   h.region_start_.assign(num_regions + 1, 0);
   for (std::int32_t r : h.region_of_) {
@@ -178,17 +151,24 @@ absl::StatusOr<LtlHeuristic> LtlHeuristic::Build(const ProductProblem& problem,
   }
   for (std::size_t r = 0; r < num_regions; ++r) h.region_start_[r + 1] += h.region_start_[r];
   h.region_cells_.resize(h.region_start_[num_regions]);
+  h.boxes_.assign(num_regions, CellBox{});
   {
     std::vector<std::uint32_t> fill(h.region_start_.begin(), h.region_start_.end() - 1);
-    for (PaddedIndex p = 0; p < graph.padded_size(); ++p) {
-      if (h.region_of_[p] >= 0) h.region_cells_[fill[h.region_of_[p]]++] = p;
+    for (std::int32_t row = 0; row < graph.height(); ++row) {
+      const PaddedIndex first = graph.Pad({0, row});
+      for (std::int32_t col = 0; col < graph.width(); ++col) {
+        const std::int32_t r = h.region_of_[first + col];
+        if (r < 0) continue;
+        h.region_cells_[fill[r]++] = first + col;
+        h.boxes_[r].Add({col, row});
+      }
     }
   }
-  h.PrepareLabelCosts(std::move(region_boundary));
   if (absl::Status s = cancel.Check(); !s.ok()) return s;
   h.ComputePotentials();
-  if (absl::Status s = h.TightenChainCosts(cancel); !s.ok()) return s;
   h.state_.assign(lc.num_states, kUnknown);
+  h.busy_.assign(lc.num_states, 0);
+  h.latest_.assign(lc.num_states, 0);
   h.fields_.resize(lc.num_states);
   h.kinds_.resize(lc.num_states);
   h.seeds_.resize(lc.num_states);
@@ -196,65 +176,12 @@ absl::StatusOr<LtlHeuristic> LtlHeuristic::Build(const ProductProblem& problem,
   return h;
 }
 
-void LtlHeuristic::PrepareLabelCosts(std::vector<std::vector<PaddedIndex>> boundary) {
-  const GridGraph& graph = *problem_->graph;
-  const std::size_t n = region_class_.size();
-  label_cost_.assign(n * n, kUnknownCost);
-  boundary_ = std::move(boundary);
-  boundary_coords_.assign(n, {});
-  boxes_.clear();
-  for (std::size_t a = 0; a < n; ++a) {
-    label_cost_[a * n + a] = 0;
-    CellBox& box = boxes_.emplace_back();
-    for (PaddedIndex x : boundary_[a]) {
-      const map::Cell c = graph.Unpad(x);
-      boundary_coords_[a].push_back(c);
-      box.Add(c);
-    }
-  }
-}
-
-double LtlHeuristic::LabelCost(std::size_t a, std::size_t b) {
-  const std::size_t n = region_class_.size();
-  double& memo = label_cost_[a * n + b];
-  if (memo != kUnknownCost) return memo;
-  const GridGraph& graph = *problem_->graph;
-  // A region with a long boundary (free space, a big room) gets one distance transform, which
-  // gives its distance to every other region at once; two small regions are compared
-  // boundary cell by boundary cell. Only pairs the eq. 5 relaxation asks for are computed.
-  constexpr std::size_t kLargeBoundary = 1024;
-  const std::size_t large = boundary_[a].size() > kLargeBoundary   ? a
-                            : boundary_[b].size() > kLargeBoundary ? b
-                                                                   : n;
-  if (large < n) {
-    scratch_.assign(graph.padded_size(), kInf);
-    for (PaddedIndex x : boundary_[large]) scratch_[x] = 0;
-    OctileDistanceTransform(scratch_, graph.width(), graph.height());
-    for (std::size_t o = 0; o < n; ++o) {
-      if (o == large || label_cost_[large * n + o] != kUnknownCost) continue;  // keep tightened
-      double best = kInf;
-      for (PaddedIndex y : boundary_[o]) best = std::min(best, scratch_[y]);
-      label_cost_[large * n + o] = label_cost_[o * n + large] = best;
-    }
-    return memo;
-  }
-  // Any lower bound of the cells' distance keeps the heuristic consistent (see the header);
-  // when the exact scan would be long, the octile gap of the bounding boxes is used (tight for
-  // the compact regions objects and doorways make).
-  if (boundary_coords_[a].size() * boundary_coords_[b].size() > kMaxExactPairs) {
-    const double gap = BoxGap(boxes_[a], boxes_[b], Connectivity::k8);
-    label_cost_[a * n + b] = label_cost_[b * n + a] = gap;
-    return gap;
-  }
-  double best = kInf;
-  for (const map::Cell& x : boundary_coords_[a]) {
-    for (const map::Cell& y : boundary_coords_[b]) {
-      const int dx = std::abs(x.col - y.col), dy = std::abs(x.row - y.row);
-      best = std::min(best, FreeGridDistance(dx, dy, Connectivity::k8));
-    }
-  }
-  label_cost_[a * n + b] = label_cost_[b * n + a] = best;
-  return best;
+double LtlHeuristic::LabelCost(std::size_t a, std::size_t b) const {
+  // Any lower bound of the regions' distance keeps the heuristic consistent (see the header);
+  // the octile gap of their bounding boxes is exact for the compact regions objects and
+  // doorways make, and seed refinement makes up for it wherever the order of the task depends
+  // on more than that.
+  return a == b ? 0.0 : BoxGap(boxes_[a], boxes_[b], Connectivity::k8);
 }
 
 void LtlHeuristic::ComputePotentials() {
@@ -302,89 +229,6 @@ void LtlHeuristic::ComputePotentials() {
   }
 }
 
-absl::Status LtlHeuristic::TightenChainCosts(const CancelToken& cancel) {
-  const LetterClasses& lc = *classes_;
-  const GridGraph& graph = *problem_->graph;
-  const std::size_t n = region_class_.size();
-  const std::size_t num_q = static_cast<std::size_t>(lc.num_states);
-  const PaddedIndex start = problem_->start;
-  const StateId q_start = problem_->start_state;
-  if (n == 0 || !graph.Safe(start) || lc.IsSink(q_start) ||
-      lc.Stop(q_start, problem_->cell_class[start])) {
-    return absl::OkStatus();
-  }
-  // The first hop, start -> region: octile to the region's box until tightened.
-  const map::Cell s = graph.Unpad(start);
-  std::vector<double> start_cost(n);
-  std::vector<std::uint8_t> start_tight(n, 0);
-  for (std::size_t r = 0; r < n; ++r) {
-    start_cost[r] = BoxGap(CellBox::Of(s), boxes_[r], problem_->connectivity);
-  }
-  std::vector<std::uint8_t> tight(n * n, 0);
-  for (std::size_t r = 0; r < n; ++r) tight[r * n + r] = 1;
-  GridAStar search(graph, problem_->connectivity);
-  std::int64_t budget = static_cast<std::int64_t>(graph.padded_size() / 2);
-  // Tightens one cost to the grid distance (or the search's bound when a budget runs out).
-  auto tighten = [&](std::span<const PaddedIndex> from, std::size_t to,
-                     double& cost) -> absl::Status {
-    const std::int64_t before = search.expanded();
-    // A hop whose detour would flood a whole room keeps the search's partial bound instead.
-    const auto cap = static_cast<std::int64_t>(kTighteningCellsPerStep * (cost + 16));
-    absl::StatusOr<GridAStar::SetCost> d =
-        search.Cost(from, boundary_[to], std::min(budget, cap), cancel);
-    if (!d.ok()) return d.status();
-    budget -= search.expanded() - before;
-    tightening_expanded_ += search.expanded() - before;
-    cost = std::max(cost, d->cost);
-    return absl::OkStatus();
-  };
-  for (std::int32_t round = 0; round < kMaxTighteningRounds && budget > 0; ++round) {
-    bool tightened = false;
-    // The cheapest chain under the current costs, hop by hop along eq. 5's minima.
-    std::size_t r = n;
-    double best = kInf;
-    for (std::size_t r1 = 0; r1 < n; ++r1) {
-      const std::int32_t k = region_class_[r1];
-      if (!IsEvent(lc, q_start, k)) continue;
-      const double v = start_cost[r1] + potential_[r1 * num_q + lc.Next(q_start, k)];
-      if (v < best) best = v, r = r1;
-    }
-    if (r == n) break;
-    if (region_of_[start] == static_cast<std::int32_t>(r)) {
-      start_cost[r] = 0, start_tight[r] = 1;  // already inside
-    } else if (!start_tight[r]) {
-      if (absl::Status st = tighten({&start, 1}, r, start_cost[r]); !st.ok()) return st;
-      start_tight[r] = 1;
-      tightened = true;
-    }
-    StateId q = lc.Next(q_start, region_class_[r]);
-    for (std::size_t hops = 0; !lc.Stop(q, region_class_[r]) && hops < n * num_q && budget > 0;
-         ++hops) {
-      std::size_t next = n;
-      best = kInf;
-      for (std::size_t r2 = 0; r2 < n; ++r2) {
-        const std::int32_t k2 = region_class_[r2];
-        if (!IsEvent(lc, q, k2)) continue;
-        const double v = LabelCost(r, r2) + potential_[r2 * num_q + lc.Next(q, k2)];
-        if (v < best) best = v, next = r2;
-      }
-      if (next == n) break;
-      if (!tight[r * n + next]) {
-        double& c = label_cost_[r * n + next];
-        if (absl::Status st = tighten(boundary_[r], next, c); !st.ok()) return st;
-        label_cost_[next * n + r] = c;
-        tight[r * n + next] = tight[next * n + r] = 1;
-        tightened = true;
-      }
-      q = lc.Next(q, region_class_[next]);
-      r = next;
-    }
-    if (!tightened) break;
-    ComputePotentials();
-  }
-  return absl::OkStatus();
-}
-
 double LtlHeuristic::Potential(PaddedIndex p, StateId q) const {
   const std::int32_t r = region_of_[p];
   if (r < 0) return kInf;
@@ -419,43 +263,92 @@ void LtlHeuristic::StartState(StateId q) {
   if (!seeds.empty()) state_[q] = kReady;
 }
 
+CostToGoField::Refined LtlHeuristic::RefinedSeed(StateId q, PaddedIndex y, double need) {
+  // The seed's g bounds the cost after the change from below; the next state's field at y is
+  // a tighter such bound (exact once settled). It is resumed only until its bound at y passes
+  // `need`, so a seed that merely looked cheap costs a few expansions of the next segment,
+  // and one that stays cheap is asked again when it next comes up. A state whose fields are
+  // running further up the stack (a cycle in the automaton) keeps g.
+  const std::int32_t k = problem_->cell_class[y];
+  const StateId q2 = classes_->Next(q, k);
+  if (classes_->Stop(q2, k) || busy_[q2]) return {-kInf, true};
+  if (state_[q2] == kUnknown) StartState(q2);
+  if (state_[q2] == kDead) return {kInf, true};
+  busy_[q2] = 1;
+  CostToGoField& field = FieldAt(q2, y, /*forward=*/false);
+  const double v = field.BoundAtLeast(y, need);
+  const bool final = field.Settled(y);
+  busy_[q2] = 0;
+  return {v, final};
+}
+
 double LtlHeuristic::FieldValue(PaddedIndex p, StateId q, std::int32_t k) {
   if (state_[q] == kUnknown) StartState(q);
   if (state_[q] == kDead) return kInf;
+  // Marks q's fields as running: refining their seeds resumes other states' fields, which must
+  // not come back into these.
+  busy_[q] = 1;
   std::vector<std::unique_ptr<CostToGoField>>& fields = fields_[q];
-  auto start_field = [&](PaddedIndex target) -> CostToGoField& {
-    fields.push_back(std::make_unique<CostToGoField>(*problem_->graph, problem_->connectivity,
-                                                     problem_->cell_class, kinds_[q], seeds_[q],
-                                                     target));
-    ++fields_computed_;
-    return *fields.back();
-  };
-  if (fields.empty()) start_field(p);
+  double v;
+  std::size_t resumed;
   if (entered_by_change_[static_cast<std::size_t>(q) * classes_->num_classes + k]) {
-    // Exact, from a search where p is settled, else from the search steered nearest to p, or
-    // if that is far, from a new search steered at p (one steered elsewhere would flood the
-    // area between: entering another chair than the first one the search met).
-    CostToGoField* best = nullptr;
-    for (const auto& f : fields) {
-      if (f->Settled(p)) return f->Exact(p);
-      if (best == nullptr || f->TargetDistance(p) < best->TargetDistance(p)) best = f.get();
-    }
-    if (best->TargetDistance(p) > kNewFieldDistance && fields.size() < kMaxFieldsPerState) {
-      best = &start_field(p);
-    }
-    return best->Exact(p);
+    CostToGoField& field = FieldAt(q, p, /*forward=*/true);
+    v = field.Exact(p);
+    resumed = latest_[q];  // FieldAt made `field` the latest
+  } else {
+    // Only the search steered at the product search's latest entry into q is resumed.
+    if (fields.empty()) StartField(q, p);
+    resumed = latest_[q];
+    v = fields[resumed]->LowerBound(p, kFieldBudget);
   }
-  // The largest of the searches' lower bounds (a max of consistent, growing bounds is one);
-  // only the newest, steered at the latest entry, is resumed.
-  double v = fields.back()->LowerBound(p, kFieldBudget);
-  for (std::size_t i = 0; i + 1 < fields.size() && std::isfinite(v); ++i) {
-    v = std::max(v, fields[i]->LowerBound(p, 0));
+  // The largest of all the searches' current bounds: each is a consistent, growing lower
+  // bound, and so is their maximum. Their seeds may have been refined differently, so even
+  // their exact values can differ; taking the maximum everywhere keeps h one function.
+  for (std::size_t i = 0; i < fields.size() && std::isfinite(v); ++i) {
+    if (i != resumed) v = std::max(v, fields[i]->LowerBound(p, 0));
   }
+  busy_[q] = 0;
   return v;
 }
 
+CostToGoField& LtlHeuristic::StartField(StateId q, PaddedIndex target) {
+  if (fields_[q].empty()) latest_[q] = 0;
+  fields_[q].push_back(std::make_unique<CostToGoField>(
+      *problem_->graph, problem_->connectivity, problem_->cell_class, kinds_[q], seeds_[q], target,
+      [this, q](PaddedIndex y, double need) { return RefinedSeed(q, y, need); }));
+  ++fields_computed_;
+  return *fields_[q].back();
+}
+
+CostToGoField& LtlHeuristic::FieldAt(StateId q, PaddedIndex p, bool forward) {
+  // A search where p is settled, else the search steered nearest to p, or if that is far, a
+  // new search steered at p (one steered elsewhere would flood the area between: entering
+  // another chair than the first one the search met).
+  std::vector<std::unique_ptr<CostToGoField>>& fields = fields_[q];
+  std::size_t best = fields.size();
+  for (std::size_t i = 0; i < fields.size() && best == fields.size(); ++i) {
+    if (fields[i]->Settled(p)) best = i;
+  }
+  if (best == fields.size()) {
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+      if (best == fields.size() || fields[i]->TargetDistance(p) < fields[best]->TargetDistance(p)) {
+        best = i;
+      }
+    }
+    if (best == fields.size() || (fields[best]->TargetDistance(p) > kNewFieldDistance &&
+                                  fields.size() < kMaxFieldsPerState)) {
+      StartField(q, p);
+      best = fields.size() - 1;
+    }
+  }
+  // The product search's lower-bound questions in q resume the search it last asked about an
+  // entry into q (seed refinement asks elsewhere and must not move it).
+  if (forward) latest_[q] = best;
+  return *fields[best];
+}
+
 std::int64_t LtlHeuristic::field_expanded() const {
-  std::int64_t n = tightening_expanded_;
+  std::int64_t n = 0;
   for (const auto& state_fields : fields_) {
     for (const auto& f : state_fields) n += f->expanded();
   }

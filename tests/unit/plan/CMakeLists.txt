@@ -4,7 +4,6 @@ ltlcg_test(plan_test
   SOURCES
     plan_test_util.cc
     grid_graph_test.cc
-    octile_distance_test.cc
     cost_to_go_field_test.cc
     waypoints_test.cc
     planner_rules_test.cc

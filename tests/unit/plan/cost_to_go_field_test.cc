@@ -1,11 +1,13 @@
 // The resumable reverse search of cost_to_go_field.h: exact against a brute-force Bellman
-// fixed point on random grids, whatever order the questions come in, and lazy (a question
-// near the target does not flood the map).
+// fixed point on random grids, whatever order the questions come in, with seeds refined on
+// the way too, and lazy (a question near the target does not flood the map, a seed that only
+// looked cheap is not expanded).
 #include "core/plan/cost_to_go_field.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <random>
 
 #include "gtest/gtest.h"
@@ -141,6 +143,112 @@ TEST(CostToGoField, LowerBoundsAreAdmissibleConsistentAndGrow) {
   }
   EXPECT_GT(checked, 20000);
   EXPECT_GT(inexact, 100);  // the budget really leaves cells unsettled
+}
+
+// A refiner that knows each seed's true value and gives it out in pieces, as the heuristic's
+// does: never more than the question needs unless that reaches the truth, and an unreachable
+// seed's +inf once asked for more than 64 (the heuristic's search runs out of cells).
+struct PiecewiseRefiner {
+  std::vector<double> truth;  // per padded cell, for seed cells
+  std::int64_t calls = 0;
+  CostToGoField::Refined operator()(PaddedIndex y, double need) {
+    ++calls;
+    if (truth[y] <= need || need > 64) return {truth[y], true};
+    return {need, false};
+  }
+};
+
+TEST(CostToGoField, RefinedSeedsGiveTheFieldOfTheirTrueValues) {
+  std::mt19937_64 rng(5);
+  int finite = 0, dropped = 0;
+  std::int64_t calls = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const int w = 2 + static_cast<int>(rng() % 16), h = 2 + static_cast<int>(rng() % 16);
+    std::vector<std::uint8_t> safe(static_cast<std::size_t>(w) * h);
+    for (auto& s : safe) s = rng() % 5 != 0;
+    auto graph = GridGraph::Create(w, h, safe);
+    ASSERT_TRUE(graph.ok());
+    const Connectivity conn = trial % 3 == 0 ? Connectivity::k4 : Connectivity::k8;
+    const std::vector<Kind> kind = {Kind::kPass, Kind::kTerminal, Kind::kBlocked};
+    std::vector<std::int32_t> cls(graph->padded_size(), 0);
+    // Seeds start at a lower bound; their true values are higher, some unreachable (+inf).
+    std::vector<CostToGoField::Seed> seeds, truth_seeds;
+    auto refiner = std::make_shared<PiecewiseRefiner>();
+    refiner->truth.assign(graph->padded_size(), kInf);
+    std::vector<PaddedIndex> cells;
+    for (int r = 0; r < h; ++r) {
+      for (int c = 0; c < w; ++c) {
+        const PaddedIndex p = graph->Pad({c, r});
+        const int u = static_cast<int>(rng() % 20);
+        cls[p] = u < 15 ? 0 : u < 19 ? 1 : 2;
+        if (!graph->Safe(p)) continue;
+        cells.push_back(p);
+        if (cls[p] != 1) continue;
+        const double low = static_cast<double>(rng() % 3);
+        const double truth = rng() % 6 == 0 ? kInf : low + static_cast<double>(rng() % 12);
+        seeds.push_back({p, low});
+        refiner->truth[p] = truth;
+        if (std::isfinite(truth)) {
+          truth_seeds.push_back({p, truth});
+        } else {
+          ++dropped;
+        }
+      }
+    }
+    if (cells.empty()) continue;
+    const std::vector<double> want = BruteForce(*graph, conn, cls, kind, truth_seeds);
+    std::shuffle(cells.begin(), cells.end(), rng);
+    CostToGoField field(*graph, conn, cls, kind, seeds, cells.front(),
+                        [refiner](PaddedIndex y, double need) { return (*refiner)(y, need); });
+    for (PaddedIndex p : cells) {
+      const double got = field.Exact(p);
+      if (std::isinf(want[p])) {
+        EXPECT_TRUE(std::isinf(got)) << "trial " << trial;
+      } else {
+        EXPECT_NEAR(got, want[p], 1e-9) << "trial " << trial;
+        ++finite;
+      }
+    }
+    calls += refiner->calls;
+  }
+  EXPECT_GT(finite, 5000);
+  EXPECT_GT(dropped, 100);
+  EXPECT_GT(calls, 2000);
+}
+
+TEST(CostToGoField, ASeedThatOnlyLooksCheapIsNotExpanded) {
+  // 21 x 3 free cells; the question is about (0, 0). The seed at (2, 2) looks free (0) but
+  // really costs 100 from there; the seed at (12, 0) costs 0. F(0, 0) = 12 by the far seed, and
+  // the near one is refined just past the far one's key instead of flooding the map from
+  // (2, 2): the search walks the top row from the far seed and nothing else.
+  std::vector<std::uint8_t> safe(21 * 3, 1);
+  auto graph = GridGraph::Create(21, 3, safe);
+  ASSERT_TRUE(graph.ok());
+  const std::vector<Kind> kind = {Kind::kPass, Kind::kTerminal};
+  std::vector<std::int32_t> cls(graph->padded_size(), 0);
+  const PaddedIndex query = graph->Pad({0, 0}), near = graph->Pad({2, 2}),
+                    far = graph->Pad({12, 0});
+  cls[near] = cls[far] = 1;
+  auto refiner = std::make_shared<PiecewiseRefiner>();
+  refiner->truth.assign(graph->padded_size(), kInf);
+  refiner->truth[near] = 100;
+  refiner->truth[far] = 0;
+  const std::vector<CostToGoField::Seed> seeds = {{near, 0.0}, {far, 0.0}};
+  CostToGoField field(*graph, Connectivity::k8, cls, kind, seeds, query,
+                      [refiner](PaddedIndex y, double need) { return (*refiner)(y, need); });
+  EXPECT_DOUBLE_EQ(field.Exact(query), 12.0);
+  EXPECT_LE(field.expanded(), 12);  // the far seed and the 11 cells between it and (0, 0)
+  EXPECT_LE(refiner->calls, 2);
+  // Questions next to the near seed later refine it further; every answer is the field of
+  // the true seed values.
+  const std::vector<double> want =
+      BruteForce(*graph, Connectivity::k8, cls, kind, {{near, 100.0}, {far, 0.0}});
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 21; ++c) {
+      const PaddedIndex p = graph->Pad({c, 2 - r});
+      EXPECT_NEAR(field.Exact(p), want[p], 1e-9) << c << "," << 2 - r;
+    }
+  }
 }
 
 TEST(CostToGoField, SeesWallsAndStaysLocal) {

@@ -1,5 +1,6 @@
 // The LTL heuristic is consistent (h(x,q) <= d + h(x',q') on every product edge), zero on
 // goals, and never above the optimal cost: checked exhaustively on random small problems.
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <random>
@@ -70,6 +71,77 @@ TEST(LtlHeuristic, ConsistentAndAdmissibleOnRandomProblems) {
   EXPECT_GT(informative, 1000);  // the bound is not trivially zero
 }
 
+TEST(LtlHeuristic, ConsistentWithSeveralSearchesPerStateAndRefinedSeeds) {
+  // Maps large enough that a state gets several reverse searches (entries more than
+  // kNewFieldDistance apart) whose seeds are refined differently; nodes are asked in random
+  // order, as a search would ask them, and every edge out of a node is checked right after.
+  std::mt19937_64 rng(23);
+  const std::vector<std::string> aps = {"a", "b", "c"};
+  const std::vector<ltl::Formula> formulas = {
+      ltl::Formula::Finally(ltl::Formula::And(
+          ltl::Formula::Ap("a"),
+          ltl::Formula::Finally(ltl::Formula::And(ltl::Formula::Ap("b"),
+                                                  ltl::Formula::Finally(ltl::Formula::Ap("c")))))),
+      ltl::Formula::And(ltl::Formula::Finally(ltl::Formula::Ap("a")),
+                        ltl::Formula::Finally(ltl::Formula::Ap("b"))),
+  };
+  int checked_edges = 0, several = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const int w = 40 + static_cast<int>(rng() % 40), h = 40 + static_cast<int>(rng() % 40);
+    auto map = testing::Prepare(testing::RandomRows(rng, w, h, 0.15, 0.03, "abc"));
+    const ltl::Formula& f = formulas[trial % formulas.size()];
+    auto dfa = automaton::BuildPlanningDfa(f, map->labels.LetterNames());
+    ASSERT_TRUE(dfa.ok()) << dfa.status();
+    const LetterClasses lc = GroupLetters(*dfa);
+    const auto cls = PaddedCellClasses(*map->graph, map->labels.cell_label, lc);
+    const GridGraph& g = *map->graph;
+    const Connectivity conn = trial % 3 ? Connectivity::k8 : Connectivity::k4;
+    std::vector<PaddedIndex> cells;
+    for (int r = 0; r < h; ++r) {
+      for (int c = 0; c < w; ++c) {
+        if (g.Safe(g.Pad({c, r}))) cells.push_back(g.Pad({c, r}));
+      }
+    }
+    if (cells.empty()) continue;
+    const PaddedIndex start = cells[rng() % cells.size()];
+    ProductProblem problem{&g, conn, cls, &lc, start, lc.Next(dfa->initial, cls[start])};
+    // The nodes the search can reach: states reachable from the start state (the bound is
+    // built for those only).
+    std::vector<std::uint8_t> reachable(lc.num_states, 0);
+    std::vector<StateId> todo = {problem.start_state};
+    reachable[problem.start_state] = 1;
+    while (!todo.empty()) {
+      const StateId q = todo.back();
+      todo.pop_back();
+      for (std::int32_t k = 0; k < lc.num_classes; ++k) {
+        if (!reachable[lc.Next(q, k)]) reachable[lc.Next(q, k)] = 1, todo.push_back(lc.Next(q, k));
+      }
+    }
+    std::vector<std::pair<PaddedIndex, StateId>> nodes;
+    for (PaddedIndex p : cells) {
+      for (StateId q = 0; q < lc.num_states; ++q) {
+        if (reachable[q] && !lc.IsSink(q)) nodes.push_back({p, q});
+      }
+    }
+    std::shuffle(nodes.begin(), nodes.end(), rng);
+    auto heur = LtlHeuristic::Build(problem);
+    ASSERT_TRUE(heur.ok()) << heur.status();
+    for (const auto& [p, q] : nodes) {
+      const double hv = heur->Value(p, q, cls[p]);
+      g.ForEachMove(p, conn, [&](PaddedIndex n, int dir) {
+        const StateId q2 = lc.Next(q, cls[n]);
+        if (lc.IsSink(q2)) return;
+        const double h2 = heur->Value(n, q2, cls[n]);
+        ++checked_edges;
+        EXPECT_LE(hv, GridGraph::StepCost(dir) + h2 + 1e-4) << f.ToString() << " trial " << trial;
+      });
+    }
+    several += heur->fields_computed() > lc.num_states;
+  }
+  EXPECT_GT(checked_edges, 100000);
+  EXPECT_GT(several, 3);  // the case this test is about really happens
+}
+
 // The 8-connected product problem of `f` on an ASCII map, starting at `start` in the state
 // after reading its cell, with the map, letter classes and cell classes it points into (so it
 // must stay where it is made).
@@ -136,11 +208,12 @@ TEST(LtlHeuristic, RegionsKeepTheirOwnDistances) {
   EXPECT_NEAR(heur->Value(start, q0, cls[start]), 9.0, 1e-4);
 }
 
-TEST(LtlHeuristic, HopsOnTheCheapestChainGoAroundWalls) {
+TEST(LtlHeuristic, SeedsAreRefinedAroundWalls) {
   // a and b face each other across a wall: 2 apart as the crow flies (octile), 10 by the grid
   // (down column 3, along the bottom row, up column 5; no corner cutting at the wall's foot).
-  // Tightening the chain's hops to grid distances makes the bound at the start exact:
-  // 3 to a, then 10 to b.
+  // Eq. 5's g after a only knows the octile 2, but the start state's search refines its seed
+  // at a with the next state's search, which goes around the wall, so the bound at the start
+  // is exact: 3 to a, then 10 to b.
   auto f = ltl::Formula::Finally(
       ltl::Formula::And(ltl::Formula::Ap("a"), ltl::Formula::Finally(ltl::Formula::Ap("b"))));
   auto made = MakeAsciiProblem({"...a#b...",  //
@@ -156,7 +229,7 @@ TEST(LtlHeuristic, HopsOnTheCheapestChainGoAroundWalls) {
   auto heur = LtlHeuristic::Build(problem);
   ASSERT_TRUE(heur.ok());
   const PaddedIndex a = map->graph->Pad({3, 0});
-  EXPECT_NEAR(heur->Potential(a, lc.Next(q0, cls[a])), 10.0, 1e-9);
+  EXPECT_NEAR(heur->Potential(a, lc.Next(q0, cls[a])), 2.0, 1e-9);
   EXPECT_NEAR(heur->Value(start, q0, cls[start]), 13.0, 1e-4);
   auto astar = SearchProductAStar(problem, *heur);
   ASSERT_TRUE(astar.ok());
