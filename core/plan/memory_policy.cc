@@ -1,5 +1,8 @@
 #include "core/plan/memory_policy.h"
 
+// <cstddef> pulls in <features.h> on glibc, which defines __GLIBC__: without a libc header
+// first the test below is false and the policy silently compiles to nothing.
+#include <cstddef>
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif
