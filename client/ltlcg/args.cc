@@ -23,7 +23,8 @@ absl::StatusOr<Args> Args::Parse(const std::vector<std::string>& argv,
       inline_value = true;
     }
     if (bool_flags.count(name)) {
-      if (inline_value) return absl::InvalidArgumentError(absl::StrCat("--", name, " takes no value"));
+      if (inline_value)
+        return absl::InvalidArgumentError(absl::StrCat("--", name, " takes no value"));
       args.bools_.insert(name);
     } else if (value_flags.count(name)) {
       if (!inline_value) {
@@ -55,7 +56,8 @@ absl::StatusOr<int> Args::GetInt(const std::string& flag, int fallback) const {
   if (!v) return fallback;
   int out;
   if (!absl::SimpleAtoi(*v, &out)) {
-    return absl::InvalidArgumentError(absl::StrCat("--", flag, " expects an integer, got '", *v, "'"));
+    return absl::InvalidArgumentError(
+        absl::StrCat("--", flag, " expects an integer, got '", *v, "'"));
   }
   return out;
 }
@@ -65,7 +67,8 @@ absl::StatusOr<double> Args::GetDouble(const std::string& flag, double fallback)
   if (!v) return fallback;
   double out;
   if (!absl::SimpleAtod(*v, &out)) {
-    return absl::InvalidArgumentError(absl::StrCat("--", flag, " expects a number, got '", *v, "'"));
+    return absl::InvalidArgumentError(
+        absl::StrCat("--", flag, " expects a number, got '", *v, "'"));
   }
   return out;
 }

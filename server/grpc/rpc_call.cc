@@ -143,10 +143,10 @@ grpc::Status RpcCall::Finish(grpc::Status status) {
   const std::string code =
       absl::StatusCodeToString(static_cast<absl::StatusCode>(status.error_code()));
   if (metrics_ != nullptr) metrics_->RecordRequest(method_, code, seconds);
-  std::string fields = absl::StrCat(
-      LogField("request_id", request_id_), LogField("method", method_), LogField("code", code),
-      absl::StrFormat(",\"latency_ms\":%.3f", seconds * 1000), LogField("peer", ctx_->peer()),
-      notes_);
+  std::string fields =
+      absl::StrCat(LogField("request_id", request_id_), LogField("method", method_),
+                   LogField("code", code), absl::StrFormat(",\"latency_ms\":%.3f", seconds * 1000),
+                   LogField("peer", ctx_->peer()), notes_);
   if (!status.ok()) absl::StrAppend(&fields, LogField("error", status.error_message()));
   LogJson(status.ok() ? "info" : "warn", "rpc", fields);
   return status;

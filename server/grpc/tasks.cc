@@ -30,8 +30,8 @@ grpc::Status LookupMap(ServiceEnv& env, const std::string& session_id,
 
 grpc::Status ParseTaskFormula(const ServiceEnv& env, const std::string& text,
                               ltl::Formula* formula) {
-  auto f = ParseFormulaWithinLimits(text, env.config.max_formula_bytes,
-                                    env.config.max_formula_nodes);
+  auto f =
+      ParseFormulaWithinLimits(text, env.config.max_formula_bytes, env.config.max_formula_nodes);
   if (!f.ok()) return ToGrpc(f.status());
   *formula = *f;
   return grpc::Status::OK;

@@ -21,9 +21,9 @@ TEST(BearerMatches, ExactTokenOnly) {
 
 TEST(LogField, EscapesEveryStringSoTheLineStaysOneJsonObject) {
   const std::string nasty = "dir \"x\"\\y\n\tz\x01 \xff";
-  const std::string line = absl::StrCat("{\"msg\":\"t\"", LogField("path", nasty),
-                                        LogField("n", std::int64_t{-3}), LogField("on", true),
-                                        LogField("lit", "text"), "}");
+  const std::string line =
+      absl::StrCat("{\"msg\":\"t\"", LogField("path", nasty), LogField("n", std::int64_t{-3}),
+                   LogField("on", true), LogField("lit", "text"), "}");
   auto j = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
   ASSERT_FALSE(j.is_discarded()) << line;
   EXPECT_EQ(j.size(), 5u) << "no field injected: " << line;
