@@ -10,6 +10,7 @@
 #include <memory>
 #include <random>
 
+#include "absl/status/statusor.h"
 #include "gtest/gtest.h"
 
 namespace ltlcg::plan {
@@ -43,36 +44,45 @@ std::vector<double> BruteForce(const GridGraph& g, Connectivity conn,
   return f;
 }
 
+// A random grid, each side in [min_side, min_side + side_range), each cell unsafe with
+// probability 1 / unsafe_one_in.
+GridGraph RandomGraph(std::mt19937_64& rng, int min_side, int side_range, int unsafe_one_in) {
+  const int w = min_side + static_cast<int>(rng() % side_range);
+  const int h = min_side + static_cast<int>(rng() % side_range);
+  std::vector<std::uint8_t> safe(static_cast<std::size_t>(w) * h);
+  for (auto& s : safe) s = rng() % unsafe_one_in != 0;
+  absl::StatusOr<GridGraph> graph = GridGraph::Create(w, h, safe);
+  EXPECT_TRUE(graph.ok()) << graph.status();
+  return *std::move(graph);
+}
+
 TEST(CostToGoField, ExactOnRandomGridsInAnyQuestionOrder) {
   std::mt19937_64 rng(7);
   int finite = 0, infinite = 0;
   for (int trial = 0; trial < 300; ++trial) {
-    const int w = 2 + static_cast<int>(rng() % 14), h = 2 + static_cast<int>(rng() % 14);
-    std::vector<std::uint8_t> safe(static_cast<std::size_t>(w) * h);
-    for (auto& s : safe) s = rng() % 5 != 0;
-    auto graph = GridGraph::Create(w, h, safe);
-    ASSERT_TRUE(graph.ok());
+    const GridGraph grid = RandomGraph(rng, 2, 14, 5);
+    const int w = grid.width(), h = grid.height();
     const Connectivity conn = trial % 3 == 0 ? Connectivity::k4 : Connectivity::k8;
     // Four classes: pass, terminal, blocked, and a second terminal class without seeds.
     const std::vector<Kind> kind = {Kind::kPass, Kind::kTerminal, Kind::kBlocked, Kind::kTerminal};
-    std::vector<std::int32_t> cls(graph->padded_size(), 0);
+    std::vector<std::int32_t> cls(grid.padded_size(), 0);
     std::vector<CostToGoField::Seed> seeds;
     std::vector<PaddedIndex> cells;
     for (int r = 0; r < h; ++r) {
       for (int c = 0; c < w; ++c) {
-        const PaddedIndex p = graph->Pad({c, r});
+        const PaddedIndex p = grid.Pad({c, r});
         const int u = static_cast<int>(rng() % 20);
         cls[p] = u < 14 ? 0 : u < 17 ? 1 : u < 19 ? 2 : 3;
-        if (cls[p] == 1 && graph->Safe(p)) {
+        if (cls[p] == 1 && grid.Safe(p)) {
           seeds.push_back({p, static_cast<double>(rng() % 4) + (rng() % 2) * kSqrt2});
         }
-        if (graph->Safe(p)) cells.push_back(p);
+        if (grid.Safe(p)) cells.push_back(p);
       }
     }
     if (cells.empty()) continue;
-    const std::vector<double> want = BruteForce(*graph, conn, cls, kind, seeds);
+    const std::vector<double> want = BruteForce(grid, conn, cls, kind, seeds);
     std::shuffle(cells.begin(), cells.end(), rng);
-    CostToGoField field(*graph, conn, cls, kind, seeds, cells.front());
+    CostToGoField field(grid, conn, cls, kind, seeds, cells.front());
     for (PaddedIndex p : cells) {
       const double got = field.Exact(p);
       if (std::isinf(want[p])) {
@@ -98,31 +108,28 @@ TEST(CostToGoField, LowerBoundsAreAdmissibleConsistentAndGrow) {
   std::mt19937_64 rng(99);
   int checked = 0, inexact = 0;
   for (int trial = 0; trial < 300; ++trial) {
-    const int w = 3 + static_cast<int>(rng() % 20), h = 3 + static_cast<int>(rng() % 20);
-    std::vector<std::uint8_t> safe(static_cast<std::size_t>(w) * h);
-    for (auto& s : safe) s = rng() % 6 != 0;
-    auto graph = GridGraph::Create(w, h, safe);
-    ASSERT_TRUE(graph.ok());
+    const GridGraph grid = RandomGraph(rng, 3, 20, 6);
+    const int w = grid.width(), h = grid.height();
     const Connectivity conn = trial % 3 == 0 ? Connectivity::k4 : Connectivity::k8;
     const std::vector<Kind> kind = {Kind::kPass, Kind::kTerminal, Kind::kBlocked};
-    std::vector<std::int32_t> cls(graph->padded_size(), 0);
+    std::vector<std::int32_t> cls(grid.padded_size(), 0);
     std::vector<CostToGoField::Seed> seeds;
     std::vector<PaddedIndex> cells;
     for (int r = 0; r < h; ++r) {
       for (int c = 0; c < w; ++c) {
-        const PaddedIndex p = graph->Pad({c, r});
+        const PaddedIndex p = grid.Pad({c, r});
         const int u = static_cast<int>(rng() % 40);
         cls[p] = u < 37 ? 0 : u < 39 ? 1 : 2;
-        if (cls[p] == 1 && graph->Safe(p)) seeds.push_back({p, static_cast<double>(rng() % 3)});
-        if (graph->Safe(p)) cells.push_back(p);
+        if (cls[p] == 1 && grid.Safe(p)) seeds.push_back({p, static_cast<double>(rng() % 3)});
+        if (grid.Safe(p)) cells.push_back(p);
       }
     }
     if (cells.empty()) continue;
-    const std::vector<double> exact = BruteForce(*graph, conn, cls, kind, seeds);
-    CostToGoField field(*graph, conn, cls, kind, seeds, cells[rng() % cells.size()]);
+    const std::vector<double> exact = BruteForce(grid, conn, cls, kind, seeds);
+    CostToGoField field(grid, conn, cls, kind, seeds, cells[rng() % cells.size()]);
     // Values as read so far; a later read of a neighbour must not be below an earlier read
     // minus the move (the forward search compares values read at different times).
-    std::vector<double> read(graph->padded_size(), -1);
+    std::vector<double> read(grid.padded_size(), -1);
     for (int q = 0; q < 4 * static_cast<int>(cells.size()); ++q) {
       const PaddedIndex p = cells[rng() % cells.size()];
       const double v = field.LowerBound(p, static_cast<std::int64_t>(rng() % 4));
@@ -131,7 +138,7 @@ TEST(CostToGoField, LowerBoundsAreAdmissibleConsistentAndGrow) {
       inexact += v < exact[p] - 1e-9;
       read[p] = v;
       if (cls[p] != 0) continue;
-      graph->ForEachMove(p, conn, [&](PaddedIndex n, int dir) {
+      grid.ForEachMove(p, conn, [&](PaddedIndex n, int dir) {
         if (cls[n] != 0 || read[n] < 0) return;
         // n was read earlier: read[n] <= step + v. (Both unsettled-infinite is fine.)
         if (std::isfinite(read[n])) {
@@ -163,25 +170,22 @@ TEST(CostToGoField, RefinedSeedsGiveTheFieldOfTheirTrueValues) {
   int finite = 0, dropped = 0;
   std::int64_t calls = 0;
   for (int trial = 0; trial < 300; ++trial) {
-    const int w = 2 + static_cast<int>(rng() % 16), h = 2 + static_cast<int>(rng() % 16);
-    std::vector<std::uint8_t> safe(static_cast<std::size_t>(w) * h);
-    for (auto& s : safe) s = rng() % 5 != 0;
-    auto graph = GridGraph::Create(w, h, safe);
-    ASSERT_TRUE(graph.ok());
+    const GridGraph grid = RandomGraph(rng, 2, 16, 5);
+    const int w = grid.width(), h = grid.height();
     const Connectivity conn = trial % 3 == 0 ? Connectivity::k4 : Connectivity::k8;
     const std::vector<Kind> kind = {Kind::kPass, Kind::kTerminal, Kind::kBlocked};
-    std::vector<std::int32_t> cls(graph->padded_size(), 0);
+    std::vector<std::int32_t> cls(grid.padded_size(), 0);
     // Seeds start at a lower bound; their true values are higher, some unreachable (+inf).
     std::vector<CostToGoField::Seed> seeds, truth_seeds;
     auto refiner = std::make_shared<PiecewiseRefiner>();
-    refiner->truth.assign(graph->padded_size(), kInf);
+    refiner->truth.assign(grid.padded_size(), kInf);
     std::vector<PaddedIndex> cells;
     for (int r = 0; r < h; ++r) {
       for (int c = 0; c < w; ++c) {
-        const PaddedIndex p = graph->Pad({c, r});
+        const PaddedIndex p = grid.Pad({c, r});
         const int u = static_cast<int>(rng() % 20);
         cls[p] = u < 15 ? 0 : u < 19 ? 1 : 2;
-        if (!graph->Safe(p)) continue;
+        if (!grid.Safe(p)) continue;
         cells.push_back(p);
         if (cls[p] != 1) continue;
         const double low = static_cast<double>(rng() % 3);
@@ -196,9 +200,9 @@ TEST(CostToGoField, RefinedSeedsGiveTheFieldOfTheirTrueValues) {
       }
     }
     if (cells.empty()) continue;
-    const std::vector<double> want = BruteForce(*graph, conn, cls, kind, truth_seeds);
+    const std::vector<double> want = BruteForce(grid, conn, cls, kind, truth_seeds);
     std::shuffle(cells.begin(), cells.end(), rng);
-    CostToGoField field(*graph, conn, cls, kind, seeds, cells.front(),
+    CostToGoField field(grid, conn, cls, kind, seeds, cells.front(),
                         [refiner](PaddedIndex y, double need) { return (*refiner)(y, need); });
     for (PaddedIndex p : cells) {
       const double got = field.Exact(p);
