@@ -12,11 +12,25 @@
 #include <malloc.h>
 #endif
 
+// Under AddressSanitizer or ThreadSanitizer malloc is the sanitizer's own allocator, which
+// ignores mallopt and reports nothing through mallinfo2.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define LTLCG_SANITIZER_MALLOC 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || \
+    __has_feature(memory_sanitizer)
+#define LTLCG_SANITIZER_MALLOC 1
+#endif
+#endif
+
 namespace ltlcg::plan {
 namespace {
 
 #if defined(__GLIBC__)
 TEST(MemoryPolicy, LargeBlocksStayInTheHeapAfterFree) {
+#if defined(LTLCG_SANITIZER_MALLOC)
+  GTEST_SKIP() << "the sanitizer's allocator replaces glibc's malloc";
+#endif
   KeepFreedMemoryMapped();
   constexpr std::size_t kBlock = 16u << 20;  // a plan's scratch on a 1000 x 1000 map
   const struct mallinfo2 before = mallinfo2();
