@@ -20,7 +20,7 @@ pkg_check_modules(SERVER_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 add_library(ltlcg_server_lib STATIC
   cancel_watcher.cc config.cc durable_file.cc execute_monitor.cc health_service.cc
-  metrics.cc rpc_call.cc session_store.cc tasks.cc
+  metrics.cc rpc_call.cc server_setup.cc session_store.cc tasks.cc
   rpc_sessions.cc rpc_upload.cc rpc_translate.cc rpc_plan.cc rpc_execute.cc)
 target_include_directories(ltlcg_server_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(ltlcg_server_lib PRIVATE ${LTLCG_WARNINGS})

@@ -23,12 +23,12 @@
 #include "core/translate/translator.h"
 #include "grpcpp/ext/proto_server_reflection_plugin.h"
 #include "grpcpp/grpcpp.h"
-#include "grpcpp/resource_quota.h"
 #include "server/grpc/cancel_watcher.h"
 #include "server/grpc/config.h"
 #include "server/grpc/health_service.h"
 #include "server/grpc/metrics.h"
 #include "server/grpc/rpc_call.h"
+#include "server/grpc/server_setup.h"
 #include "server/grpc/service.h"
 #include "server/grpc/session_store.h"
 
@@ -148,29 +148,14 @@ int Main(int argc, char** argv) {
   PlannerServiceImpl planner(&env);
   HealthService health;
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
-  grpc::ServerBuilder builder;
-  std::shared_ptr<grpc::ServerCredentials> creds;
-  if (!env.config.tls_cert_pem.empty()) {
-    grpc::SslServerCredentialsOptions ssl;
-    ssl.pem_key_cert_pairs.push_back({env.config.tls_key_pem, env.config.tls_cert_pem});
-    creds = grpc::SslServerCredentials(ssl);
-  } else {
-    creds = grpc::InsecureServerCredentials();
-  }
-  int port = 0;
-  builder.AddListeningPort(env.config.listen, creds, &port);
-  builder.RegisterService(&planner);
-  builder.RegisterService(&health);
-  builder.SetMaxReceiveMessageSize(env.config.max_message_bytes);
-  builder.SetMaxSendMessageSize(env.config.max_message_bytes);
-  grpc::ResourceQuota quota("ltlcg-server");
-  quota.SetMaxThreads(env.config.max_threads);
-  builder.SetResourceQuota(quota);
-  std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
-  if (!server || port == 0) {
-    std::fprintf(stderr, "ltlcg-server: cannot listen on %s\n", env.config.listen.c_str());
+  grpc::Service* const services[] = {&planner, &health};
+  auto started = StartServer(env.config, services);
+  if (!started.ok()) {
+    std::fprintf(stderr, "ltlcg-server: %s\n", std::string(started.status().message()).c_str());
     return 2;
   }
+  std::unique_ptr<grpc::Server> server = std::move(started->server);
+  const int port = started->port;
   // gRPC first: tools wait for the first "listening on" line to find the gRPC port.
   std::printf("listening on %s:%d\n", DialHost(env.config.listen).c_str(), port);
   if (metrics_port >= 0) {

@@ -48,6 +48,7 @@
 #include "core/plan/memory_policy.h"
 #include "grpcpp/grpcpp.h"
 #include "server/grpc/convert.h"
+#include "server/grpc/server_setup.h"
 #include "server/grpc/service.h"
 #include "server/grpc/tasks.h"
 
@@ -68,7 +69,8 @@ struct Workload {
 };
 
 // An ltlcg-server service (PlannerServiceImpl with its session store, metrics and cancel
-// watcher) listening on 127.0.0.1, built the same way in this process and in the child.
+// watcher) listening on 127.0.0.1, started by ltlcg-server's own StartServer (server_setup.h),
+// the same way in this process and in the child.
 class ServiceHost {
  public:
   ServiceHost() : store_(ltlcg::server::SessionStoreOptions{}), planner_(&env_) {
@@ -76,16 +78,15 @@ class ServiceHost {
     env_.sessions = &store_;
     env_.cancels = &watcher_;
     env_.llm_unavailable = "bench_grpc has no LLM";
-    grpc::ServerBuilder builder;
-    builder.AddListeningPort("127.0.0.1:0", grpc::InsecureServerCredentials(), &port_);
-    builder.RegisterService(&planner_);
-    builder.SetMaxReceiveMessageSize(env_.config.max_message_bytes);
-    builder.SetMaxSendMessageSize(env_.config.max_message_bytes);
-    server_ = builder.BuildAndStart();
-    if (!server_ || port_ == 0) {
-      std::fprintf(stderr, "bench_grpc: cannot start the server\n");
+    env_.config.listen = "127.0.0.1:0";
+    grpc::Service* const services[] = {&planner_};
+    auto started = ltlcg::server::StartServer(env_.config, services);
+    if (!started.ok()) {
+      std::fprintf(stderr, "bench_grpc: %s\n", std::string(started.status().message()).c_str());
       std::abort();
     }
+    server_ = std::move(started->server);
+    port_ = started->port;
   }
   ServiceEnv& env() { return env_; }
   int port() const { return port_; }
