@@ -14,8 +14,9 @@ ltlcg_library(ltlcg_plan
     waypoints.cc
     path_check.cc
     diagnosis.cc
+    planning_dfa_cache.cc
     task_planner.cc
     benchmark_suite.cc
     memory_policy.cc
-  DEPS ltlcg_map ltlcg_automaton ltlcg_ltl absl::flat_hash_set absl::status absl::statusor
+  DEPS ltlcg_map ltlcg_automaton ltlcg_ltl absl::flat_hash_map absl::flat_hash_set absl::status absl::statusor
     absl::strings nlohmann_json::nlohmann_json)

@@ -63,10 +63,17 @@ absl::StatusOr<PlanResult> PlanTask(const PreparedMap& map, const PlanRequest& r
     graph = std::make_shared<const GridGraph>(*std::move(g));
   }
 
-  absl::StatusOr<automaton::PlanningDfa> dfa =
-      automaton::BuildPlanningDfa(request.formula, map.labels.LetterNames(), {}, &cancel);
-  if (!dfa.ok()) return dfa.status();
-  auto shared_dfa = std::make_shared<const automaton::PlanningDfa>(*std::move(dfa));
+  std::shared_ptr<const automaton::PlanningDfa> shared_dfa = request.dfa;
+  if (shared_dfa == nullptr) {
+    absl::StatusOr<automaton::PlanningDfa> dfa =
+        automaton::BuildPlanningDfa(request.formula, map.labels.LetterNames(), {}, &cancel);
+    if (!dfa.ok()) return dfa.status();
+    shared_dfa = std::make_shared<const automaton::PlanningDfa>(*std::move(dfa));
+  } else if (shared_dfa->num_letters() != map.labels.label_sets.size()) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("the given automaton reads ", shared_dfa->num_letters(),
+                     " letters; this map has ", map.labels.label_sets.size(), " label sets"));
+  }
   const automaton::PlanningDfa& A = *shared_dfa;
 
   const std::uint32_t start_label = map.labels.cell_label[grid.Index(request.start)];

@@ -3,8 +3,9 @@
 //
 //   PrepareMap (once per map): labels (paper Definition 3), the safety margin, the motion
 //   graph. PlanTask (per request): the planning automaton over the map's label sets (DFA letter
-//   id == map label id), letter classes, the LTL heuristic, product A*, waypoints, and on
-//   failure a diagnosis a person can act on (diagnosis.h).
+//   id == map label id; given by the caller, e.g. from a PlanningDfaCache, or built), letter
+//   classes, the LTL heuristic, product A*, waypoints, and on failure a diagnosis a person can
+//   act on (diagnosis.h).
 //
 // Thread safety: a PreparedMap is immutable and may be shared by concurrent PlanTask calls.
 #pragma once
@@ -48,6 +49,9 @@ struct PlanRequest {
   // State AFTER reading the start cell's label (a task already partly done, e.g. when an
   // execution monitor replans). Default: Next(initial, l(start)).
   std::optional<automaton::StateId> start_state;
+  // The planning automaton of `formula` over this map's letters, if the caller has it (a
+  // PlanningDfaCache, or an earlier plan's PlanResult::dfa); built here when null.
+  std::shared_ptr<const automaton::PlanningDfa> dfa;
   Connectivity connectivity = Connectivity::k8;
   // Additions: line-of-sight shortcutting of the waypoints (safe and task-preserving), and
   // the planner (product Dijkstra only for comparisons: same optimal cost, more expansions).
@@ -82,9 +86,10 @@ struct PlanResult {
   std::int64_t heuristic_expanded = 0;
 };
 
-// INVALID_ARGUMENT for a start outside the map or a start_state out of range; automaton
-// limits (RESOURCE_EXHAUSTED), CANCELLED and DEADLINE_EXCEEDED pass through. An unsafe start
-// or no accepting path is a kInfeasible result with a diagnosis, not an error.
+// INVALID_ARGUMENT for a start outside the map, a start_state out of range or a given automaton
+// over another number of letters; automaton limits (RESOURCE_EXHAUSTED), CANCELLED and
+// DEADLINE_EXCEEDED pass through. An unsafe start or no accepting path is a kInfeasible result
+// with a diagnosis, not an error.
 absl::StatusOr<PlanResult> PlanTask(const PreparedMap& map, const PlanRequest& request,
                                     const CancelToken& cancel = {});
 

@@ -66,7 +66,7 @@ grpc::Status PlannerServiceImpl::Execute(grpc::ServerContext* ctx, Stream* strea
       return s;
     }
     plan::PlanResult result;
-    if (grpc::Status s = RunPlan(*env_, call, *map->prepared, p, &result); !s.ok()) return s;
+    if (grpc::Status s = RunPlan(*env_, call, *map, p, &result); !s.ok()) return s;
     FillPlan(result, p.formula, update.mutable_plan());
 
     ExecutionMonitor monitor(map->prepared, p.formula, start.deviation_threshold_m());
@@ -94,13 +94,13 @@ grpc::Status PlannerServiceImpl::Execute(grpc::ServerContext* ctx, Stream* strea
       r.start_state = monitor.state();
       if (cause == "map_changed") {
         // The obligation before the next cell is the initial state of its automaton.
-        auto dfa = automaton::BuildPlanningDfa(r.formula, monitor.map().labels.LetterNames(), {},
-                                               &call.token());
+        auto dfa = map->automata->Get(r.formula, map->prepared->labels, call.token());
         if (!dfa.ok()) return ToGrpc(dfa.status());
-        r.start_state = dfa->initial;
+        r.dfa = *dfa;
+        r.start_state = r.dfa->initial;
       }
       plan::PlanResult next;
-      if (grpc::Status s = RunPlan(*env_, call, monitor.map(), r, &next); !s.ok()) return s;
+      if (grpc::Status s = RunPlan(*env_, call, *map, r, &next); !s.ok()) return s;
       ++replans;
       env_->metrics->RecordReplan(cause);
       pb::ExecuteUpdate u;
@@ -123,8 +123,9 @@ grpc::Status PlannerServiceImpl::Execute(grpc::ServerContext* ctx, Stream* strea
       if (session->map_version() != map_version) {
         auto fresh = session->map();
         if (fresh != nullptr) {
-          map_version = fresh->version;
-          monitor.ChangeMap(fresh->prepared);
+          map = fresh;
+          map_version = map->version;
+          monitor.ChangeMap(map->prepared);
           MonitorStep here;
           here.cell = monitor.cell();
           here.state = monitor.state();

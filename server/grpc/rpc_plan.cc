@@ -33,7 +33,7 @@ grpc::Status PlannerServiceImpl::Plan(grpc::ServerContext* ctx, const pb::PlanRe
     const double translate_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     plan::PlanResult result;
-    if (grpc::Status s = RunPlan(*env_, call, *map->prepared, p, &result); !s.ok()) return s;
+    if (grpc::Status s = RunPlan(*env_, call, *map, p, &result); !s.ok()) return s;
     FillPlan(result, p.formula, resp);
     resp->mutable_timings()->set_translate_ms(instruction ? translate_ms : 0);
     resp->mutable_timings()->set_total_ms(

@@ -23,6 +23,7 @@
 #include "absl/status/statusor.h"
 #include "absl/time/time.h"
 #include "core/map/semantic_octree.h"
+#include "core/plan/planning_dfa_cache.h"
 #include "core/plan/task_planner.h"
 
 namespace ltlcg::server {
@@ -31,6 +32,9 @@ namespace ltlcg::server {
 // upload replaces it).
 struct SessionMap {
   std::shared_ptr<const plan::PreparedMap> prepared;
+  // The planning automata of this map's Plan and Execute calls, by formula: a new map (a new
+  // SessionMap) starts a new cache, as its letters differ.
+  std::shared_ptr<plan::PlanningDfaCache> automata = std::make_shared<plan::PlanningDfaCache>();
   std::string source;        // "grid_json" | "octomap_bt" | "octomap_ot" | "point_cloud"
   std::int64_t version = 0;  // 1 for the first upload into the session
   std::int32_t num_safe = 0;

@@ -113,10 +113,18 @@ grpc::Status ResolveTask(ServiceEnv& env, RpcCall& call, const SessionMap& map,
   }
 }
 
-grpc::Status RunPlan(ServiceEnv& env, RpcCall& call, const plan::PreparedMap& map,
-                     const plan::PlanRequest& request, plan::PlanResult* result) {
+grpc::Status RunPlan(ServiceEnv& env, RpcCall& call, const SessionMap& map,
+                     plan::PlanRequest request, plan::PlanResult* result) {
   const auto t0 = std::chrono::steady_clock::now();
-  auto r = plan::PlanTask(map, request, call.token());
+  absl::StatusOr<plan::PlanResult> r = absl::UnknownError("not planned");
+  if (request.dfa == nullptr) {
+    auto dfa = map.automata->Get(request.formula, map.prepared->labels, call.token());
+    if (dfa.ok())
+      request.dfa = *std::move(dfa);
+    else
+      r = dfa.status();
+  }
+  if (request.dfa != nullptr) r = plan::PlanTask(*map.prepared, request, call.token());
   const double seconds = MsSince(t0) / 1000;
   if (!r.ok()) {
     env.metrics->RecordPlan("error", 0, seconds);

@@ -37,8 +37,9 @@ grpc::Status ResolveTask(ServiceEnv& env, RpcCall& call, const SessionMap& map,
                          const pb::PlanOptions& options, std::optional<map::Cell> start,
                          ltl::Formula* formula, pb::TranslateResponse* translation);
 
-// PlanTask with metrics; an infeasible task is FAILED_PRECONDITION with the diagnosis.
-grpc::Status RunPlan(ServiceEnv& env, RpcCall& call, const plan::PreparedMap& map,
-                     const plan::PlanRequest& request, plan::PlanResult* result);
+// PlanTask on a session's map with metrics, the automaton from the map's cache unless the
+// request brings one; an infeasible task is FAILED_PRECONDITION with the diagnosis.
+grpc::Status RunPlan(ServiceEnv& env, RpcCall& call, const SessionMap& map,
+                     plan::PlanRequest request, plan::PlanResult* result);
 
 }  // namespace ltlcg::server

@@ -2,7 +2,8 @@
 //
 //   BM_PlanInProcess  the core calls the Plan RPC makes, on the map the server prepared the
 //                     same way (PrepareGridJson): parse the formula under the service limits
-//                     (ParseTaskFormula), plan::PlanTask, FillPlan into a PlanResponse;
+//                     (ParseTaskFormula), the automaton from a cache of the map's automata
+//                     (as each session map has), plan::PlanTask, FillPlan into a PlanResponse;
 //   BM_PlanGrpc       PlannerService/Plan over a loopback TCP channel to an ltlcg-server
 //                     service (PlannerServiceImpl with its session store, metrics and cancel
 //                     watcher) running in this process: serialization, HTTP/2, the server's
@@ -46,6 +47,7 @@
 #include "core/map/map_json.h"
 #include "core/plan/benchmark_suite.h"
 #include "core/plan/memory_policy.h"
+#include "core/plan/planning_dfa_cache.h"
 #include "grpcpp/grpcpp.h"
 #include "server/grpc/convert.h"
 #include "server/grpc/server_setup.h"
@@ -66,6 +68,8 @@ struct Workload {
   std::string session_id;         // on the in-process server
   std::string remote_session_id;  // on the child's server (empty without one)
   std::shared_ptr<const ltlcg::plan::PreparedMap> prepared;
+  std::shared_ptr<ltlcg::plan::PlanningDfaCache> automata =
+      std::make_shared<ltlcg::plan::PlanningDfaCache>();
 };
 
 // An ltlcg-server service (PlannerServiceImpl with its session store, metrics and cancel
@@ -304,6 +308,12 @@ void BM_PlanInProcess(benchmark::State& state) {
       state.SkipWithError("formula");
       break;
     }
+    auto dfa = w.automata->Get(req.formula, w.prepared->labels);
+    if (!dfa.ok()) {
+      state.SkipWithError("automaton");
+      break;
+    }
+    req.dfa = *dfa;
     auto result = ltlcg::plan::PlanTask(*w.prepared, req);
     if (!result.ok() || result->status != ltlcg::plan::PlanStatus::kOk) {
       state.SkipWithError("plan failed");

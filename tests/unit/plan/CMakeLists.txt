@@ -11,6 +11,7 @@ ltlcg_test(plan_test
     heuristic_test.cc
     random_plan_test.cc
     memory_policy_test.cc
+    planning_dfa_cache_test.cc
   DEPS ltlcg_plan ltlcg_map ltlcg_automaton ltlcg_ltl
   LABELS unit
   TIMEOUT 120)
