@@ -39,6 +39,29 @@ CostToGoField::CostToGoField(const GridGraph& graph, Connectivity connectivity,
   std::make_heap(open_.begin(), open_.end(), EntryAfter{});
 }
 
+std::unique_ptr<CostToGoField> CostToGoField::SteeredAt(PaddedIndex target) const {
+  auto copy = std::make_unique<CostToGoField>(*graph_, connectivity_, cell_class_, class_kind_,
+                                              std::span<const Seed>{}, target, refiner_);
+  for (std::size_t i = 0; i < pages_.size(); ++i) {
+    if (pages_[i] == nullptr) continue;
+    copy->pages_[i] = std::make_unique<Page>(*pages_[i]);
+    ++copy->pages_allocated_;
+  }
+  copy->open_.reserve(open_.size());
+  for (const Entry& e : open_) {
+    // Stale entries (Resume would skip them) are left behind. A seed's page may not exist
+    // yet: the constructor queues seeds without touching their cells.
+    if (const Page* page = pages_[e.cell >> kPageBits].get()) {
+      const std::uint32_t off = e.cell & kPageMask;
+      if (page->closed[off] == kClosed) continue;
+      if (class_kind_[cell_class_[e.cell]] == Kind::kPass && e.value > page->f[off]) continue;
+    }
+    copy->open_.push_back({e.value + copy->TargetDistance(e.cell), e.value, e.cell});
+  }
+  std::make_heap(copy->open_.begin(), copy->open_.end(), EntryAfter{});
+  return copy;
+}
+
 void CostToGoField::NewPage(std::unique_ptr<Page>& page) {
   page = std::make_unique_for_overwrite<Page>();
   std::fill(std::begin(page->f), std::end(page->f), kInf);

@@ -114,6 +114,14 @@ class CostToGoField {
     return FrontierBound(p, h);
   }
 
+  // A copy of this search steered at `target` instead: its settled cells, its frontier and
+  // its seeds as refined so far, the queue re-keyed for the new target. Settled values stay
+  // exact and the frontier bound stays valid under any consistent steering, so the copy goes
+  // on from where this search is rather than flooding again from the seeds; and since its
+  // seeds start at least as high as this search's, it is a consistent field on its own. Its
+  // expanded() counts only its own expansions. O(pages + open entries).
+  std::unique_ptr<CostToGoField> SteeredAt(PaddedIndex target) const;
+
   // F(p) can no longer change (Exact(p) would return at once).
   bool Settled(PaddedIndex p) {
     return open_.empty() || open_.front().key >= F(p) + TargetDistance(p);

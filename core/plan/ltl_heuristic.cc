@@ -335,9 +335,15 @@ CostToGoField& LtlHeuristic::FieldAt(StateId q, PaddedIndex p, bool forward) {
         best = i;
       }
     }
-    if (best == fields.size() || (fields[best]->TargetDistance(p) > kNewFieldDistance &&
-                                  fields.size() < kMaxFieldsPerState)) {
+    if (best == fields.size()) {
       StartField(q, p);
+      best = 0;
+    } else if (fields[best]->TargetDistance(p) > kNewFieldDistance &&
+               fields.size() < kMaxFieldsPerState) {
+      // The new search starts as a copy of the nearest one, re-steered: what that search
+      // settled is not flooded again.
+      fields.push_back(fields[best]->SteeredAt(p));
+      ++fields_computed_;
       best = fields.size() - 1;
     }
   }

@@ -27,7 +27,10 @@
 //                the cells the task allows in state q, instead of the paper's d over all
 //                cells; lazy, resumable reverse A* searches per state touched
 //                (cost_to_go_field.h), one per distant entry point (up to
-//                kMaxFieldsPerState). A cell's value is the largest of the searches' current
+//                kMaxFieldsPerState), each new one a copy of the nearest re-steered
+//                (CostToGoField::SteeredAt), which does not expand again what that one had
+//                settled (its seeds start as refined there, so still >= g). A cell's value is
+//                the largest of the searches' current
 //                lower bounds of F_q there (exact once settled; a cell of a class that enters
 //                q by a state change is asked for the exact value of one search). These bounds
 //                are consistent at any moment and only grow, so a value read earlier is never

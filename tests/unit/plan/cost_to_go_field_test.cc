@@ -220,6 +220,68 @@ TEST(CostToGoField, RefinedSeedsGiveTheFieldOfTheirTrueValues) {
   EXPECT_GT(calls, 2000);
 }
 
+// A copy steered elsewhere (SteeredAt) goes on from its source's settled cells, frontier and
+// refined seeds: exact against brute force, and it does not expand again what its source
+// expanded (the source's and the copy's work together is about one search's).
+TEST(CostToGoField, ASteeredCopyGoesOnFromWhereItsSourceIs) {
+  std::mt19937_64 rng(11);
+  int finite = 0;
+  std::int64_t source_expanded = 0, copy_expanded = 0, fresh_expanded = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const GridGraph grid = RandomGraph(rng, 2, 16, 5);
+    const int w = grid.width(), h = grid.height();
+    const Connectivity conn = trial % 3 == 0 ? Connectivity::k4 : Connectivity::k8;
+    const std::vector<Kind> kind = {Kind::kPass, Kind::kTerminal, Kind::kBlocked};
+    std::vector<std::int32_t> cls(grid.padded_size(), 0);
+    std::vector<CostToGoField::Seed> seeds, truth_seeds;
+    auto refiner = std::make_shared<PiecewiseRefiner>();
+    refiner->truth.assign(grid.padded_size(), kInf);
+    std::vector<PaddedIndex> cells;
+    for (int r = 0; r < h; ++r) {
+      for (int c = 0; c < w; ++c) {
+        const PaddedIndex p = grid.Pad({c, r});
+        const int u = static_cast<int>(rng() % 20);
+        cls[p] = u < 15 ? 0 : u < 19 ? 1 : 2;
+        if (!grid.Safe(p)) continue;
+        cells.push_back(p);
+        if (cls[p] != 1) continue;
+        const double low = static_cast<double>(rng() % 3);
+        const double truth = rng() % 6 == 0 ? kInf : low + static_cast<double>(rng() % 12);
+        seeds.push_back({p, low});
+        refiner->truth[p] = truth;
+        if (std::isfinite(truth)) truth_seeds.push_back({p, truth});
+      }
+    }
+    if (cells.size() < 2) continue;
+    const std::vector<double> want = BruteForce(grid, conn, cls, kind, truth_seeds);
+    std::shuffle(cells.begin(), cells.end(), rng);
+    auto refine = [refiner](PaddedIndex y, double need) { return (*refiner)(y, need); };
+    CostToGoField source(grid, conn, cls, kind, seeds, cells[0], refine);
+    // Part of the way: one exact question and a bounded one.
+    source.Exact(cells[0]);
+    source.LowerBound(cells[1], static_cast<std::int64_t>(rng() % 20));
+    source_expanded += source.expanded();
+    std::unique_ptr<CostToGoField> copy = source.SteeredAt(cells.back());
+    CostToGoField fresh(grid, conn, cls, kind, seeds, cells.back(), refine);
+    for (PaddedIndex p : cells) {
+      const double got = copy->Exact(p);
+      EXPECT_EQ(fresh.Exact(p), got) << "trial " << trial;
+      if (std::isinf(want[p])) {
+        EXPECT_TRUE(std::isinf(got)) << "trial " << trial;
+      } else {
+        EXPECT_NEAR(got, want[p], 1e-9) << "trial " << trial;
+        ++finite;
+      }
+    }
+    copy_expanded += copy->expanded();
+    fresh_expanded += fresh.expanded();
+  }
+  EXPECT_GT(finite, 5000);
+  EXPECT_GT(source_expanded, 1000);
+  EXPECT_LE(source_expanded + copy_expanded, fresh_expanded + fresh_expanded / 50)
+      << "the copy expanded again what its source had";
+}
+
 TEST(CostToGoField, ASeedThatOnlyLooksCheapIsNotExpanded) {
   // 21 x 3 free cells; the question is about (0, 0). The seed at (2, 2) looks free (0) but
   // really costs 100 from there; the seed at (12, 0) costs 0. F(0, 0) = 12 by the far seed, and
