@@ -28,9 +28,13 @@ CostToGoField::CostToGoField(const GridGraph& graph, Connectivity connectivity,
       class_kind_(std::move(class_kind)),
       refiner_(std::move(refiner)),
       pages_((graph.padded_size() >> kPageBits) + 1) {
-  const map::Cell t = graph.Unpad(target);
-  target_col_ = t.col;
-  target_row_ = t.row;
+  if (target == kNoTarget) {
+    steered_ = false;
+  } else {
+    const map::Cell t = graph.Unpad(target);
+    target_col_ = t.col;
+    target_row_ = t.row;
+  }
   open_.reserve(seeds.size());
   for (const Seed& s : seeds) {
     if (std::isfinite(s.value))
@@ -70,6 +74,7 @@ void CostToGoField::NewPage(std::unique_ptr<Page>& page) {
 }
 
 double CostToGoField::TargetDistance(PaddedIndex p) const {
+  if (!steered_) return 0;
   const std::int32_t stride = graph_->stride();
   const double dx = std::abs(static_cast<std::int32_t>(p % stride) - 1 - target_col_);
   const double dy = std::abs(static_cast<std::int32_t>(p / stride) - 1 - target_row_);

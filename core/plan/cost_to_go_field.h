@@ -71,6 +71,10 @@ class CostToGoField {
   // stop once its bound reaches it.
   using SeedRefiner = std::function<Refined(PaddedIndex seed, double need)>;
 
+  // `target` for a search that no question steers: a plain Dijkstra from the seeds, whose
+  // settled ball serves questions anywhere alike.
+  static constexpr PaddedIndex kNoTarget = ~PaddedIndex{0};
+
   // class_kind[k] classifies the cells of class k; terminal cells not listed in `seeds` act as
   // blocked. `target` steers the search (the cell the first question will be about).
   CostToGoField(const GridGraph& graph, Connectivity connectivity,
@@ -126,8 +130,9 @@ class CostToGoField {
   bool Settled(PaddedIndex p) {
     return open_.empty() || open_.front().key >= F(p) + TargetDistance(p);
   }
-  // Octile (4-connected: Manhattan) distance from p to the target cell.
+  // Octile (4-connected: Manhattan) distance from p to the target cell; 0 unsteered.
   double TargetDistance(PaddedIndex p) const;
+  bool steered() const { return steered_; }
 
   std::int64_t expanded() const { return expanded_; }
   std::int64_t pages() const { return pages_allocated_; }
@@ -174,6 +179,7 @@ class CostToGoField {
   std::vector<Kind> class_kind_;
   SeedRefiner refiner_;
   std::int32_t target_col_ = 0, target_row_ = 0;
+  bool steered_ = true;
   std::vector<std::unique_ptr<Page>> pages_;
   std::vector<Entry> open_;  // binary min-heap on key, ties: larger value first
   std::int64_t expanded_ = 0, pages_allocated_ = 0;

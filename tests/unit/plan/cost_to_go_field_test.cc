@@ -220,9 +220,9 @@ TEST(CostToGoField, RefinedSeedsGiveTheFieldOfTheirTrueValues) {
   EXPECT_GT(calls, 2000);
 }
 
-// A copy steered elsewhere (SteeredAt) goes on from its source's settled cells, frontier and
-// refined seeds: exact against brute force, and it does not expand again what its source
-// expanded (the source's and the copy's work together is about one search's).
+// A copy steered elsewhere (SteeredAt), or not steered at all, goes on from its source's
+// settled cells, frontier and refined seeds: exact against brute force, and it does not expand
+// again what its source expanded (the source's and the copy's work together is about one search's).
 TEST(CostToGoField, ASteeredCopyGoesOnFromWhereItsSourceIs) {
   std::mt19937_64 rng(11);
   int finite = 0;
@@ -262,10 +262,14 @@ TEST(CostToGoField, ASteeredCopyGoesOnFromWhereItsSourceIs) {
     source.LowerBound(cells[1], static_cast<std::int64_t>(rng() % 20));
     source_expanded += source.expanded();
     std::unique_ptr<CostToGoField> copy = source.SteeredAt(cells.back());
+    // And an unsteered copy: a Dijkstra ball from the same point on.
+    std::unique_ptr<CostToGoField> ball = source.SteeredAt(CostToGoField::kNoTarget);
+    EXPECT_FALSE(ball->steered());
     CostToGoField fresh(grid, conn, cls, kind, seeds, cells.back(), refine);
     for (PaddedIndex p : cells) {
       const double got = copy->Exact(p);
       EXPECT_EQ(fresh.Exact(p), got) << "trial " << trial;
+      EXPECT_EQ(ball->Exact(p), got) << "trial " << trial;
       if (std::isinf(want[p])) {
         EXPECT_TRUE(std::isinf(got)) << "trial " << trial;
       } else {
