@@ -272,8 +272,7 @@ CostToGoField::Refined LtlHeuristic::RefinedSeed(StateId q, PaddedIndex y, doubl
   const std::int32_t k = problem_->cell_class[y];
   const StateId q2 = classes_->Next(q, k);
   if (classes_->Stop(q2, k) || busy_[q2]) return {-kInf, true};
-  if (state_[q2] == kUnknown) StartState(q2);
-  if (state_[q2] == kDead) return {kInf, true};
+  if (!Live(q2)) return {kInf, true};
   busy_[q2] = 1;
   CostToGoField& field = FieldAt(q2, y, /*forward=*/false);
   const double v = field.BoundAtLeast(y, need);
@@ -283,8 +282,7 @@ CostToGoField::Refined LtlHeuristic::RefinedSeed(StateId q, PaddedIndex y, doubl
 }
 
 double LtlHeuristic::FieldValue(PaddedIndex p, StateId q, std::int32_t k) {
-  if (state_[q] == kUnknown) StartState(q);
-  if (state_[q] == kDead) return kInf;
+  if (!Live(q)) return kInf;
   // Marks q's fields as running: refining their seeds resumes other states' fields, which must
   // not come back into these.
   busy_[q] = 1;

@@ -145,6 +145,11 @@ class LtlHeuristic {
   // A lower bound of the cost-to-go once the robot, in state q, steps onto seed cell y.
   CostToGoField::Refined RefinedSeed(StateId q, PaddedIndex y, double need);
   void StartState(StateId q);
+  // Starts q on first use; false if q has no reachable event cell (h = +inf in q).
+  bool Live(StateId q) {
+    if (state_[q] == kUnknown) StartState(q);
+    return state_[q] != kDead;
+  }
 
   const ProductProblem* problem_ = nullptr;
   const LetterClasses* classes_ = nullptr;
