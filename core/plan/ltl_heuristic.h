@@ -30,11 +30,10 @@
 //                kMaxFieldsPerState), each new one a copy of the nearest re-steered
 //                (CostToGoField::SteeredAt), which does not expand again what that one had
 //                settled (its seeds start as refined there, so still >= g). A cell's value is
-//                the largest of the searches' current
-//                lower bounds of F_q there (exact once settled; a cell of a class that enters
-//                q by a state change is asked for the exact value of one search). These bounds
-//                are consistent at any moment and only grow, so a value read earlier is never
-//                above d + a value read later.
+//                the largest of the searches' current lower bounds of F_q there (exact once
+//                settled; a cell of a class that enters q by a state change is asked for the
+//                exact value of one search). These bounds are consistent at any moment and
+//                only grow, so a value read earlier is never above d + a value read later.
 //   Refinement: a search of q seeds its event cells with g, which on a map of walls or with
 //                many candidate regions can be far below the truth (a wall between two
 //                regions, a region whose next hop is long), and a low seed makes the search
@@ -81,8 +80,8 @@
 // capped: beyond kMaxRegions the regions are whole classes, as in the paper); h costs what its
 // reverse searches expand, refinements included (at most kMaxFieldsPerState steered searches
 // and one unsteered one per state touched, each at most a Dijkstra flood; in practice a
-// corridor per task segment and a short probe per candidate region),
-// with memory proportional to the cells they touched. Never 2^|AP|.
+// corridor per task segment and a short probe per candidate region), with memory proportional
+// to the cells they touched (a copied search copies its source's pages). Never 2^|AP|.
 #pragma once
 
 #include <cstdint>
