@@ -25,6 +25,12 @@ set(LTLCG_SANITIZE "" CACHE STRING "Sanitizers for the whole build: address,unde
 
 # Warnings apply to project code only (imported targets are SYSTEM includes).
 set(LTLCG_WARNINGS -Wall -Wextra -Werror)
+# g++ 12 at -O3 (CMAKE_BUILD_TYPE=Release) reports -Wrestrict inside libstdc++'s char_traits
+# for plain `"p" + std::to_string(i)` (GCC bug 105329, fixed in 13): a warning about the
+# toolchain that would stop every Release build under -Werror.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  list(APPEND LTLCG_WARNINGS -Wno-restrict)
+endif()
 if(LTLCG_SANITIZE)
   add_compile_options(-fsanitize=${LTLCG_SANITIZE} -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${LTLCG_SANITIZE})

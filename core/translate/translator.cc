@@ -225,6 +225,11 @@ class Run {
       plan::PlanRequest preq;
       preq.formula = *named;
       preq.start = *request_.start;
+      if (request_.automata != nullptr) {
+        auto dfa = request_.automata->Get(preq.formula, request_.map->labels, cancel_);
+        if (!dfa.ok()) return dfa.status();
+        preq.dfa = *std::move(dfa);
+      }
       auto plan = plan::PlanTask(*request_.map, preq, cancel_);
       if (!plan.ok()) return plan.status();
       if (plan->status == plan::PlanStatus::kInfeasible) {

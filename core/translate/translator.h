@@ -38,6 +38,7 @@
 #include "core/llm/backend.h"
 #include "core/ltl/formula.h"
 #include "core/map/semantic_grid.h"
+#include "core/plan/planning_dfa_cache.h"
 #include "core/plan/task_planner.h"
 #include "core/translate/lru_cache.h"
 #include "core/translate/modes.h"
@@ -69,7 +70,10 @@ struct TranslateRequest {
   int samples = 1;
   const plan::PreparedMap* map = nullptr;  // optional: enables the feasibility check
   std::optional<map::Cell> start;          // start cell for the feasibility check
-  std::string domain;                      // prompt example set; empty = default_domain
+  // Optional, with `map`: that map's automata, so the check and the plan that follows it
+  // build the formula's automaton once.
+  plan::PlanningDfaCache* automata = nullptr;
+  std::string domain;  // prompt example set; empty = default_domain
 };
 
 struct TranslationResult {

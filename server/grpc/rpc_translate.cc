@@ -22,6 +22,7 @@ grpc::Status PlannerServiceImpl::Translate(grpc::ServerContext* ctx,
       if (grpc::Status s = LookupMap(*env_, req->session_id(), &session, &map); !s.ok()) return s;
       t.objects = map->prepared->labels.propositions;
       t.map = map->prepared.get();
+      t.automata = map->automata.get();
       if (req->has_start()) {
         auto cell = ResolveCell(*map->prepared->grid, req->start());
         if (!cell.ok()) return ToGrpc(cell.status());

@@ -93,6 +93,7 @@ grpc::Status ResolveTask(ServiceEnv& env, RpcCall& call, const SessionMap& map,
   req.mode = ModeFromProto(options.mode());
   req.variant = VariantFromProto(options.variant());
   req.map = map.prepared.get();
+  req.automata = map.automata.get();
   req.start = start;
   translate::TranslationResult result;
   if (grpc::Status s = RunTranslation(env, call, req, &result); !s.ok()) return s;
