@@ -165,42 +165,63 @@ struct PiecewiseRefiner {
   }
 };
 
+// A random grid of pass (class 0), terminal (1) and blocked (2) cells whose seeds start at a
+// lower bound of their true values, which are higher and some unreachable (+inf); the refiner
+// knows them. cells: the safe cells, row by row.
+struct RefinedCase {
+  RefinedCase(GridGraph g, Connectivity c) : grid(std::move(g)), conn(c) {}
+  GridGraph grid;
+  Connectivity conn;
+  std::vector<std::int32_t> cls;
+  std::vector<CostToGoField::Seed> seeds, truth_seeds;  // lower bounds; the finite truths
+  std::shared_ptr<PiecewiseRefiner> refiner = std::make_shared<PiecewiseRefiner>();
+  std::vector<PaddedIndex> cells;
+  int unreachable = 0;  // seeds whose truth is +inf
+};
+
+RefinedCase RandomRefinedCase(std::mt19937_64& rng, int trial) {
+  RefinedCase t(RandomGraph(rng, 2, 16, 5), trial % 3 == 0 ? Connectivity::k4 : Connectivity::k8);
+  const GridGraph& grid = t.grid;
+  t.cls.assign(grid.padded_size(), 0);
+  t.refiner->truth.assign(grid.padded_size(), kInf);
+  for (int r = 0; r < grid.height(); ++r) {
+    for (int c = 0; c < grid.width(); ++c) {
+      const PaddedIndex p = grid.Pad({c, r});
+      const int u = static_cast<int>(rng() % 20);
+      t.cls[p] = u < 15 ? 0 : u < 19 ? 1 : 2;
+      if (!grid.Safe(p)) continue;
+      t.cells.push_back(p);
+      if (t.cls[p] != 1) continue;
+      const double low = static_cast<double>(rng() % 3);
+      const double truth = rng() % 6 == 0 ? kInf : low + static_cast<double>(rng() % 12);
+      t.seeds.push_back({p, low});
+      t.refiner->truth[p] = truth;
+      if (std::isfinite(truth)) {
+        t.truth_seeds.push_back({p, truth});
+      } else {
+        ++t.unreachable;
+      }
+    }
+  }
+  return t;
+}
+
 TEST(CostToGoField, RefinedSeedsGiveTheFieldOfTheirTrueValues) {
   std::mt19937_64 rng(5);
   int finite = 0, dropped = 0;
   std::int64_t calls = 0;
   for (int trial = 0; trial < 300; ++trial) {
-    const GridGraph grid = RandomGraph(rng, 2, 16, 5);
-    const int w = grid.width(), h = grid.height();
-    const Connectivity conn = trial % 3 == 0 ? Connectivity::k4 : Connectivity::k8;
+    RefinedCase t = RandomRefinedCase(rng, trial);
+    const GridGraph& grid = t.grid;
+    const Connectivity conn = t.conn;
     const std::vector<Kind> kind = {Kind::kPass, Kind::kTerminal, Kind::kBlocked};
-    std::vector<std::int32_t> cls(grid.padded_size(), 0);
-    // Seeds start at a lower bound; their true values are higher, some unreachable (+inf).
-    std::vector<CostToGoField::Seed> seeds, truth_seeds;
-    auto refiner = std::make_shared<PiecewiseRefiner>();
-    refiner->truth.assign(grid.padded_size(), kInf);
-    std::vector<PaddedIndex> cells;
-    for (int r = 0; r < h; ++r) {
-      for (int c = 0; c < w; ++c) {
-        const PaddedIndex p = grid.Pad({c, r});
-        const int u = static_cast<int>(rng() % 20);
-        cls[p] = u < 15 ? 0 : u < 19 ? 1 : 2;
-        if (!grid.Safe(p)) continue;
-        cells.push_back(p);
-        if (cls[p] != 1) continue;
-        const double low = static_cast<double>(rng() % 3);
-        const double truth = rng() % 6 == 0 ? kInf : low + static_cast<double>(rng() % 12);
-        seeds.push_back({p, low});
-        refiner->truth[p] = truth;
-        if (std::isfinite(truth)) {
-          truth_seeds.push_back({p, truth});
-        } else {
-          ++dropped;
-        }
-      }
-    }
+    const std::vector<std::int32_t>& cls = t.cls;
+    const auto& seeds = t.seeds;
+    const auto& refiner = t.refiner;
+    std::vector<PaddedIndex>& cells = t.cells;
+    dropped += t.unreachable;
     if (cells.empty()) continue;
-    const std::vector<double> want = BruteForce(grid, conn, cls, kind, truth_seeds);
+    const std::vector<double> want = BruteForce(grid, conn, cls, kind, t.truth_seeds);
     std::shuffle(cells.begin(), cells.end(), rng);
     CostToGoField field(grid, conn, cls, kind, seeds, cells.front(),
                         [refiner](PaddedIndex y, double need) { return (*refiner)(y, need); });
@@ -228,32 +249,16 @@ TEST(CostToGoField, ASteeredCopyGoesOnFromWhereItsSourceIs) {
   int finite = 0;
   std::int64_t source_expanded = 0, copy_expanded = 0, fresh_expanded = 0;
   for (int trial = 0; trial < 300; ++trial) {
-    const GridGraph grid = RandomGraph(rng, 2, 16, 5);
-    const int w = grid.width(), h = grid.height();
-    const Connectivity conn = trial % 3 == 0 ? Connectivity::k4 : Connectivity::k8;
+    RefinedCase t = RandomRefinedCase(rng, trial);
+    const GridGraph& grid = t.grid;
+    const Connectivity conn = t.conn;
     const std::vector<Kind> kind = {Kind::kPass, Kind::kTerminal, Kind::kBlocked};
-    std::vector<std::int32_t> cls(grid.padded_size(), 0);
-    std::vector<CostToGoField::Seed> seeds, truth_seeds;
-    auto refiner = std::make_shared<PiecewiseRefiner>();
-    refiner->truth.assign(grid.padded_size(), kInf);
-    std::vector<PaddedIndex> cells;
-    for (int r = 0; r < h; ++r) {
-      for (int c = 0; c < w; ++c) {
-        const PaddedIndex p = grid.Pad({c, r});
-        const int u = static_cast<int>(rng() % 20);
-        cls[p] = u < 15 ? 0 : u < 19 ? 1 : 2;
-        if (!grid.Safe(p)) continue;
-        cells.push_back(p);
-        if (cls[p] != 1) continue;
-        const double low = static_cast<double>(rng() % 3);
-        const double truth = rng() % 6 == 0 ? kInf : low + static_cast<double>(rng() % 12);
-        seeds.push_back({p, low});
-        refiner->truth[p] = truth;
-        if (std::isfinite(truth)) truth_seeds.push_back({p, truth});
-      }
-    }
+    const std::vector<std::int32_t>& cls = t.cls;
+    const auto& seeds = t.seeds;
+    const auto& refiner = t.refiner;
+    std::vector<PaddedIndex>& cells = t.cells;
     if (cells.size() < 2) continue;
-    const std::vector<double> want = BruteForce(grid, conn, cls, kind, truth_seeds);
+    const std::vector<double> want = BruteForce(grid, conn, cls, kind, t.truth_seeds);
     std::shuffle(cells.begin(), cells.end(), rng);
     auto refine = [refiner](PaddedIndex y, double need) { return (*refiner)(y, need); };
     CostToGoField source(grid, conn, cls, kind, seeds, cells[0], refine);
