@@ -8,12 +8,14 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Min-heap order on key; on equal keys the larger value (farther from the terminals, nearer
-// the target) first, which walks straight to the target on open maps.
+// Min-heap order on key alone. Breaking ties towards the larger value (nearer the target)
+// changed the expansions by under 1 % on the ../shared/bench maps and by at most 4 % on the
+// generated ones, but its second, unpredictable comparison in every sift-down step cost 35 to
+// 40 % of the search time (`ltlcg bench plan`, session 8).
 struct EntryAfter {
   template <typename E>
   bool operator()(const E& a, const E& b) const {
-    return a.key > b.key || (a.key == b.key && a.value < b.value);
+    return a.key > b.key;
   }
 };
 

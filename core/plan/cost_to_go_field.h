@@ -181,7 +181,7 @@ class CostToGoField {
   std::int32_t target_col_ = 0, target_row_ = 0;
   bool steered_ = true;
   std::vector<std::unique_ptr<Page>> pages_;
-  std::vector<Entry> open_;  // binary min-heap on key, ties: larger value first
+  std::vector<Entry> open_;  // binary min-heap on key
   std::int64_t expanded_ = 0, pages_allocated_ = 0;
 };
 

@@ -14,10 +14,16 @@ struct Entry {
   double f, g;
   PaddedIndex p;
 };
+// A* order: f, then larger g first (straight towards the target across a plateau of equal f).
 struct EntryAfter {
   bool operator()(const Entry& a, const Entry& b) const {
     return a.f > b.f || (a.f == b.f && a.g < b.g);
   }
+};
+// Dijkstra order: f = g, so a tie-break could never decide and would only cost its
+// comparison in every sift-down step.
+struct CostAfter {
+  bool operator()(const Entry& a, const Entry& b) const { return a.f > b.f; }
 };
 
 double MsSince(std::chrono::steady_clock::time_point t0) {
@@ -36,7 +42,7 @@ absl::StatusOr<FloodResult> DijkstraFlood(const GridGraph& graph, Connectivity c
     return out;
   }
   std::vector<Entry> open;
-  const EntryAfter after;
+  const CostAfter after;
   out.dist[start] = 0;
   open.push_back({0, 0, start});
   while (!open.empty()) {

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <limits>
 #include <memory>
+#include <type_traits>
 
 #include "absl/strings/str_cat.h"
 
@@ -65,11 +66,15 @@ struct OpenEntry {
   StateId q;
 };
 
-// Min-heap order on f, then larger g first.
+// Min-heap order on f, then larger g first (A* across a plateau of equal f).
 struct OpenAfter {
   bool operator()(const OpenEntry& a, const OpenEntry& b) const {
     return a.f > b.f || (a.f == b.f && a.g < b.g);
   }
+};
+// Dijkstra (f = g): a tie-break could never decide and would only cost its comparison.
+struct CostAfter {
+  bool operator()(const OpenEntry& a, const OpenEntry& b) const { return a.f > b.f; }
 };
 
 struct ZeroHeuristic {
@@ -89,7 +94,7 @@ absl::StatusOr<ProductPath> Search(const ProductProblem& problem, Heuristic& heu
   out.reached.assign(lc.num_states, 0);
   NodeTable table(lc.num_states, graph.padded_size());
   std::vector<OpenEntry> open;
-  const OpenAfter after;
+  const std::conditional_t<std::is_same_v<Heuristic, ZeroHeuristic>, CostAfter, OpenAfter> after;
 
   const PaddedIndex start = problem.start;
   const StateId q0 = problem.start_state;

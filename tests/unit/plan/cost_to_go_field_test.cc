@@ -273,8 +273,10 @@ TEST(CostToGoField, ASteeredCopyGoesOnFromWhereItsSourceIs) {
     CostToGoField fresh(grid, conn, cls, kind, seeds, cells.back(), refine);
     for (PaddedIndex p : cells) {
       const double got = copy->Exact(p);
-      EXPECT_EQ(fresh.Exact(p), got) << "trial " << trial;
-      EXPECT_EQ(ball->Exact(p), got) << "trial " << trial;
+      // Equal up to rounding: equal-cost paths found in another order sum their 1 and sqrt 2
+      // steps in another order.
+      EXPECT_DOUBLE_EQ(fresh.Exact(p), got) << "trial " << trial;
+      EXPECT_DOUBLE_EQ(ball->Exact(p), got) << "trial " << trial;
       if (std::isinf(want[p])) {
         EXPECT_TRUE(std::isinf(got)) << "trial " << trial;
       } else {
