@@ -77,6 +77,7 @@ struct SampleOutcome {
   std::string message;
   std::optional<ltl::Formula> formula;  // over names; the last formula that ran
   std::string code;
+  std::optional<plan::PlanResult> plan;  // the feasibility check's, when it ran
 };
 
 // One Translate() call: the request, the accumulated result and the LLM failure, if any.
@@ -225,6 +226,7 @@ class Run {
       plan::PlanRequest preq;
       preq.formula = *named;
       preq.start = *request_.start;
+      preq.connectivity = request_.connectivity;
       if (request_.automata != nullptr) {
         auto dfa = request_.automata->Get(preq.formula, request_.map->labels, cancel_);
         if (!dfa.ok()) return dfa.status();
@@ -237,6 +239,7 @@ class Run {
         out->message = absl::StrCat("on this map the task is impossible: ", plan->diagnosis);
         return absl::OkStatus();
       }
+      out->plan = *std::move(plan);
     }
     out->ok = true;
     out->message.clear();
@@ -412,10 +415,11 @@ absl::StatusOr<TranslationResult> Translator::Translate(const TranslateRequest& 
   }
   auto [winner, votes] =
       good.size() == 1 ? std::pair<std::size_t, int>{0, 1} : Vote(good, options_.buchi);
-  const SampleOutcome& o = outcomes[good_index[winner]];
+  SampleOutcome& o = outcomes[good_index[winner]];
   result.status = TranslationStatus::kOk;
   result.code = o.code;
   result.votes = votes;
+  result.plan = std::move(o.plan);
   SetFormula(result, *o.formula);
   if (cacheable) cache_.Put(key, result);
   return std::move(result);

@@ -9,7 +9,8 @@
 //      previous_answer, and the call is retried, up to max_attempts calls in all.
 //   3. Checks on a formula that ran, each fed back the same way: every proposition is one of
 //      the objects; the formula is satisfiable (automaton/equivalence.h); with a map and a
-//      start cell, the planner finds a path (else its diagnosis is the failure reason).
+//      start cell, the planner finds a path with the request's connectivity (else its
+//      diagnosis is the failure reason), and that plan is returned with the formula.
 //   4. samples > 1: self-consistency. Step 2-3 run `samples` times at sample_temperature;
 //      successful formulas are grouped by LTL equivalence and the largest group wins
 //      (ties: the group found first).
@@ -70,6 +71,10 @@ struct TranslateRequest {
   int samples = 1;
   const plan::PreparedMap* map = nullptr;  // optional: enables the feasibility check
   std::optional<map::Cell> start;          // start cell for the feasibility check
+  // The motion model of the check's plan (TranslationResult::plan): the one the caller plans
+  // with, so that plan can be used as it is. (Feasibility itself does not depend on it: no
+  // corner cutting means every diagonal move has an orthogonal detour.)
+  plan::Connectivity connectivity = plan::Connectivity::k8;
   // Optional, with `map`: that map's automata, so the check and the plan that follows it
   // build the formula's automaton once.
   plan::PlanningDfaCache* automata = nullptr;
@@ -94,6 +99,10 @@ struct TranslationResult {
   int votes = 0;      // size of the winning equivalence group (samples > 1), else 1 if ok
   bool cached = false;
   std::string prompt_version;
+  // The feasibility check's plan of `formula` (status kOk with a map and a start): the
+  // optimal plan a PlanTask with the same start and connectivity would return, so a caller
+  // that plans next does not search twice.
+  std::optional<plan::PlanResult> plan;
 };
 
 class Translator {

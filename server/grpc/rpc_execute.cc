@@ -59,14 +59,17 @@ grpc::Status PlannerServiceImpl::Execute(grpc::ServerContext* ctx, Stream* strea
         start.task_case() == pb::ExecuteStart::kFormula ? &start.formula() : nullptr;
     const std::string* instruction =
         start.task_case() == pb::ExecuteStart::kInstruction ? &start.instruction() : nullptr;
+    std::optional<plan::PlanResult> checked_plan;
     if (grpc::Status s =
             ResolveTask(*env_, call, *map, formula_text, instruction, start.options(), *start_cell,
-                        &p.formula, update.mutable_plan()->mutable_translation());
+                        &p.formula, &checked_plan, update.mutable_plan()->mutable_translation());
         !s.ok()) {
       return s;
     }
     plan::PlanResult result;
-    if (grpc::Status s = RunPlan(*env_, call, *map, p, &result); !s.ok()) return s;
+    if (grpc::Status s = RunPlan(*env_, call, *map, p, &result, std::move(checked_plan)); !s.ok()) {
+      return s;
+    }
     FillPlan(result, p.formula, update.mutable_plan());
 
     ExecutionMonitor monitor(map->prepared, p.formula, start.deviation_threshold_m());

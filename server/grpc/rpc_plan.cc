@@ -25,15 +25,21 @@ grpc::Status PlannerServiceImpl::Plan(grpc::ServerContext* ctx, const pb::PlanRe
         req->task_case() == pb::PlanRequest::kFormula ? &req->formula() : nullptr;
     const std::string* instruction =
         req->task_case() == pb::PlanRequest::kInstruction ? &req->instruction() : nullptr;
-    if (grpc::Status s = ResolveTask(*env_, call, *map, formula_text, instruction, req->options(),
-                                     *start, &p.formula, resp->mutable_translation());
+    // An instruction's feasibility check plans the task with these very options; that plan is
+    // the answer.
+    std::optional<plan::PlanResult> checked_plan;
+    if (grpc::Status s =
+            ResolveTask(*env_, call, *map, formula_text, instruction, req->options(), *start,
+                        &p.formula, &checked_plan, resp->mutable_translation());
         !s.ok()) {
       return s;
     }
     const double translate_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     plan::PlanResult result;
-    if (grpc::Status s = RunPlan(*env_, call, *map, p, &result); !s.ok()) return s;
+    if (grpc::Status s = RunPlan(*env_, call, *map, p, &result, std::move(checked_plan)); !s.ok()) {
+      return s;
+    }
     FillPlan(result, p.formula, resp);
     resp->mutable_timings()->set_translate_ms(instruction ? translate_ms : 0);
     resp->mutable_timings()->set_total_ms(

@@ -82,7 +82,8 @@ grpc::Status RunTranslation(ServiceEnv& env, RpcCall& call,
 grpc::Status ResolveTask(ServiceEnv& env, RpcCall& call, const SessionMap& map,
                          const std::string* formula_text, const std::string* instruction,
                          const pb::PlanOptions& options, std::optional<map::Cell> start,
-                         ltl::Formula* formula, pb::TranslateResponse* translation) {
+                         ltl::Formula* formula, std::optional<plan::PlanResult>* checked_plan,
+                         pb::TranslateResponse* translation) {
   if (formula_text != nullptr) return ParseTaskFormula(env, *formula_text, formula);
   if (instruction == nullptr) {
     return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, "give a formula or an instruction");
@@ -95,6 +96,7 @@ grpc::Status ResolveTask(ServiceEnv& env, RpcCall& call, const SessionMap& map,
   req.map = map.prepared.get();
   req.automata = map.automata.get();
   req.start = start;
+  req.connectivity = ConnectivityFromProto(options.connectivity());
   translate::TranslationResult result;
   if (grpc::Status s = RunTranslation(env, call, req, &result); !s.ok()) return s;
   FillTranslation(result, env.translator->model(), translation);
@@ -102,6 +104,7 @@ grpc::Status ResolveTask(ServiceEnv& env, RpcCall& call, const SessionMap& map,
   switch (result.status) {
     case S::kOk:
       *formula = result.formula;
+      *checked_plan = std::move(result.plan);
       return grpc::Status::OK;
     case S::kInfeasible:
     case S::kUnsatisfiable:
@@ -115,18 +118,22 @@ grpc::Status ResolveTask(ServiceEnv& env, RpcCall& call, const SessionMap& map,
 }
 
 grpc::Status RunPlan(ServiceEnv& env, RpcCall& call, const SessionMap& map,
-                     plan::PlanRequest request, plan::PlanResult* result) {
+                     plan::PlanRequest request, plan::PlanResult* result,
+                     std::optional<plan::PlanResult> planned) {
   const auto t0 = std::chrono::steady_clock::now();
-  absl::StatusOr<plan::PlanResult> r = absl::UnknownError("not planned");
-  if (request.dfa == nullptr) {
-    auto dfa = map.automata->Get(request.formula, map.prepared->labels, call.token());
-    if (dfa.ok())
+  auto search = [&]() -> absl::StatusOr<plan::PlanResult> {
+    if (planned) return *std::move(planned);
+    if (request.dfa == nullptr) {
+      auto dfa = map.automata->Get(request.formula, map.prepared->labels, call.token());
+      if (!dfa.ok()) return dfa.status();
       request.dfa = *std::move(dfa);
-    else
-      r = dfa.status();
-  }
-  if (request.dfa != nullptr) r = plan::PlanTask(*map.prepared, request, call.token());
-  const double seconds = MsSince(t0) / 1000;
+    }
+    return plan::PlanTask(*map.prepared, request, call.token());
+  };
+  absl::StatusOr<plan::PlanResult> r = search();
+  // A reused plan counts the time its search took inside the translation.
+  const double seconds = planned && r.ok() ? (r->timings.prepare_ms + r->timings.search_ms) / 1000
+                                           : MsSince(t0) / 1000;
   if (!r.ok()) {
     env.metrics->RecordPlan("error", 0, seconds);
     return ToGrpc(r.status());

@@ -29,17 +29,22 @@ grpc::Status RunTranslation(ServiceEnv& env, RpcCall& call,
                             translate::TranslationResult* result);
 
 // Formula or instruction -> formula. An instruction is translated on the session's map (its
-// feasibility checked from `start`); a translation that yields no usable formula is
-// INVALID_ARGUMENT (syntax, unknown object) or FAILED_PRECONDITION (unsatisfiable, infeasible).
-// `translation` receives the translation when there was one.
+// feasibility checked from `start` with the options' connectivity); a translation that yields
+// no usable formula is INVALID_ARGUMENT (syntax, unknown object) or FAILED_PRECONDITION
+// (unsatisfiable, infeasible). `translation` receives the translation when there was one, and
+// `checked_plan` the feasibility check's plan: the plan of that formula from `start`.
 grpc::Status ResolveTask(ServiceEnv& env, RpcCall& call, const SessionMap& map,
                          const std::string* formula_text, const std::string* instruction,
                          const pb::PlanOptions& options, std::optional<map::Cell> start,
-                         ltl::Formula* formula, pb::TranslateResponse* translation);
+                         ltl::Formula* formula, std::optional<plan::PlanResult>* checked_plan,
+                         pb::TranslateResponse* translation);
 
 // PlanTask on a session's map with metrics, the automaton from the map's cache unless the
-// request brings one; an infeasible task is FAILED_PRECONDITION with the diagnosis.
+// request brings one; an infeasible task is FAILED_PRECONDITION with the diagnosis. A
+// `planned` result (ResolveTask's checked plan of this very request) is taken as it is
+// instead of searching again.
 grpc::Status RunPlan(ServiceEnv& env, RpcCall& call, const SessionMap& map,
-                     plan::PlanRequest request, plan::PlanResult* result);
+                     plan::PlanRequest request, plan::PlanResult* result,
+                     std::optional<plan::PlanResult> planned = std::nullopt);
 
 }  // namespace ltlcg::server

@@ -532,6 +532,27 @@ TEST_F(ServerRpcs, TranslateThroughTheMockLlm) {
   EXPECT_EQ(pr.formula(), "F goal");
   EXPECT_EQ(pr.translation().status(), pb::TRANSLATION_STATUS_OK);
   EXPECT_EQ(pr.cells(pr.cells_size() - 1).col(), 17);
+
+  // The plan of an instruction (its feasibility check's, reused) is the plan of its formula,
+  // with the options' connectivity.
+  for (pb::Connectivity conn : {pb::CONNECTIVITY_8, pb::CONNECTIVITY_4}) {
+    p.mutable_options()->set_connectivity(conn);
+    pb::PlanRequest f = p;
+    f.set_formula("F goal");
+    pb::PlanResponse by_instruction, by_formula;
+    ASSERT_TRUE(stub().Plan(Ctx().get(), p, &by_instruction).ok());
+    ASSERT_TRUE(stub().Plan(Ctx().get(), f, &by_formula).ok());
+    EXPECT_EQ(by_instruction.cost(), by_formula.cost()) << conn;
+    ASSERT_EQ(by_instruction.cells_size(), by_formula.cells_size()) << conn;
+    for (int i = 0; i < by_formula.cells_size(); ++i) {
+      EXPECT_EQ(by_instruction.cells(i).col(), by_formula.cells(i).col()) << conn << " " << i;
+      EXPECT_EQ(by_instruction.cells(i).row(), by_formula.cells(i).row()) << conn << " " << i;
+    }
+    EXPECT_EQ(by_instruction.expanded(), by_formula.expanded()) << conn;
+    if (conn == pb::CONNECTIVITY_4) {
+      EXPECT_GT(by_formula.cost(), pr.cost());  // no diagonals
+    }
+  }
 }
 
 TEST_F(ServerRpcs, TranslateErrors) {

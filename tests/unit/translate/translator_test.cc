@@ -1,5 +1,6 @@
 #include "core/translate/translator.h"
 
+#include <cmath>
 #include <thread>
 
 #include "absl/strings/match.h"
@@ -257,6 +258,57 @@ TEST_F(TranslatorTest, InfeasibleTaskOnTheMapIsFedBackThenReported) {
   auto plain = Make()->Translate(Request("Go to the tv."));
   ASSERT_TRUE(plain.ok()) << plain.status();
   EXPECT_EQ(plain->status, TranslationStatus::kOk) << plain->message;
+}
+
+// A free 7x7 room (resolution 1 m) with a tv one can stand on at (6, 6) and a chair in the
+// corner (6, 0).
+std::shared_ptr<const plan::PreparedMap> OpenRoom() {
+  std::string json = R"({"resolution":1,"origin":{"x":0,"y":0},"width":7,"height":7,"classes":[)"
+                     R"({"id":0,"name":"free","traversable":true},)"
+                     R"({"id":1,"name":"chair","traversable":false,"radius":0},)"
+                     R"({"id":2,"name":"tv","traversable":true,"radius":0}],"cells":[)";
+  for (int i = 0; i < 49; ++i) absl::StrAppend(&json, i ? "," : "", i == 48 ? 2 : i == 6 ? 1 : 0);
+  json += "]}";
+  auto grid = map::ParseMapJson(json);
+  EXPECT_TRUE(grid.ok()) << grid.status();
+  auto prepared = plan::PrepareMap(std::make_shared<const map::SemanticGrid>(std::move(*grid)), 0);
+  EXPECT_TRUE(prepared.ok()) << prepared.status();
+  return *prepared;
+}
+
+// The feasibility check plans with the request's connectivity and hands that plan back: it is
+// the plan PlanTask gives for the same formula, start and connectivity, so a caller need not
+// search again. Without a map there is no plan.
+TEST_F(TranslatorTest, TheFeasibilityCheckReturnsItsPlanForTheRequestsConnectivity) {
+  const auto room = OpenRoom();
+  const map::Cell start{0, 0};
+  for (plan::Connectivity conn : {plan::Connectivity::k8, plan::Connectivity::k4}) {
+    backend_->Reply("Go to object_2.").Reply(kEventuallyTv);
+    TranslateRequest r = Request("Go to the tv.");
+    r.map = room.get();
+    r.start = start;
+    r.connectivity = conn;
+    auto t = Make()->Translate(r);
+    ASSERT_TRUE(t.ok()) << t.status();
+    ASSERT_EQ(t->status, TranslationStatus::kOk) << t->message;
+    ASSERT_TRUE(t->plan.has_value());
+    plan::PlanRequest p;
+    p.formula = t->formula;
+    p.start = start;
+    p.connectivity = conn;
+    auto want = plan::PlanTask(*room, p);
+    ASSERT_TRUE(want.ok()) << want.status();
+    EXPECT_EQ(t->plan->status, plan::PlanStatus::kOk);
+    EXPECT_EQ(t->plan->cost, want->cost);
+    EXPECT_EQ(t->plan->cells, want->cells);
+    // Diagonally across the room, or along two sides of it.
+    EXPECT_NEAR(t->plan->cost, conn == plan::Connectivity::k8 ? 6 * std::sqrt(2.0) : 12, 1e-9);
+  }
+  backend_->Reply("Go to object_2.").Reply(kEventuallyTv);
+  auto plain = Make()->Translate(Request("Go to the tv."));
+  ASSERT_TRUE(plain.ok()) << plain.status();
+  EXPECT_EQ(plain->status, TranslationStatus::kOk) << plain->message;
+  EXPECT_FALSE(plain->plan.has_value());
 }
 
 TEST_F(TranslatorTest, LlmUnavailableIsAStatusNotAnError) {
