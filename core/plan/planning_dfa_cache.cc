@@ -20,6 +20,7 @@ std::size_t PlanningDfaCache::BytesOf(const automaton::PlanningDfa& dfa) {
 
 absl::StatusOr<std::shared_ptr<const automaton::PlanningDfa>> PlanningDfaCache::Get(
     const ltl::Formula& formula, const map::LabelMap& labels, const CancelToken& cancel) {
+  std::shared_ptr<const automaton::PlanningDfa> hit;
   {
     std::lock_guard<std::mutex> lock(mu_);
     if (labels_ == nullptr) labels_ = &labels;
@@ -30,10 +31,13 @@ absl::StatusOr<std::shared_ptr<const automaton::PlanningDfa>> PlanningDfaCache::
     if (auto it = entries_.find(formula); it != entries_.end()) {
       ++hits_;
       it->second.last_use = ++clock_;
-      return it->second.dfa;
+      hit = it->second.dfa;
+    } else {
+      ++misses_;
     }
-    ++misses_;
   }
+  if (observer_) observer_(hit != nullptr);
+  if (hit != nullptr) return hit;
   // Built outside the lock: a large automaton must not stall the hits of other plans.
   absl::StatusOr<automaton::PlanningDfa> built =
       automaton::BuildPlanningDfa(formula, labels.LetterNames(), {}, &cancel);

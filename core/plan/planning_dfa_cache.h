@@ -11,11 +11,13 @@
 // missing the same formula at once both build it; one copy stays.
 //
 // Cost: a hit is one hash of the formula (precomputed: O(1)) under a mutex; a miss is
-// BuildPlanningDfa plus O(entries) to evict.
+// BuildPlanningDfa plus O(entries) to evict. An optional observer hears of every lookup (hit
+// or miss), outside the mutex: how a service counts them without this class knowing metrics.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 
@@ -31,7 +33,11 @@ namespace ltlcg::plan {
 class PlanningDfaCache {
  public:
   static constexpr std::size_t kDefaultMaxBytes = std::size_t{8} << 20;
-  explicit PlanningDfaCache(std::size_t max_bytes = kDefaultMaxBytes) : max_bytes_(max_bytes) {}
+  // Called with true for a hit and false for a miss, once per lookup that got that far (not
+  // for a foreign LabelMap); may be called from several threads at once.
+  using LookupObserver = std::function<void(bool hit)>;
+  explicit PlanningDfaCache(std::size_t max_bytes = kDefaultMaxBytes, LookupObserver observer = {})
+      : max_bytes_(max_bytes), observer_(std::move(observer)) {}
 
   // The planning automaton of `formula` over `labels`' letters (BuildPlanningDfa with default
   // limits); its errors are returned and not cached. Every call must pass the same LabelMap
@@ -55,6 +61,7 @@ class PlanningDfaCache {
   };
 
   const std::size_t max_bytes_;
+  const LookupObserver observer_;
   mutable std::mutex mu_;
   const map::LabelMap* labels_ = nullptr;             // the map's, set by the first call
   absl::flat_hash_map<ltl::Formula, Entry> entries_;  // guarded by mu_

@@ -123,6 +123,9 @@ int Main(int argc, char** argv) {
   store_options.ttl = env.config.session_ttl;
   store_options.max_sessions = env.config.max_sessions;
   store_options.max_total_cells = env.config.max_total_cells;
+  store_options.on_automaton_lookup = [m = metrics.get()](bool hit) {
+    m->RecordAutomatonLookup(hit);
+  };
   SessionStore store(store_options);
   store.set_size_observer([m = metrics.get()](std::size_t n) { m->SetLiveSessions(n); });
   std::vector<std::string> problems;

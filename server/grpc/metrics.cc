@@ -69,6 +69,13 @@ Metrics::Metrics()
                    .Name("ltlcg_execute_replans_total")
                    .Help("Replans during Execute by cause")
                    .Register(*registry_)),
+      automaton_lookups_(BuildCounter()
+                             .Name("ltlcg_automaton_cache_lookups_total")
+                             .Help("Planning-automaton lookups in the session maps' caches, by "
+                                   "result (hit: built before; miss: built now)")
+                             .Register(*registry_)),
+      automaton_hits_(automaton_lookups_.Add({{"result", "hit"}})),
+      automaton_misses_(automaton_lookups_.Add({{"result", "miss"}})),
       violations_(BuildCounter()
                       .Name("ltlcg_execute_violations_total")
                       .Help("Execute runs that violated a constraint")
@@ -160,6 +167,9 @@ void Metrics::RecordPlan(absl::string_view outcome, std::int64_t expanded, doubl
 
 void Metrics::RecordReplan(absl::string_view cause) {
   replans_.Add({{"cause", std::string(cause)}}).Increment();
+}
+void Metrics::RecordAutomatonLookup(bool hit) {
+  (hit ? automaton_hits_ : automaton_misses_).Increment();
 }
 void Metrics::RecordViolation() { violations_.Increment(); }
 void Metrics::SetLiveSessions(double n) { live_sessions_.Set(n); }

@@ -42,6 +42,8 @@ class Metrics : public llm::LlmObserver {
   // One product search.
   void RecordPlan(absl::string_view outcome, std::int64_t expanded, double seconds);
   void RecordReplan(absl::string_view cause);
+  // One lookup in a session map's automaton cache: ltlcg_automaton_cache_lookups_total{result}.
+  void RecordAutomatonLookup(bool hit);
   void RecordViolation();
   void SetLiveSessions(double n);
   void AddInflightTranslations(double delta);
@@ -66,6 +68,9 @@ class Metrics : public llm::LlmObserver {
   prometheus::Counter& expanded_total_;
   prometheus::Histogram& expanded_hist_;
   prometheus::Family<prometheus::Counter>& replans_;
+  prometheus::Family<prometheus::Counter>& automaton_lookups_;
+  prometheus::Counter& automaton_hits_;
+  prometheus::Counter& automaton_misses_;
   prometheus::Counter& violations_;
   prometheus::Gauge& live_sessions_;
   prometheus::Gauge& inflight_translations_;

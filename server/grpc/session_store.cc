@@ -23,6 +23,20 @@ constexpr absl::string_view kSuffix = ".session";
 
 std::string RecordName(const std::string& id) { return absl::StrCat(id, kSuffix); }
 
+// A session map around `prepared`, with its own automaton cache reporting to `observer`.
+std::shared_ptr<SessionMap> NewSessionMap(std::shared_ptr<const plan::PreparedMap> prepared,
+                                          std::string source, std::int64_t version,
+                                          const plan::PlanningDfaCache::LookupObserver& observer) {
+  auto m = std::make_shared<SessionMap>();
+  m->prepared = std::move(prepared);
+  m->automata =
+      std::make_shared<plan::PlanningDfaCache>(plan::PlanningDfaCache::kDefaultMaxBytes, observer);
+  m->source = std::move(source);
+  m->version = version;
+  for (auto s : m->prepared->safe) m->num_safe += s != 0;
+  return m;
+}
+
 }  // namespace
 
 bool IsValidSessionId(const std::string& id) {
@@ -123,11 +137,8 @@ absl::Status SessionStore::Load(const MapLoader& loader, std::vector<std::string
           problems->push_back(absl::StrCat(path, ": ", prepared.status().message()));
           continue;
         }
-        auto m = std::make_shared<SessionMap>();
-        m->prepared = *prepared;
-        m->source = j.value("source", "grid_json");
-        m->version = j.value("version", std::int64_t{1});
-        for (auto s : m->prepared->safe) m->num_safe += s != 0;
+        auto m = NewSessionMap(*prepared, j.value("source", "grid_json"),
+                               j.value("version", std::int64_t{1}), options_.on_automaton_lookup);
         total_cells_ += m->prepared->grid->num_cells();
         session->version_ = m->version;
         session->map_ = std::move(m);
@@ -239,11 +250,8 @@ absl::Status SessionStore::SetMap(Session& session,
     }
     total_cells_ += cells - old_cells;  // reserved now, released below if the write fails
   }
-  auto m = std::make_shared<SessionMap>();
-  m->prepared = std::move(prepared);
-  m->source = source;
-  m->version = (old ? old->version : 0) + 1;
-  for (auto s : m->prepared->safe) m->num_safe += s != 0;
+  auto m = NewSessionMap(std::move(prepared), source, (old ? old->version : 0) + 1,
+                         options_.on_automaton_lookup);
   if (absl::Status s = WriteRecord(session, m.get(), &grid_json); !s.ok()) {
     std::lock_guard<std::mutex> lock(mu_);
     total_cells_ -= cells - old_cells;

@@ -98,6 +98,8 @@ struct SessionStoreOptions {
   absl::Duration ttl = absl::InfiniteDuration();  // idle time before eviction
   int max_sessions = 1000;
   std::int64_t max_total_cells = 200'000'000;  // over all sessions' maps
+  // Hears of every lookup in every session map's automaton cache (the server's metrics).
+  plan::PlanningDfaCache::LookupObserver on_automaton_lookup;
 };
 
 // Rebuilds a session's map from its persisted grid JSON (the server supplies parsing and

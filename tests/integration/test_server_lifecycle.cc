@@ -249,6 +249,7 @@ TEST(ServerMetrics, PrometheusTextHasTheServiceMetrics) {
   pb::PlanResponse pr;
   p.set_formula("F goal");
   ASSERT_TRUE(server.stub().Plan(Ctx().get(), p, &pr).ok());
+  ASSERT_TRUE(server.stub().Plan(Ctx().get(), p, &pr).ok());  // its automaton from the cache
   p.set_formula("F tv");
   ASSERT_EQ(server.stub().Plan(Ctx().get(), p, &pr).error_code(),
             grpc::StatusCode::FAILED_PRECONDITION);
@@ -278,7 +279,7 @@ TEST(ServerMetrics, PrometheusTextHasTheServiceMetrics) {
   EXPECT_EQ(m.types.at("ltlcg_llm_request_duration_seconds"), "histogram");
   EXPECT_EQ(m.types.at("ltlcg_live_sessions"), "gauge");
   // Requests by method and status code.
-  EXPECT_EQ(m.Value("ltlcg_requests_total", {{"method", "Plan"}, {"code", "OK"}}), 1);
+  EXPECT_EQ(m.Value("ltlcg_requests_total", {{"method", "Plan"}, {"code", "OK"}}), 2);
   EXPECT_EQ(m.Value("ltlcg_requests_total", {{"method", "Plan"}, {"code", "FAILED_PRECONDITION"}}),
             1);
   EXPECT_EQ(m.Value("ltlcg_requests_total", {{"method", "Translate"}, {"code", "OK"}}), 1);
@@ -286,12 +287,17 @@ TEST(ServerMetrics, PrometheusTextHasTheServiceMetrics) {
   EXPECT_EQ(m.Value("ltlcg_requests_total", {{"method", "UploadMap"}, {"code", "OK"}}), 1);
   EXPECT_EQ(m.Value("ltlcg_requests_total", {{"method", "CreateSession"}, {"code", "OK"}}), 1);
   // Latency histograms: counts, a +Inf bucket equal to the count, a positive sum.
-  EXPECT_EQ(m.Value("ltlcg_request_duration_seconds_count", {{"method", "Plan"}}), 2);
+  EXPECT_EQ(m.Value("ltlcg_request_duration_seconds_count", {{"method", "Plan"}}), 3);
   EXPECT_EQ(m.Value("ltlcg_request_duration_seconds_bucket", {{"method", "Plan"}, {"le", "+Inf"}}),
-            2);
+            3);
   EXPECT_GT(m.Value("ltlcg_request_duration_seconds_sum", {{"method", "Plan"}}), 0);
-  EXPECT_EQ(m.Value("ltlcg_plan_duration_seconds_count"), 2);
+  EXPECT_EQ(m.Value("ltlcg_plan_duration_seconds_count"), 3);
   EXPECT_EQ(m.Value("ltlcg_plans_total", {{"outcome", "infeasible"}}), 1);
+  // Automata: built for "F goal" and "F tv", the second "F goal" found in the session map's
+  // cache (the Translate above has no start, so it checked no plan and looked nothing up).
+  EXPECT_EQ(m.types.at("ltlcg_automaton_cache_lookups_total"), "counter");
+  EXPECT_EQ(m.Value("ltlcg_automaton_cache_lookups_total", {{"result", "miss"}}), 2);
+  EXPECT_EQ(m.Value("ltlcg_automaton_cache_lookups_total", {{"result", "hit"}}), 1);
   EXPECT_EQ(m.Value("ltlcg_translate_duration_seconds_count"), 2);
   EXPECT_EQ(m.Value("ltlcg_translations_total", {{"status", "OK"}}), 1);
   // Translation attempts: one code generation for "Go to the goal.".

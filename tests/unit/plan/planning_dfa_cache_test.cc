@@ -1,9 +1,11 @@
 // PlanningDfaCache: hits share one automaton equal to a fresh build, the byte budget holds with
 // the least recently used out first, errors and oversized automata are not kept, concurrent
-// callers agree; and PlanTask plans the same with a given automaton as with its own.
+// callers agree, the observer hears every hit and miss; and PlanTask plans the same with a
+// given automaton as with its own.
 #include "core/plan/planning_dfa_cache.h"
 
 #include <algorithm>
+#include <atomic>
 #include <string>
 #include <thread>
 #include <vector>
@@ -38,7 +40,9 @@ const std::vector<std::string> kFormulas = {"F a",
 
 TEST(PlanningDfaCache, AHitIsTheSameAutomatonAsAFreshBuild) {
   const auto map = Map();
-  PlanningDfaCache cache;
+  std::vector<bool> heard;  // the observer's calls: hit or miss, in order
+  PlanningDfaCache cache(PlanningDfaCache::kDefaultMaxBytes,
+                         [&heard](bool hit) { heard.push_back(hit); });
   auto first = cache.Get(F("F (a & F b) & G !c"), map->labels);
   ASSERT_TRUE(first.ok()) << first.status();
   auto again = cache.Get(F("F (a & F b) & G !c"), map->labels);
@@ -46,6 +50,11 @@ TEST(PlanningDfaCache, AHitIsTheSameAutomatonAsAFreshBuild) {
   EXPECT_EQ(first->get(), again->get()) << "one shared automaton";
   EXPECT_EQ(cache.hits(), 1);
   EXPECT_EQ(cache.misses(), 1);
+  EXPECT_EQ(heard, (std::vector<bool>{false, true}));
+  // A lookup with another map's labels is refused before it is a hit or a miss.
+  const auto other = Map();
+  EXPECT_EQ(cache.Get(F("F a"), other->labels).status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_EQ(heard.size(), 2u);
   EXPECT_EQ(cache.bytes(), PlanningDfaCache::BytesOf(**first));
 
   auto fresh = automaton::BuildPlanningDfa(F("F (a & F b) & G !c"), map->labels.LetterNames());
@@ -106,7 +115,9 @@ TEST(PlanningDfaCache, KeepsNeitherErrorsNorAutomataAboveAQuarterOfItsBudget) {
 
 TEST(PlanningDfaCache, ConcurrentCallersGetOneAutomatonPerFormula) {
   const auto map = Map();
-  PlanningDfaCache cache;
+  std::atomic<std::int64_t> heard_hits{0}, heard_misses{0};
+  PlanningDfaCache cache(PlanningDfaCache::kDefaultMaxBytes,
+                         [&](bool hit) { ++(hit ? heard_hits : heard_misses); });
   std::vector<std::vector<const automaton::PlanningDfa*>> seen(4);
   std::vector<std::thread> threads;
   for (int t = 0; t < 4; ++t) {
@@ -129,6 +140,9 @@ TEST(PlanningDfaCache, ConcurrentCallersGetOneAutomatonPerFormula) {
   }
   EXPECT_EQ(cache.hits() + cache.misses(), 4 * 50 * static_cast<std::int64_t>(kFormulas.size()));
   EXPECT_LE(cache.misses(), 4 * static_cast<std::int64_t>(kFormulas.size()));
+  // The observer heard every lookup, from all threads.
+  EXPECT_EQ(heard_hits.load(), cache.hits());
+  EXPECT_EQ(heard_misses.load(), cache.misses());
 }
 
 TEST(PlanningDfaCache, PlanTaskPlansTheSameWithAGivenAutomaton) {
