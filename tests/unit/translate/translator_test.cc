@@ -5,6 +5,7 @@
 
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
 #include "core/ltl/parser.h"
 #include "core/map/map_json.h"
 #include "core/map/semantic_grid.h"
@@ -197,6 +198,21 @@ TEST_F(TranslatorTest, UnsatisfiableFormulaIsFedBack) {
   EXPECT_EQ(u->formula, F("F tv & G !tv"));  // the last formula is reported, by name
 }
 
+// A width x height map at 1 m resolution from its class table (JSON objects, comma-separated)
+// and its row-major cells, prepared with no safety margin.
+std::shared_ptr<const plan::PreparedMap> PrepareRoom(int width, int height,
+                                                     const std::string& classes,
+                                                     const std::vector<int>& cells) {
+  std::string json = absl::StrCat(R"({"resolution":1,"origin":{"x":0,"y":0},"width":)", width,
+                                  R"(,"height":)", height, R"(,"classes":[)", classes,
+                                  R"(],"cells":[)", absl::StrJoin(cells, ","), "]}");
+  auto grid = map::ParseMapJson(json);
+  EXPECT_TRUE(grid.ok()) << grid.status();
+  auto prepared = plan::PrepareMap(std::make_shared<const map::SemanticGrid>(std::move(*grid)), 0);
+  EXPECT_TRUE(prepared.ok()) << prepared.status();
+  return *prepared;
+}
+
 // A 7x3 map (resolution 1 m) split by a wall column at col 3: the chair (col 1) is on the
 // start's side, the tv (col 5) behind the wall. "F tv" is satisfiable but impossible from the
 // start: the planner's diagnosis is fed back, and a task that stays impossible ends INFEASIBLE.
@@ -205,20 +221,12 @@ std::shared_ptr<const plan::PreparedMap> WalledRoom() {
   for (int row = 0; row < 3; ++row) cells[row * 7 + 3] = 1;
   cells[1 * 7 + 1] = 2;
   cells[1 * 7 + 5] = 3;
-  std::string json =
-      R"({"resolution":1,"origin":{"x":0,"y":0},"width":7,"height":3,"classes":[)"
+  return PrepareRoom(
+      7, 3,
       R"({"id":0,"name":"free","traversable":true},{"id":1,"name":"null","traversable":false},)"
       R"({"id":2,"name":"chair","traversable":false,"radius":1},)"
-      R"({"id":3,"name":"tv","traversable":false,"radius":1}],"cells":[)";
-  for (std::size_t i = 0; i < cells.size(); ++i) {
-    absl::StrAppend(&json, i ? "," : "", cells[i]);
-  }
-  json += "]}";
-  auto grid = map::ParseMapJson(json);
-  EXPECT_TRUE(grid.ok()) << grid.status();
-  auto prepared = plan::PrepareMap(std::make_shared<const map::SemanticGrid>(std::move(*grid)), 0);
-  EXPECT_TRUE(prepared.ok()) << prepared.status();
-  return *prepared;
+      R"({"id":3,"name":"tv","traversable":false,"radius":1})",
+      cells);
 }
 
 TEST_F(TranslatorTest, InfeasibleTaskOnTheMapIsFedBackThenReported) {
@@ -263,17 +271,14 @@ TEST_F(TranslatorTest, InfeasibleTaskOnTheMapIsFedBackThenReported) {
 // A free 7x7 room (resolution 1 m) with a tv one can stand on at (6, 6) and a chair in the
 // corner (6, 0).
 std::shared_ptr<const plan::PreparedMap> OpenRoom() {
-  std::string json = R"({"resolution":1,"origin":{"x":0,"y":0},"width":7,"height":7,"classes":[)"
+  std::vector<int> cells(7 * 7, 0);
+  cells[6] = 1;
+  cells[48] = 2;
+  return PrepareRoom(7, 7,
                      R"({"id":0,"name":"free","traversable":true},)"
                      R"({"id":1,"name":"chair","traversable":false,"radius":0},)"
-                     R"({"id":2,"name":"tv","traversable":true,"radius":0}],"cells":[)";
-  for (int i = 0; i < 49; ++i) absl::StrAppend(&json, i ? "," : "", i == 48 ? 2 : i == 6 ? 1 : 0);
-  json += "]}";
-  auto grid = map::ParseMapJson(json);
-  EXPECT_TRUE(grid.ok()) << grid.status();
-  auto prepared = plan::PrepareMap(std::make_shared<const map::SemanticGrid>(std::move(*grid)), 0);
-  EXPECT_TRUE(prepared.ok()) << prepared.status();
-  return *prepared;
+                     R"({"id":2,"name":"tv","traversable":true,"radius":0})",
+                     cells);
 }
 
 // The feasibility check plans with the request's connectivity and hands that plan back: it is
