@@ -7,6 +7,7 @@ ltlcg_library(ltlcg_automaton
     build_planning_dfa.cc
     minimize_dfa.cc
     sink_states.cc
+    accepts_over.cc
     dfa_io.cc
     ltl_to_gba.cc
     emptiness.cc

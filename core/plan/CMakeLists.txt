@@ -5,6 +5,7 @@
 ltlcg_library(ltlcg_plan
   SOURCES
     grid_graph.cc
+    safe_components.cc
     letter_classes.cc
     product_problem.cc
     cost_to_go_field.cc

@@ -208,7 +208,8 @@ absl::StatusOr<BenchRow> RunBenchCase(const BenchCase& c, const BenchOptions& op
     auto astar = PlanTask(**prepared, req);
     if (!astar.ok()) return astar.status();
     task_ms.push_back(astar->timings.prepare_ms);
-    search_ms.push_back(astar->timings.search_ms);
+    // An infeasible task's answer includes its diagnosis.
+    search_ms.push_back(astar->timings.search_ms + astar->timings.diagnose_ms);
     if (round == 0) {
       row.status = astar->status == PlanStatus::kOk ? "OK" : "INFEASIBLE";
       row.automaton_states = astar->dfa->num_states;

@@ -53,6 +53,7 @@ struct BenchRow {
   std::string formula;
   std::string status;  // OK | INFEASIBLE
   std::int32_t automaton_states = 0;
+  // search_ms includes the diagnosis when the status is INFEASIBLE.
   double map_prepare_ms = 0, task_prepare_ms = 0, search_ms = 0;
   std::int64_t expanded = 0;
   std::int64_t heuristic_expanded = 0;  // cells expanded by the heuristic's reverse searches

@@ -1,13 +1,13 @@
 #include "core/plan/diagnosis.h"
 
 #include <algorithm>
-#include <cmath>
 
 #include "absl/container/flat_hash_set.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
+#include "core/automaton/accepts_over.h"
 #include "core/automaton/build_planning_dfa.h"
-#include "core/plan/grid_search.h"
+#include "core/plan/safe_components.h"
 
 namespace ltlcg::plan {
 namespace {
@@ -32,31 +32,6 @@ bool NothingAccepted(const automaton::PlanningDfa& dfa) {
   return true;
 }
 
-// True iff some nonempty word of allowed letters, read from state `from`, ends where stopping
-// is accepted. Breadth-first over states: O(states x letters).
-template <typename Allowed>
-bool AcceptsSomeContinuation(const automaton::PlanningDfa& dfa, automaton::StateId from,
-                             Allowed&& allowed) {
-  std::vector<std::uint8_t> seen(dfa.num_states, 0);
-  std::vector<automaton::StateId> todo = {from};
-  seen[from] = 1;
-  while (!todo.empty()) {
-    const automaton::StateId q = todo.back();
-    todo.pop_back();
-    for (std::size_t a = 0; a < dfa.num_letters(); ++a) {
-      const auto letter = static_cast<automaton::LetterId>(a);
-      if (!allowed(letter)) continue;
-      const automaton::StateId q2 = dfa.Next(q, letter);
-      if (dfa.StopAccepts(q2, letter)) return true;
-      if (!seen[q2] && !dfa.IsSink(q2)) {
-        seen[q2] = 1;
-        todo.push_back(q2);
-      }
-    }
-  }
-  return false;
-}
-
 }  // namespace
 
 std::string DiagnoseInfeasible(const DiagnosisInput& in, const CancelToken& cancel) {
@@ -72,17 +47,11 @@ std::string DiagnoseInfeasible(const DiagnosisInput& in, const CancelToken& canc
   for (std::uint32_t l : labels.cell_label) label_seen[l] = 1;
   const bool start_ok = graph.InBounds(in.start) && graph.Safe(graph.Pad(in.start));
   if (start_ok) {
-    absl::StatusOr<FloodResult> flood =
-        DijkstraFlood(graph, in.connectivity, graph.Pad(in.start), cancel);
-    if (flood.ok()) {
-      for (std::int32_t r = 0; r < graph.height(); ++r) {
-        for (std::int32_t c = 0; c < graph.width(); ++c) {
-          if (std::isfinite(flood->dist[graph.Pad({c, r})])) {
-            label_reached[labels.cell_label[static_cast<std::size_t>(r) * graph.width() + c]] = 1;
-          }
-        }
-      }
-    }
+    label_reached = in.reachable_labels != nullptr
+                        ? *in.reachable_labels
+                        : ComputeSafeComponents(graph, labels.cell_label)
+                              .LabelsReachableFrom(graph.Pad(in.start), labels.label_sets.size());
+    label_reached.resize(labels.label_sets.size(), 0);
   }
   for (std::size_t l = 0; l < labels.label_sets.size(); ++l) {
     for (std::uint32_t p : labels.label_sets[l]) {
@@ -100,11 +69,11 @@ std::string DiagnoseInfeasible(const DiagnosisInput& in, const CancelToken& canc
   const bool unsatisfiable = full.ok() && NothingAccepted(*full);
   const bool map_accepts =
       in.dfa != nullptr &&
-      AcceptsSomeContinuation(*in.dfa, in.start_state, [](automaton::LetterId) { return true; });
+      automaton::AcceptsOver(*in.dfa, in.start_state, [](automaton::LetterId) { return true; });
   auto needed = [&](const std::string& ap) {
     if (unsatisfiable) return false;
     if (map_accepts) {
-      return !AcceptsSomeContinuation(*in.dfa, in.start_state, [&](automaton::LetterId a) {
+      return !automaton::AcceptsOver(*in.dfa, in.start_state, [&](automaton::LetterId a) {
         const auto& letter = in.dfa->letters[a];
         return std::find(letter.begin(), letter.end(), ap) == letter.end();
       });
@@ -113,7 +82,7 @@ std::string DiagnoseInfeasible(const DiagnosisInput& in, const CancelToken& canc
     const auto it = std::find(full->propositions.begin(), full->propositions.end(), ap);
     if (it == full->propositions.end()) return false;
     const auto bit = static_cast<std::size_t>(it - full->propositions.begin());
-    return !AcceptsSomeContinuation(*full, full->initial, [&](automaton::LetterId a) {
+    return !automaton::AcceptsOver(*full, full->initial, [&](automaton::LetterId a) {
       return ((static_cast<std::size_t>(a) >> bit) & 1) == 0;
     });
   };
@@ -129,16 +98,18 @@ std::string DiagnoseInfeasible(const DiagnosisInput& in, const CancelToken& canc
   }
   // Alternatives: no single proposition is needed, yet the reachable label sets cannot do the
   // task; name the unreachable propositions each of which would complete it.
+  const bool reachable_accepts =
+      !start_ok || !map_accepts ||
+      automaton::AcceptsOver(*in.dfa, in.start_state,
+                             [&](automaton::LetterId a) { return label_reached[a] != 0; });
   std::vector<std::string> alternatives;
-  if (start_ok && map_accepts && missing.empty() && unreachable.empty() &&
-      !AcceptsSomeContinuation(*in.dfa, in.start_state,
-                               [&](automaton::LetterId a) { return label_reached[a] != 0; })) {
+  if (!reachable_accepts && missing.empty() && unreachable.empty()) {
     for (const std::string& ap : in.formula->Propositions()) {
       const auto it = std::find(labels.propositions.begin(), labels.propositions.end(), ap);
       const std::size_t p = static_cast<std::size_t>(it - labels.propositions.begin());
       if (it == labels.propositions.end() || reachable[p]) continue;
       const bool completes =
-          AcceptsSomeContinuation(*in.dfa, in.start_state, [&](automaton::LetterId a) {
+          automaton::AcceptsOver(*in.dfa, in.start_state, [&](automaton::LetterId a) {
             const auto& set = labels.label_sets[a];
             return label_reached[a] != 0 ||
                    std::find(set.begin(), set.end(), static_cast<std::uint32_t>(p)) != set.end();
@@ -151,6 +122,16 @@ std::string DiagnoseInfeasible(const DiagnosisInput& in, const CancelToken& canc
                                     Quoted(alternatives), ", on the map but on no safe cell ",
                                     "reachable from the start (", in.start.col, ",", in.start.row,
                                     ")"));
+  }
+  // No single unreachable proposition completes the task either: it needs label sets (some
+  // propositions together) that occur only out of reach.
+  const bool combination_unreachable =
+      !reachable_accepts && missing.empty() && unreachable.empty() && alternatives.empty();
+  if (combination_unreachable) {
+    findings.push_back(absl::StrCat("no sequence of the label sets on safe cells reachable from ",
+                                    "the start (", in.start.col, ",", in.start.row, ") satisfies ",
+                                    in.formula->ToString(),
+                                    ": the label sets it needs occur only out of reach"));
   }
   if (!missing.empty()) {
     findings.push_back(
@@ -201,7 +182,7 @@ std::string DiagnoseInfeasible(const DiagnosisInput& in, const CancelToken& canc
   }
 
   if (findings.empty() || (!formula_blamed && missing.empty() && unreachable.empty() &&
-                           alternatives.empty() && start_ok)) {
+                           alternatives.empty() && !combination_unreachable && start_ok)) {
     std::vector<std::string> obligations;
     if (in.reached != nullptr && in.dfa != nullptr) {
       for (std::size_t q = 0; q < in.reached->size() && obligations.size() < 4; ++q) {

@@ -17,7 +17,8 @@
 //     chair), or the given start state is dead;
 //  5. otherwise a constraint blocks every path; the obligations the search could reach are
 //     listed (what was left to do when it ran out of paths).
-// Only called after a search failed, so it may spend a flood and small automata.
+// Called once a task is known infeasible (a search failed, or the reachability pre-check), so
+// it may spend small automata; O(cells) besides.
 #pragma once
 
 #include <cstdint>
@@ -37,7 +38,10 @@ struct DiagnosisInput {
   const ltl::Formula* formula = nullptr;
   const map::LabelMap* labels = nullptr;
   const GridGraph* graph = nullptr;
-  Connectivity connectivity = Connectivity::k8;
+  // reachable_labels[l] != 0 iff label l occurs on a safe cell connected to the start
+  // (SafeComponents::LabelsReachableFrom; the same for both connectivities). Computed from
+  // `graph` and `labels` when null.
+  const std::vector<std::uint8_t>* reachable_labels = nullptr;
   map::Cell start;
   const automaton::PlanningDfa* dfa = nullptr;  // over labels->LetterNames()
   automaton::StateId start_state = 0;           // after reading the start label

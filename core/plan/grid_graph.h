@@ -3,8 +3,10 @@
 //
 // Rules (issue 3 section 2): 8-connected moves (4-connected as an option); a diagonal move
 // needs both orthogonal neighbours safe (no corner cutting); step cost 1 or sqrt 2 in cell
-// units (the planner multiplies by the resolution at the end, so costs of equal paths are
-// bit-identical however they were summed).
+// units. A plan's reported cost is recomputed from its move counts (straight + diagonal x
+// sqrt 2, times the resolution), so paths with the same moves report bit-identical costs; the
+// searches' running sums g can differ in the last bit between such paths (floating-point
+// addition is not associative), which is why tests compare g values up to rounding.
 //
 // Storage is padded with a one-cell unsafe border: the neighbours of any safe cell are
 // `index + offset` with no bounds checks, which keeps the search's inner loop branch-light.

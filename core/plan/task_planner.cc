@@ -6,6 +6,7 @@
 
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
+#include "core/automaton/accepts_over.h"
 #include "core/automaton/build_planning_dfa.h"
 #include "core/map/labels.h"
 #include "core/map/safety.h"
@@ -40,6 +41,8 @@ absl::StatusOr<std::shared_ptr<const PreparedMap>> PrepareMap(
   absl::StatusOr<GridGraph> graph = GridGraph::Create(grid->width(), grid->height(), out->safe);
   if (!graph.ok()) return graph.status();
   out->graph = std::make_shared<const GridGraph>(*std::move(graph));
+  out->components = std::make_shared<const SafeComponents>(
+      ComputeSafeComponents(*out->graph, out->labels.cell_label));
   out->grid = std::move(grid);
   out->safety_margin = safety_margin_m;
   out->prepare_ms = MsSince(t0);
@@ -61,6 +64,11 @@ absl::StatusOr<PlanResult> PlanTask(const PreparedMap& map, const PlanRequest& r
     absl::StatusOr<GridGraph> g = GridGraph::Create(grid.width(), grid.height(), map.safe);
     if (!g.ok()) return g.status();
     graph = std::make_shared<const GridGraph>(*std::move(g));
+  }
+  std::shared_ptr<const SafeComponents> components = map.components;
+  if (components == nullptr) {
+    components = std::make_shared<const SafeComponents>(
+        ComputeSafeComponents(*graph, map.labels.cell_label));
   }
 
   std::shared_ptr<const automaton::PlanningDfa> shared_dfa = request.dfa;
@@ -88,6 +96,42 @@ absl::StatusOr<PlanResult> PlanTask(const PreparedMap& map, const PlanRequest& r
     q0 = A.Next(A.initial, static_cast<automaton::LetterId>(start_label));
   }
 
+  // Every word the robot can read uses only the label sets of the start's component. If the
+  // automaton cannot accept over those in any order, no search can succeed: say so now,
+  // instead of letting the heuristic's reverse searches flood the map to find out.
+  const PaddedIndex start_padded = graph->Pad(request.start);
+  const std::vector<std::uint8_t> reachable_labels =
+      components->LabelsReachableFrom(start_padded, map.labels.label_sets.size());
+  const bool may_accept = !graph->Safe(start_padded) || A.IsSink(q0) ||
+                          A.StopAccepts(q0, static_cast<automaton::LetterId>(start_label)) ||
+                          automaton::AcceptsOver(A, q0, [&](automaton::LetterId a) {
+                            return reachable_labels[a] != 0;
+                          });
+
+  PlanResult out;
+  out.dfa = shared_dfa;
+  auto infeasible = [&](const std::vector<std::uint8_t>* reached) {
+    const auto t_diagnosis = std::chrono::steady_clock::now();
+    DiagnosisInput d;
+    d.formula = &request.formula;
+    d.labels = &map.labels;
+    d.graph = graph.get();
+    d.reachable_labels = &reachable_labels;
+    d.start = request.start;
+    d.dfa = &A;
+    d.start_state = q0;
+    d.start_state_given = request.start_state.has_value();
+    d.reached = reached;
+    out.status = PlanStatus::kInfeasible;
+    out.diagnosis = DiagnoseInfeasible(d, cancel);
+    out.timings.diagnose_ms = MsSince(t_diagnosis);
+    return std::move(out);
+  };
+  if (!may_accept) {
+    out.timings.prepare_ms = MsSince(t0);
+    return infeasible(nullptr);
+  }
+
   const LetterClasses classes = GroupLetters(A);
   const std::vector<std::int32_t> cell_class =
       PaddedCellClasses(*graph, map.labels.cell_label, classes);
@@ -96,7 +140,7 @@ absl::StatusOr<PlanResult> PlanTask(const PreparedMap& map, const PlanRequest& r
   problem.connectivity = request.connectivity;
   problem.cell_class = cell_class;
   problem.classes = &classes;
-  problem.start = graph->Pad(request.start);
+  problem.start = start_padded;
   problem.start_state = q0;
   const bool astar = request.algorithm == PlanRequest::Algorithm::kAStar;
   std::optional<LtlHeuristic> heuristic;
@@ -111,8 +155,6 @@ absl::StatusOr<PlanResult> PlanTask(const PreparedMap& map, const PlanRequest& r
                                            : SearchProductDijkstra(problem, {}, cancel);
   if (!path.ok()) return path.status();
 
-  PlanResult out;
-  out.dfa = shared_dfa;
   out.expanded = path->stats.expanded;
   out.heuristic_fields = astar ? heuristic->fields_computed() : 0;
   out.heuristic_expanded = astar ? heuristic->field_expanded() : 0;
@@ -124,21 +166,7 @@ absl::StatusOr<PlanResult> PlanTask(const PreparedMap& map, const PlanRequest& r
   // needs them (cost_to_go_field.h); their time is part of search_ms.
   out.timings.prepare_ms = prepare_ms;
   out.timings.search_ms = path->stats.search_ms;
-  if (!path->found) {
-    DiagnosisInput d;
-    d.formula = &request.formula;
-    d.labels = &map.labels;
-    d.graph = graph.get();
-    d.connectivity = request.connectivity;
-    d.start = request.start;
-    d.dfa = &A;
-    d.start_state = q0;
-    d.start_state_given = request.start_state.has_value();
-    d.reached = &path->reached;
-    out.status = PlanStatus::kInfeasible;
-    out.diagnosis = DiagnoseInfeasible(d, cancel);
-    return out;
-  }
+  if (!path->found) return infeasible(&path->reached);
   out.status = PlanStatus::kOk;
   out.cost = grid.resolution() * path->CostCells();
   out.cells.reserve(path->cells.size());

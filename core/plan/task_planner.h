@@ -2,10 +2,11 @@
 // the CLI, the gRPC server and the translation pipeline.
 //
 //   PrepareMap (once per map): labels (paper Definition 3), the safety margin, the motion
-//   graph. PlanTask (per request): the planning automaton over the map's label sets (DFA letter
-//   id == map label id; given by the caller, e.g. from a PlanningDfaCache, or built), letter
-//   classes, the LTL heuristic, product A*, waypoints, and on failure a diagnosis a person can
-//   act on (diagnosis.h).
+//   graph and its connected components. PlanTask (per request): the planning automaton over the
+//   map's label sets (DFA letter id == map label id; given by the caller, e.g. from a
+//   PlanningDfaCache, or built), a reachability pre-check (can the automaton accept over the
+//   label sets of the start's component at all?), letter classes, the LTL heuristic, product
+//   A*, waypoints, and on failure a diagnosis a person can act on (diagnosis.h).
 //
 // Thread safety: a PreparedMap is immutable and may be shared by concurrent PlanTask calls.
 #pragma once
@@ -23,6 +24,7 @@
 #include "core/map/label_map.h"
 #include "core/map/semantic_grid.h"
 #include "core/plan/grid_graph.h"
+#include "core/plan/safe_components.h"
 #include "core/util/cancel.h"
 
 namespace ltlcg::plan {
@@ -32,9 +34,11 @@ struct PreparedMap {
   map::LabelMap labels;
   std::vector<std::uint8_t> safe;  // row-major, 1 = the robot may occupy the cell
   double safety_margin = 0;
-  // Additions to the contract: the padded motion graph (built from `safe` when null) and the
-  // time PrepareMap took (labels + margin + graph), part of a plan's prepare_ms.
+  // Additions to the contract: the padded motion graph and its connected components (each
+  // built by PlanTask when null), and the time PrepareMap took (labels + margin + graph +
+  // components), part of a plan's prepare_ms.
   std::shared_ptr<const GridGraph> graph;
+  std::shared_ptr<const SafeComponents> components;
   double prepare_ms = 0;
 };
 
@@ -68,7 +72,7 @@ struct PlanResult {
   std::vector<map::Cell> cells;
   std::vector<std::array<double, 2>> waypoints;  // world coordinates of polyline vertices
   std::vector<automaton::StateId> states;        // automaton state after each cell
-  std::int64_t expanded = 0;
+  std::int64_t expanded = 0;  // 0 when the reachability pre-check settled it before any search
   std::shared_ptr<const automaton::PlanningDfa> dfa;
   struct {
     // This request's preparation (automaton, letter classes, heuristic tables); the map's own
@@ -76,6 +80,7 @@ struct PlanResult {
     // lazily during the search, so they count in search_ms.
     double prepare_ms = 0;
     double search_ms = 0;
+    double diagnose_ms = 0;  // kInfeasible only: working out the diagnosis
   } timings;
   // Additions: average automaton states per expanded cell, heuristic fields built and the
   // cells their reverse searches expanded (cost_to_go_field.h), and the heuristic's value at

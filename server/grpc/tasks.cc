@@ -131,9 +131,10 @@ grpc::Status RunPlan(ServiceEnv& env, RpcCall& call, const SessionMap& map,
     return plan::PlanTask(*map.prepared, request, call.token());
   };
   absl::StatusOr<plan::PlanResult> r = search();
-  // A reused plan counts the time its search took inside the translation.
-  const double seconds = planned && r.ok() ? (r->timings.prepare_ms + r->timings.search_ms) / 1000
-                                           : MsSince(t0) / 1000;
+  // A reused plan (always OK as a status) counts the time it took inside the translation.
+  const double seconds =
+      planned ? (r->timings.prepare_ms + r->timings.search_ms + r->timings.diagnose_ms) / 1000
+              : MsSince(t0) / 1000;
   if (!r.ok()) {
     env.metrics->RecordPlan("error", 0, seconds);
     return ToGrpc(r.status());

@@ -12,6 +12,7 @@ ltlcg_test(plan_test
     random_plan_test.cc
     memory_policy_test.cc
     planning_dfa_cache_test.cc
+    safe_components_test.cc
   DEPS ltlcg_plan ltlcg_map ltlcg_automaton ltlcg_ltl
   LABELS unit
   TIMEOUT 120)

@@ -93,6 +93,27 @@ TEST(Diagnosis, PropositionsThatNeverCoOccur) {
   EXPECT_THAT(r.diagnosis, HasSubstr("label sets this map has"));
 }
 
+TEST(Diagnosis, LabelSetNeededTogetherOnlyOutOfReach) {
+  // a and b each on reachable cells, but together ({a, b}: object b on a cell of class a) only
+  // behind the wall. Neither proposition alone is out of reach; the combination is.
+  auto grid = testing::AsciiGrid({"a...#a"});
+  auto together = map::SemanticGrid::Create(
+      grid->width(), grid->height(), 1.0, 0, 0, grid->classes(),
+      std::vector<std::int32_t>(grid->cells().begin(), grid->cells().end()),
+      {{"b", {{2, 0}, {5, 0}}, 0.0}});
+  ASSERT_TRUE(together.ok()) << together.status();
+  auto m = PrepareMap(std::make_shared<const map::SemanticGrid>(*std::move(together)), 0.0);
+  ASSERT_TRUE(m.ok()) << m.status();
+  PlanResult r = PlanOrDie(**m, "F (a & b)", {1, 0});
+  EXPECT_EQ(r.status, PlanStatus::kInfeasible);
+  EXPECT_EQ(r.expanded, 0);  // the reachability pre-check answered
+  EXPECT_THAT(r.diagnosis,
+              HasSubstr("no sequence of the label sets on safe cells reachable from the start "
+                        "(1,0) satisfies"));
+  EXPECT_THAT(r.diagnosis, Not(HasSubstr("every safe path")));
+  EXPECT_THAT(r.diagnosis, Not(HasSubstr("is on the map but")));
+}
+
 TEST(Diagnosis, StartAlreadyViolatesTheConstraint) {
   auto m = Prepare({"chair", "....."});
   PlanResult r = PlanOrDie(*m, "G !c & F r", {0, 0});

@@ -1,0 +1,152 @@
+// SafeComponents (connected safe cells and their label sets) and the planner's reachability
+// pre-check built on it: components agree with a flood under both connectivities, and a task
+// the pre-check rejects has no accepting path in the full product graph either.
+#include "core/plan/safe_components.h"
+
+#include <cmath>
+#include <random>
+
+#include "core/automaton/accepts_over.h"
+#include "core/automaton/build_planning_dfa.h"
+#include "core/ltl/parser.h"
+#include "core/ltl/random_formula.h"
+#include "core/plan/grid_search.h"
+#include "core/plan/letter_classes.h"
+#include "core/plan/product_problem.h"
+#include "core/plan/product_search.h"
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+#include "tests/unit/plan/plan_test_util.h"
+
+namespace ltlcg::plan {
+namespace {
+
+using ::testing::ElementsAre;
+using ::testing::HasSubstr;
+using testing::Prepare;
+
+std::uint32_t LabelOf(const PreparedMap& m, map::Cell c) {
+  return m.labels.cell_label[static_cast<std::size_t>(c.row) * m.grid->width() + c.col];
+}
+
+TEST(SafeComponents, WallsAndCornersSeparateAndEachComponentKnowsItsLabels) {
+  // Left room (a, free), right room (b, free); (2,3) and (3,2) touch only at a corner, which
+  // no move may cut, so they stay in separate components.
+  auto m = Prepare({"a.#..", "..#.b", "..#..", "...#."});
+  const GridGraph& g = *m->graph;
+  const SafeComponents& sc = *m->components;
+  const auto comp = [&](int col, int row) { return sc.component[g.Pad({col, row})]; };
+  EXPECT_EQ(comp(2, 0), -1);  // a wall
+  EXPECT_EQ(comp(0, 0), comp(2, 3));
+  EXPECT_EQ(comp(3, 0), comp(3, 2));
+  EXPECT_EQ(comp(3, 0), comp(4, 3));
+  EXPECT_NE(comp(0, 0), comp(3, 0));
+  EXPECT_EQ(sc.labels.size(), 2u);
+  const std::uint32_t free = LabelOf(*m, {1, 1}), a = LabelOf(*m, {0, 0}), b = LabelOf(*m, {4, 1});
+  std::vector<std::uint32_t> left = {free, a}, right = {free, b};
+  std::sort(left.begin(), left.end());
+  std::sort(right.begin(), right.end());
+  EXPECT_EQ(sc.labels[comp(0, 0)], left);
+  EXPECT_EQ(sc.labels[comp(4, 1)], right);
+  const auto reach = sc.LabelsReachableFrom(g.Pad({1, 3}), m->labels.label_sets.size());
+  EXPECT_TRUE(reach[a]);
+  EXPECT_TRUE(reach[free]);
+  EXPECT_FALSE(reach[b]);
+  // From a wall nothing is reachable.
+  EXPECT_THAT(sc.LabelsReachableFrom(g.Pad({2, 0}), 3), ElementsAre(0, 0, 0));
+}
+
+TEST(SafeComponents, MatchTheFloodUnderBothConnectivitiesOnRandomMaps) {
+  std::mt19937_64 rng(77);
+  for (int trial = 0; trial < 400; ++trial) {
+    const int w = 1 + static_cast<int>(rng() % 14), h = 1 + static_cast<int>(rng() % 14);
+    auto m = Prepare(testing::RandomRows(rng, w, h, 0.35, 0.2, "ab"));
+    const GridGraph& g = *m->graph;
+    const SafeComponents& sc = *m->components;
+    const map::Cell start{static_cast<int>(rng() % w), static_cast<int>(rng() % h)};
+    if (!g.Safe(start)) continue;
+    for (Connectivity conn : {Connectivity::k4, Connectivity::k8}) {
+      auto flood = DijkstraFlood(g, conn, g.Pad(start));
+      ASSERT_TRUE(flood.ok());
+      for (int r = 0; r < h; ++r) {
+        for (int c = 0; c < w; ++c) {
+          const PaddedIndex p = g.Pad({c, r});
+          const bool same = sc.component[p] >= 0 && sc.component[p] == sc.component[g.Pad(start)];
+          EXPECT_EQ(std::isfinite(flood->dist[p]), same)
+              << "trial " << trial << " cell " << c << "," << r;
+        }
+      }
+    }
+  }
+}
+
+TEST(ReachabilityPreCheck, RejectsWithoutSearchingAndNamesWhatIsOutOfReach) {
+  auto m = Prepare({"a..#b", "...#.", "...#c"});
+  PlanRequest req;
+  req.formula = *ltl::ParseFormula("F a & F b");
+  req.start = {1, 1};
+  auto r = PlanTask(*m, req);
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_EQ(r->status, PlanStatus::kInfeasible);
+  EXPECT_EQ(r->expanded, 0);
+  EXPECT_EQ(r->heuristic_expanded, 0);
+  EXPECT_THAT(r->diagnosis, HasSubstr("'b' is on the map but on no safe cell reachable"));
+  // The same start with a task the reachable cells can do is searched as before.
+  req.formula = *ltl::ParseFormula("F a");
+  auto ok = PlanTask(*m, req);
+  ASSERT_TRUE(ok.ok());
+  EXPECT_EQ(ok->status, PlanStatus::kOk);
+  EXPECT_GT(ok->expanded, 0);
+}
+
+// The pre-check is sound: whenever it rejects, product Dijkstra over the whole product graph
+// (no pre-check, no heuristic) finds no accepting path either.
+TEST(ReachabilityPreCheck, NeverRejectsAFeasibleTask) {
+  std::mt19937_64 rng(4242);
+  const std::vector<std::string> aps = {"a", "b", "c"};
+  ltl::RandomFormulaOptions opts;
+  int rejected = 0, passed = 0;
+  for (int trial = 0; trial < 1500; ++trial) {
+    const int w = 2 + static_cast<int>(rng() % 9), h = 2 + static_cast<int>(rng() % 9);
+    auto m = Prepare(testing::RandomRows(rng, w, h, 0.35, 0.2, "abc"));
+    const ltl::Formula f = ltl::RandomFormula(rng, aps, 1 + static_cast<int>(rng() % 9), opts);
+    const map::Cell start{static_cast<int>(rng() % w), static_cast<int>(rng() % h)};
+    const GridGraph& g = *m->graph;
+    if (!g.Safe(start)) continue;
+    auto dfa = automaton::BuildPlanningDfa(f, m->labels.LetterNames());
+    ASSERT_TRUE(dfa.ok()) << dfa.status();
+    const auto start_label = static_cast<automaton::LetterId>(LabelOf(*m, start));
+    const automaton::StateId q0 = dfa->Next(dfa->initial, start_label);
+    const auto reach =
+        m->components->LabelsReachableFrom(g.Pad(start), m->labels.label_sets.size());
+    const bool may_accept =
+        dfa->StopAccepts(q0, start_label) ||
+        automaton::AcceptsOver(*dfa, q0, [&](automaton::LetterId a) { return reach[a] != 0; });
+    if (may_accept) {
+      ++passed;
+      continue;
+    }
+    ++rejected;
+    const LetterClasses classes = GroupLetters(*dfa);
+    const std::vector<std::int32_t> cls = PaddedCellClasses(g, m->labels.cell_label, classes);
+    for (Connectivity conn : {Connectivity::k4, Connectivity::k8}) {
+      ProductProblem problem{&g, conn, cls, &classes, g.Pad(start), q0};
+      auto path = SearchProductDijkstra(problem);
+      ASSERT_TRUE(path.ok()) << path.status();
+      EXPECT_FALSE(path->found) << "trial " << trial << " " << f.ToString();
+    }
+    PlanRequest req;
+    req.formula = f;
+    req.start = start;
+    auto planned = PlanTask(*m, req);
+    ASSERT_TRUE(planned.ok());
+    EXPECT_EQ(planned->status, PlanStatus::kInfeasible);
+    EXPECT_EQ(planned->expanded, 0);
+  }
+  // Both outcomes must be exercised.
+  EXPECT_GT(rejected, 100);
+  EXPECT_GT(passed, 300);
+}
+
+}  // namespace
+}  // namespace ltlcg::plan
