@@ -86,8 +86,14 @@ absl::StatusOr<LtlHeuristic> LtlHeuristic::Build(const ProductProblem& problem,
   std::vector<std::int32_t> class_region(lc.num_classes, -1);
   const std::int32_t w = graph.stride();
   const std::int32_t offsets[8] = {1, -1, w, -w, w + 1, w - 1, -w + 1, -w - 1};
+  // Cells the robot can stand on and reach: safe, and in the start's component when known.
+  const std::int32_t start_component =
+      problem.component.empty() ? -1 : problem.component[problem.start];
+  auto usable = [&](PaddedIndex n) {
+    return graph.Safe(n) && (start_component < 0 || problem.component[n] == start_component);
+  };
   auto in_class = [&](PaddedIndex n, std::int32_t k) {
-    return graph.Safe(n) && problem.cell_class[n] == k;
+    return usable(n) && problem.cell_class[n] == k;
   };
   h.region_of_.assign(graph.padded_size(), -1);
   std::vector<PaddedIndex> stack;
@@ -97,7 +103,7 @@ absl::StatusOr<LtlHeuristic> LtlHeuristic::Build(const ProductProblem& problem,
       if (absl::Status s = cancel.Check(); !s.ok()) return s;
     }
     for (PaddedIndex p = graph.Pad({0, r}), end = p + graph.width(); p < end; ++p) {
-      if (!graph.Safe(p) || h.region_of_[p] >= 0) continue;
+      if (!usable(p) || h.region_of_[p] >= 0) continue;
       const std::int32_t k = problem.cell_class[p];
       if (!h.is_event_[k]) continue;
       if (!progress[k]) {
@@ -134,7 +140,7 @@ absl::StatusOr<LtlHeuristic> LtlHeuristic::Build(const ProductProblem& problem,
     h.region_class_.clear();
     for (PaddedIndex p = 0; p < graph.padded_size(); ++p) {
       h.region_of_[p] = -1;
-      if (!graph.Safe(p) || !h.is_event_[problem.cell_class[p]]) continue;
+      if (!usable(p) || !h.is_event_[problem.cell_class[p]]) continue;
       const std::int32_t k = problem.cell_class[p];
       if (class_region[k] < 0) {
         class_region[k] = static_cast<std::int32_t>(h.region_class_.size());

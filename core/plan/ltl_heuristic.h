@@ -10,7 +10,11 @@
 //                chair, one doorway...); k(r) is a region's class. Eq. 4-5 are over label
 //                classes in the paper; splitting classes into regions is a refinement (any
 //                partition of the event cells gives a valid bound) that keeps the bound from
-//                pairing the near chair with the far table's distances.
+//                pairing the near chair with the far table's distances. When the problem
+//                gives the safe cells' components, only the start's component has regions:
+//                the search never leaves it, and seeds elsewhere would only make the reverse
+//                searches flood components that cannot meet the start (on the generated
+//                2000 x 2000 maps, two thirds of the cells).
 //   c(r, r')   = the octile gap of the regions' bounding boxes (0 for r = r'): a lower bound of
 //                eq. 4's min oct(y, y') over y in r, y' in r' (any lower bound keeps the bound
 //                consistent), exact for the compact regions objects and doorways make; where

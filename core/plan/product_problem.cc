@@ -31,6 +31,10 @@ absl::Status ValidateProblem(const ProductProblem& p) {
   if (p.start >= p.graph->padded_size() || !p.graph->InBounds(p.graph->Unpad(p.start))) {
     return absl::InvalidArgumentError("start is outside the grid");
   }
+  if (!p.component.empty() && p.component.size() != p.graph->padded_size()) {
+    return absl::InvalidArgumentError(absl::StrCat("components have ", p.component.size(),
+                                                   " entries, expected ", p.graph->padded_size()));
+  }
   if (p.start_state < 0 || p.start_state >= lc.num_states) {
     return absl::InvalidArgumentError(
         absl::StrCat("start state ", p.start_state, " out of range [0, ", lc.num_states, ")"));

@@ -25,6 +25,11 @@ struct ProductProblem {
   const LetterClasses* classes = nullptr;
   PaddedIndex start = 0;
   StateId start_state = 0;
+  // Optional (empty = unknown): per padded cell its connected component of safe cells
+  // (SafeComponents::component). Only the start's component can be entered, so the heuristic
+  // builds its regions there alone instead of seeding reverse searches that can never meet
+  // the start.
+  std::span<const std::int32_t> component;
 };
 
 // INVALID_ARGUMENT naming the first inconsistency (missing pieces, sizes, class or state ids

@@ -142,6 +142,7 @@ absl::StatusOr<PlanResult> PlanTask(const PreparedMap& map, const PlanRequest& r
   problem.classes = &classes;
   problem.start = start_padded;
   problem.start_state = q0;
+  problem.component = components->component;
   const bool astar = request.algorithm == PlanRequest::Algorithm::kAStar;
   std::optional<LtlHeuristic> heuristic;
   if (astar) {

@@ -29,7 +29,12 @@ TEST(LtlHeuristic, ConsistentAndAdmissibleOnRandomProblems) {
     const LetterClasses lc = GroupLetters(*dfa);
     const auto cls = PaddedCellClasses(*map->graph, map->labels.cell_label, lc);
     const Connectivity conn = trial % 2 ? Connectivity::k4 : Connectivity::k8;
-    ProductProblem problem{map->graph.get(), conn, cls, &lc, map->graph->Pad({0, 0}), 0};
+    ProductProblem problem{map->graph.get(), conn, cls, &lc, map->graph->Pad({0, 0}), 0, {}};
+    // Every third trial knows the components, as PlanTask's problems do: the bound must then
+    // hold on the start's component, the only cells the search can reach.
+    const std::vector<std::int32_t>& comp = map->components->component;
+    const bool restricted = trial % 3 == 0 && comp[problem.start] >= 0;
+    if (restricted) problem.component = comp;
     auto heur = LtlHeuristic::Build(problem);
     ASSERT_TRUE(heur.ok()) << heur.status();
     const GridGraph& g = *map->graph;
@@ -37,6 +42,7 @@ TEST(LtlHeuristic, ConsistentAndAdmissibleOnRandomProblems) {
       for (int c = 0; c < w; ++c) {
         const PaddedIndex p = g.Pad({c, r});
         if (!g.Safe(p)) continue;
+        if (restricted && comp[p] != comp[problem.start]) continue;
         for (StateId q = 0; q < lc.num_states; ++q) {
           if (lc.IsSink(q)) continue;
           const double hv = heur->Value(p, q, cls[p]);
@@ -104,7 +110,7 @@ TEST(LtlHeuristic, ConsistentWithSeveralSearchesPerStateAndRefinedSeeds) {
     }
     if (cells.empty()) continue;
     const PaddedIndex start = cells[rng() % cells.size()];
-    ProductProblem problem{&g, conn, cls, &lc, start, lc.Next(dfa->initial, cls[start])};
+    ProductProblem problem{&g, conn, cls, &lc, start, lc.Next(dfa->initial, cls[start]), {}};
     // The nodes the search can reach: states reachable from the start state (the bound is
     // built for those only).
     std::vector<std::uint8_t> reachable(lc.num_states, 0);
@@ -165,7 +171,8 @@ std::unique_ptr<AsciiProblem> MakeAsciiProblem(const std::vector<std::string>& r
                   out->cls,
                   &out->lc,
                   s,
-                  out->lc.Next(dfa->initial, out->cls[s])};
+                  out->lc.Next(dfa->initial, out->cls[s]),
+                  {}};
   return out;
 }
 
