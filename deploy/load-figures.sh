@@ -3,7 +3,8 @@
 #
 #   1. zero errors at 64 concurrent clients for LTLCG_LOAD_SECONDS (default 60) with the mix
 #      plan:70,translate:20,upload:10, the mock LLM adding 1 s to every translation;
-#   2. Plan p99 alone vs while 100 translations wait on the LLM (two loadtest processes):
+#   2. Plan p99 alone (before and after) vs while 100 translations wait on the LLM (two
+#      loadtest processes):
 #      a. replies after 1 s (translations complete and restart, about 95 a second),
 #      b. replies after 30 s (all 100 only wait during the Plan run);
 #   3. server RSS (from /proc) under a session flood, for two --max_sessions values.
@@ -111,7 +112,8 @@ if [[ " $STEPS " == *" 1 "* ]]; then
 fi
 
 # plan_p99_while_translating NAME TRANSLATE_FLAGS...: Plan (4 clients, 20 s) alone, then while
-# 100 translation clients keep translations in flight (started 6 s earlier), on one server.
+# 100 translation clients keep translations in flight (started 6 s earlier), then alone again
+# once they are done, on one server.
 plan_p99_while_translating() {
   local name=$1
   shift
@@ -128,14 +130,21 @@ plan_p99_while_translating() {
     awk '/^ltlcg_inflight_translations/ {print $2}')
   wait "$TRANSLATE_PID" || true
   echo "translations in flight at the start / end of the plan run: ${inflight:-?} / ${inflight_end:-?}"
+  # Plan alone once more, after the translations: the machine drifts (other tenants), so the
+  # run with translations is compared with the mean of the runs before and after it.
+  loadtest --clients 4 --duration 20 --mix plan:1 >"$OUT/${name}_plan_after.json"
   summary "$OUT/${name}_plan_alone.json" Plan
   summary "$OUT/${name}_plan_with_translations.json" Plan
+  summary "$OUT/${name}_plan_after.json" Plan
   summary "$OUT/${name}_translate100.json" Translate
-  python3 - "$OUT/${name}_plan_alone.json" "$OUT/${name}_plan_with_translations.json" <<'EOF2'
+  python3 - "$OUT/${name}_plan_alone.json" "$OUT/${name}_plan_with_translations.json" \
+    "$OUT/${name}_plan_after.json" <<'EOF2'
 import json, sys
-a, b = (json.load(open(f))["rpcs"]["Plan"]["latency_ms"] for f in sys.argv[1:3])
-print(f'Plan p99 with / without: {b["p99"] / a["p99"]:.3f}; p50: {b["p50"] / a["p50"]:.3f} '
-      '(target: p99 within 1.20)')
+before, during, after = (json.load(open(f))["rpcs"]["Plan"]["latency_ms"] for f in sys.argv[1:4])
+alone = {k: (before[k] + after[k]) / 2 for k in ("p50", "p99")}
+print(f'Plan p99 with / without: {during["p99"] / alone["p99"]:.3f} (against before only '
+      f'{during["p99"] / before["p99"]:.3f}, after only {during["p99"] / after["p99"]:.3f}); '
+      f'p50: {during["p50"] / alone["p50"]:.3f} (target: p99 within 1.20)')
 EOF2
   stop_server
 }
