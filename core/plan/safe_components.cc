@@ -20,7 +20,7 @@ std::vector<std::uint8_t> SafeComponents::LabelsReachableFrom(PaddedIndex p,
                                                               std::size_t num_labels) const {
   std::vector<std::uint8_t> reachable(num_labels, 0);
   if (p >= component.size() || component[p] < 0) return reachable;
-  for (std::uint32_t l : labels[component[p]]) {
+  for (std::uint32_t l : LabelsOf(component[p])) {
     if (l < num_labels) reachable[l] = 1;
   }
   return reachable;
@@ -82,10 +82,14 @@ SafeComponents ComputeSafeComponents(const GridGraph& graph,
   }
   std::sort(pairs.begin(), pairs.end());
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
-  out.labels.resize(num_components);
+  // Sorted by component, then label: one pass fills the flat table.
+  out.label_begin.assign(static_cast<std::size_t>(num_components) + 1, 0);
+  out.label_ids.reserve(pairs.size());
   for (std::uint64_t pair : pairs) {
-    out.labels[pair >> 32].push_back(static_cast<std::uint32_t>(pair & 0xffffffffu));
+    ++out.label_begin[(pair >> 32) + 1];
+    out.label_ids.push_back(static_cast<std::uint32_t>(pair & 0xffffffffu));
   }
+  for (std::int32_t c = 0; c < num_components; ++c) out.label_begin[c + 1] += out.label_begin[c];
   return out;
 }
 

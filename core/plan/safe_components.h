@@ -6,7 +6,9 @@
 //
 // With no corner cutting, 8-connected and 4-connected moves reach the same cells (a diagonal
 // step needs both orthogonal neighbours safe), so one 4-connected labelling serves both
-// connectivities. Computed once per prepared map: O(cells) time, 4 bytes per cell.
+// connectivities. Computed once per prepared map: two sequential passes over the cells, then
+// a sort of the distinct (component, label) runs (few on real maps; at most one per safe cell),
+// and 4 bytes per cell kept.
 #pragma once
 
 #include <cstdint>
@@ -20,9 +22,16 @@ namespace ltlcg::plan {
 struct SafeComponents {
   // Per padded cell: its component, -1 for unsafe cells (and the padding).
   std::vector<std::int32_t> component;
-  // Per component: the distinct label ids of its cells, ascending.
-  std::vector<std::vector<std::uint32_t>> labels;
+  // Component c's distinct label ids, ascending: label_ids[label_begin[c], label_begin[c + 1]).
+  // Flat, so a map of many tiny components (a hostile checkerboard has one per two cells)
+  // costs 4 bytes per component and per label, not a vector each.
+  std::vector<std::uint32_t> label_begin;
+  std::vector<std::uint32_t> label_ids;
 
+  std::int32_t num_components() const { return static_cast<std::int32_t>(label_begin.size()) - 1; }
+  std::span<const std::uint32_t> LabelsOf(std::int32_t c) const {
+    return std::span(label_ids).subspan(label_begin[c], label_begin[c + 1] - label_begin[c]);
+  }
   // reachable[l] != 0 iff label l occurs in p's component; all zero if p is unsafe.
   std::vector<std::uint8_t> LabelsReachableFrom(PaddedIndex p, std::size_t num_labels) const;
 };

@@ -41,19 +41,34 @@ TEST(SafeComponents, WallsAndCornersSeparateAndEachComponentKnowsItsLabels) {
   EXPECT_EQ(comp(3, 0), comp(3, 2));
   EXPECT_EQ(comp(3, 0), comp(4, 3));
   EXPECT_NE(comp(0, 0), comp(3, 0));
-  EXPECT_EQ(sc.labels.size(), 2u);
+  EXPECT_EQ(sc.num_components(), 2);
   const std::uint32_t free = LabelOf(*m, {1, 1}), a = LabelOf(*m, {0, 0}), b = LabelOf(*m, {4, 1});
   std::vector<std::uint32_t> left = {free, a}, right = {free, b};
   std::sort(left.begin(), left.end());
   std::sort(right.begin(), right.end());
-  EXPECT_EQ(sc.labels[comp(0, 0)], left);
-  EXPECT_EQ(sc.labels[comp(4, 1)], right);
+  EXPECT_THAT(sc.LabelsOf(comp(0, 0)), ::testing::ElementsAreArray(left));
+  EXPECT_THAT(sc.LabelsOf(comp(4, 1)), ::testing::ElementsAreArray(right));
   const auto reach = sc.LabelsReachableFrom(g.Pad({1, 3}), m->labels.label_sets.size());
   EXPECT_TRUE(reach[a]);
   EXPECT_TRUE(reach[free]);
   EXPECT_FALSE(reach[b]);
   // From a wall nothing is reachable.
   EXPECT_THAT(sc.LabelsReachableFrom(g.Pad({2, 0}), 3), ElementsAre(0, 0, 0));
+}
+
+TEST(SafeComponents, ACheckerboardIsOneComponentPerSafeCell) {
+  // Diagonal neighbours without a safe orthogonal cell between them never connect.
+  std::vector<std::string> rows;
+  for (int r = 0; r < 20; ++r) {
+    std::string row;
+    for (int c = 0; c < 20; ++c) row += (r + c) % 2 ? '#' : ((r * 20 + c) % 3 ? '.' : 'a');
+    rows.push_back(row);
+  }
+  auto m = Prepare(rows);
+  const SafeComponents& sc = *m->components;
+  ASSERT_EQ(sc.num_components(), 200);
+  for (std::int32_t c = 0; c < sc.num_components(); ++c) EXPECT_EQ(sc.LabelsOf(c).size(), 1u);
+  EXPECT_EQ(sc.label_ids.size(), 200u);
 }
 
 TEST(SafeComponents, MatchTheFloodUnderBothConnectivitiesOnRandomMaps) {
