@@ -26,4 +26,9 @@ bool AcceptsOver(const PlanningDfa& dfa, StateId from, absl::FunctionRef<bool(Le
   return false;
 }
 
+bool CanStillAccept(const PlanningDfa& dfa, StateId q, LetterId last,
+                    absl::FunctionRef<bool(LetterId)> allowed) {
+  return dfa.StopAccepts(q, last) || AcceptsOver(dfa, q, allowed);
+}
+
 }  // namespace ltlcg::automaton

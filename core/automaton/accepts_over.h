@@ -14,4 +14,10 @@ namespace ltlcg::automaton {
 
 bool AcceptsOver(const PlanningDfa& dfa, StateId from, absl::FunctionRef<bool(LetterId)> allowed);
 
+// Whether a task in state q, reached by reading `last` (the letter where the robot stands), can
+// still be completed over the allowed letters: stopping right there is accepted, or AcceptsOver.
+// The planner's reachability pre-check, with `allowed` the start component's label sets.
+bool CanStillAccept(const PlanningDfa& dfa, StateId q, LetterId last,
+                    absl::FunctionRef<bool(LetterId)> allowed);
+
 }  // namespace ltlcg::automaton

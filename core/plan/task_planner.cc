@@ -102,11 +102,10 @@ absl::StatusOr<PlanResult> PlanTask(const PreparedMap& map, const PlanRequest& r
   const PaddedIndex start_padded = graph->Pad(request.start);
   const std::vector<std::uint8_t> reachable_labels =
       components->LabelsReachableFrom(start_padded, map.labels.label_sets.size());
-  const bool may_accept = !graph->Safe(start_padded) || A.IsSink(q0) ||
-                          A.StopAccepts(q0, static_cast<automaton::LetterId>(start_label)) ||
-                          automaton::AcceptsOver(A, q0, [&](automaton::LetterId a) {
-                            return reachable_labels[a] != 0;
-                          });
+  const bool may_accept =
+      !graph->Safe(start_padded) || A.IsSink(q0) ||
+      automaton::CanStillAccept(A, q0, static_cast<automaton::LetterId>(start_label),
+                                [&](automaton::LetterId a) { return reachable_labels[a] != 0; });
 
   PlanResult out;
   out.dfa = shared_dfa;

@@ -134,9 +134,9 @@ TEST(ReachabilityPreCheck, NeverRejectsAFeasibleTask) {
     const automaton::StateId q0 = dfa->Next(dfa->initial, start_label);
     const auto reach =
         m->components->LabelsReachableFrom(g.Pad(start), m->labels.label_sets.size());
-    const bool may_accept =
-        dfa->StopAccepts(q0, start_label) ||
-        automaton::AcceptsOver(*dfa, q0, [&](automaton::LetterId a) { return reach[a] != 0; });
+    // The rule PlanTask applies to a safe start.
+    const bool may_accept = automaton::CanStillAccept(
+        *dfa, q0, start_label, [&](automaton::LetterId a) { return reach[a] != 0; });
     if (may_accept) {
       ++passed;
       continue;
