@@ -149,27 +149,40 @@ absl::StatusOr<LtlHeuristic> LtlHeuristic::Build(const ProductProblem& problem,
       h.region_of_[p] = class_region[k];
     }
   }
-  // Each region's cells (the seeds of the per-state fields) and bounding box, in one pass.
+  // Each region's cells (the seeds of the per-state fields) and bounding box, visited as runs
+  // of one region along a row (two scans, so a hostile map of one-cell runs costs no memory
+  // beyond the cells): free space as one stop-only region is most of the map, and per-cell
+  // counter and box updates would be chains of dependent loads and stores.
+  auto for_each_run = [&](auto&& visit) {
+    for (std::int32_t row = 0; row < graph.height(); ++row) {
+      const PaddedIndex first = graph.Pad({0, row});
+      const std::int32_t* region = h.region_of_.data() + first;
+      for (std::int32_t col = 0; col < graph.width();) {
+        const std::int32_t r = region[col];
+        const std::int32_t begin = col;
+        while (col < graph.width() && region[col] == r) ++col;
+        if (r >= 0) visit(r, row, begin, col, first);
+      }
+    }
+  };
   const std::size_t num_regions = h.region_class_.size();
   h.region_start_.assign(num_regions + 1, 0);
-  for (std::int32_t r : h.region_of_) {
-    if (r >= 0) ++h.region_start_[r + 1];
-  }
+  for_each_run(
+      [&](std::int32_t r, std::int32_t, std::int32_t begin, std::int32_t end, PaddedIndex) {
+        h.region_start_[r + 1] += static_cast<std::uint32_t>(end - begin);
+      });
   for (std::size_t r = 0; r < num_regions; ++r) h.region_start_[r + 1] += h.region_start_[r];
   h.region_cells_.resize(h.region_start_[num_regions]);
   h.boxes_.assign(num_regions, CellBox{});
-  {
-    std::vector<std::uint32_t> fill(h.region_start_.begin(), h.region_start_.end() - 1);
-    for (std::int32_t row = 0; row < graph.height(); ++row) {
-      const PaddedIndex first = graph.Pad({0, row});
-      for (std::int32_t col = 0; col < graph.width(); ++col) {
-        const std::int32_t r = h.region_of_[first + col];
-        if (r < 0) continue;
-        h.region_cells_[fill[r]++] = first + col;
-        h.boxes_[r].Add({col, row});
-      }
-    }
-  }
+  std::vector<std::uint32_t> fill(h.region_start_.begin(), h.region_start_.end() - 1);
+  for_each_run([&](std::int32_t r, std::int32_t row, std::int32_t begin, std::int32_t end,
+                   PaddedIndex first) {
+    PaddedIndex* out = h.region_cells_.data() + fill[r];
+    for (std::int32_t col = begin; col < end; ++col) *out++ = first + col;
+    fill[r] += static_cast<std::uint32_t>(end - begin);
+    h.boxes_[r].Add({begin, row});
+    h.boxes_[r].Add({end - 1, row});
+  });
   if (absl::Status s = cancel.Check(); !s.ok()) return s;
   h.ComputePotentials();
   h.state_.assign(lc.num_states, kUnknown);

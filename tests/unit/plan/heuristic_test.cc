@@ -215,6 +215,42 @@ TEST(LtlHeuristic, RegionsKeepTheirOwnDistances) {
   EXPECT_NEAR(heur->Value(start, q0, cls[start]), 9.0, 1e-4);
 }
 
+TEST(LtlHeuristic, RegionBoxesSpanEveryRowRun) {
+  // One a region made of runs on three rows, cols 0..5; b at col 8 of the last row. The box gap
+  // is 3 (cols 5 -> 8); a box that missed the end of the last run would give 6. So
+  // g(a region, before a) = 0 + c(a, b) = 3 checks that the box spans every run.
+  auto f = ltl::Formula::Finally(
+      ltl::Formula::And(ltl::Formula::Ap("a"), ltl::Formula::Finally(ltl::Formula::Ap("b"))));
+  auto made = MakeAsciiProblem({"aaa......", "..a......", "..aaaa..b"}, f, {8, 0});
+  ASSERT_NE(made, nullptr);
+  const auto& [map, lc, cls, problem] = *made;
+  auto heur = LtlHeuristic::Build(problem);
+  ASSERT_TRUE(heur.ok());
+  EXPECT_EQ(heur->num_regions(), 2);
+  const GridGraph& g = *map->graph;
+  for (map::Cell a : {map::Cell{0, 0}, map::Cell{2, 1}, map::Cell{5, 2}}) {
+    EXPECT_NEAR(heur->Potential(g.Pad(a), problem.start_state), 3.0, 1e-9);
+  }
+  EXPECT_EQ(heur->Potential(g.Pad({4, 0}), problem.start_state),
+            std::numeric_limits<double>::infinity());  // free space is no region here
+}
+
+TEST(LtlHeuristic, RejectsCellClassesOutOfRange) {
+  auto f = ltl::Formula::Finally(ltl::Formula::Ap("a"));
+  auto made = MakeAsciiProblem({"..a.."}, f, {0, 0});
+  ASSERT_NE(made, nullptr);
+  for (std::int32_t bad : {-1, made->lc.num_classes}) {
+    std::vector<std::int32_t> cls = made->cls;
+    cls[made->map->graph->Pad({3, 0})] = bad;
+    ProductProblem problem = made->problem;
+    problem.cell_class = cls;
+    auto heur = LtlHeuristic::Build(problem);
+    EXPECT_EQ(heur.status().code(), absl::StatusCode::kInvalidArgument) << bad;
+    EXPECT_NE(heur.status().message().find("out of range"), std::string::npos);
+  }
+  EXPECT_TRUE(LtlHeuristic::Build(made->problem).ok());
+}
+
 TEST(LtlHeuristic, SeedsAreRefinedAroundWalls) {
   // a and b face each other across a wall: 2 apart as the crow flies (octile), 10 by the grid
   // (down column 3, along the bottom row, up column 5; no corner cutting at the wall's foot).
