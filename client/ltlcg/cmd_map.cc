@@ -16,6 +16,8 @@
 #include "core/map/load.h"
 #include "core/map/map_json.h"
 #include "core/map/safety.h"
+#include "core/plan/grid_graph.h"
+#include "core/plan/safe_components.h"
 #include "nlohmann/json.hpp"
 
 namespace ltlcg::cli {
@@ -97,6 +99,15 @@ int Info(const std::vector<std::string>& argv) {
   t0 = std::chrono::steady_clock::now();
   const auto safe = map::ComputeSafeCells(*grid, *margin);
   const double safety_ms = MsSince(t0);
+  // The components the planner will see (a robot never leaves the one it starts in).
+  t0 = std::chrono::steady_clock::now();
+  auto graph = plan::GridGraph::Create(grid->width(), grid->height(), safe);
+  if (!graph.ok()) {
+    std::cerr << "ltlcg map info: " << graph.status().message() << "\n";
+    return kExitBadInput;
+  }
+  const plan::SafeComponents components = plan::ComputeSafeComponents(*graph, labels->cell_label);
+  const double components_ms = MsSince(t0);
 
   std::map<std::int32_t, std::int64_t> counts;
   for (std::int32_t id : grid->cells()) ++counts[id];
@@ -121,7 +132,12 @@ int Info(const std::vector<std::string>& argv) {
   out["label_sets"] = labels->label_sets.size();
   out["safety_margin"] = *margin;
   out["safe_cells"] = safe_cells;
-  out["timings"] = {{"load_ms", load_ms}, {"labels_ms", labels_ms}, {"safety_ms", safety_ms}};
+  out["safe_components"] = components.num_components();
+  out["largest_component_cells"] = components.largest_component_cells;
+  out["timings"] = {{"load_ms", load_ms},
+                    {"labels_ms", labels_ms},
+                    {"safety_ms", safety_ms},
+                    {"components_ms", components_ms}};
   if (args->Has("json")) {
     std::cout << out.dump() << "\n";
     return kExitOk;
@@ -136,8 +152,10 @@ int Info(const std::vector<std::string>& argv) {
   std::cout << "objects: " << grid->objects().size() << "\npropositions:";
   for (const auto& p : grid->Propositions()) std::cout << " " << p;
   std::cout << "\ndistinct label sets: " << labels->label_sets.size() << "\nsafe cells (margin "
-            << *margin << " m): " << safe_cells << "\ntimings: load " << load_ms << " ms, labels "
-            << labels_ms << " ms, safety " << safety_ms << " ms\n";
+            << *margin << " m): " << safe_cells << " in " << components.num_components()
+            << " components, largest " << components.largest_component_cells << "\ntimings: load "
+            << load_ms << " ms, labels " << labels_ms << " ms, safety " << safety_ms
+            << " ms, components " << components_ms << " ms\n";
   return kExitOk;
 }
 

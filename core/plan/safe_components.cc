@@ -65,21 +65,32 @@ SafeComponents ComputeSafeComponents(const GridGraph& graph,
     if (dense[root] < 0) dense[root] = num_components++;
     dense[i] = dense[root];
   }
-  // (component, label) pairs; runs of equal pairs, the common case, are recorded once.
+  // (component, label) pairs; runs of equal pairs, the common case, are recorded once. The
+  // components' sizes are counted per run of safe cells along a row (one component each).
   std::vector<std::uint64_t> pairs;
+  std::vector<std::int64_t> cells(static_cast<std::size_t>(num_components), 0);
   std::uint64_t previous = ~std::uint64_t{0};
   for (std::int32_t r = 0; r < graph.height(); ++r) {
     const PaddedIndex row = graph.Pad({0, r});
     const std::uint32_t* labels = cell_label.data() + static_cast<std::size_t>(r) * graph.width();
+    std::int32_t run_begin = 0;
     for (std::int32_t c = 0; c < graph.width(); ++c) {
       std::int32_t& id = comp[row + c];
-      if (id < 0) continue;
+      if (id < 0) {
+        if (c > run_begin) cells[comp[row + c - 1]] += c - run_begin;
+        run_begin = c + 1;
+        continue;
+      }
       id = dense[id];
       const std::uint64_t pair = (static_cast<std::uint64_t>(id) << 32) | labels[c];
       if (pair != previous) pairs.push_back(pair);
       previous = pair;
     }
+    if (graph.width() > run_begin)
+      cells[comp[row + graph.width() - 1]] += graph.width() - run_begin;
   }
+  for (std::int64_t n : cells)
+    out.largest_component_cells = std::max(out.largest_component_cells, n);
   std::sort(pairs.begin(), pairs.end());
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
   // Sorted by component, then label: one pass fills the flat table.

@@ -27,6 +27,9 @@ struct SafeComponents {
   // costs 4 bytes per component and per label, not a vector each.
   std::vector<std::uint32_t> label_begin;
   std::vector<std::uint32_t> label_ids;
+  // Safe cells of the largest component (0 if no cell is safe): with num_components(), what a
+  // map summary shows, so an operator sees a map that the margin or a wall has split.
+  std::int64_t largest_component_cells = 0;
 
   std::int32_t num_components() const { return static_cast<std::int32_t>(label_begin.size()) - 1; }
   std::span<const std::uint32_t> LabelsOf(std::int32_t c) const {

@@ -78,6 +78,8 @@ TEST_F(ServerRpcs, UploadMapValidatesAndReportsTheMap) {
             (std::vector<std::string>{"hazard", "goal", "dock"}));
   EXPECT_EQ(s.map().version(), 1);
   EXPECT_EQ(s.map().num_safe_cells(), 18 * 8);
+  EXPECT_EQ(s.map().num_safe_components(), 1);  // one room inside the outer wall
+  EXPECT_EQ(s.map().largest_component_cells(), 18 * 8);
   EXPECT_EQ(s.map().source(), "grid_json");
 
   pb::UploadMapRequest up;
@@ -203,6 +205,8 @@ TEST_F(ServerRpcs, UploadOctomapBinaryAndColorWithPalette) {
   EXPECT_EQ(resp.map().height(), 1);
   EXPECT_DOUBLE_EQ(resp.map().resolution(), 0.5);
   EXPECT_EQ(resp.map().num_safe_cells(), 7) << "the occupied voxel is not safe";
+  EXPECT_EQ(resp.map().num_safe_components(), 1);  // the voxel is at the row's end
+  EXPECT_EQ(resp.map().largest_component_cells(), 7);
   pb::PlanRequest plan;
   plan.set_session_id(s.session_id());
   plan.mutable_start()->mutable_cell()->set_col(0);

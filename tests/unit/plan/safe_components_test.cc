@@ -3,6 +3,7 @@
 // the pre-check rejects has no accepting path in the full product graph either.
 #include "core/plan/safe_components.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -42,6 +43,7 @@ TEST(SafeComponents, WallsAndCornersSeparateAndEachComponentKnowsItsLabels) {
   EXPECT_EQ(comp(3, 0), comp(4, 3));
   EXPECT_NE(comp(0, 0), comp(3, 0));
   EXPECT_EQ(sc.num_components(), 2);
+  EXPECT_EQ(sc.largest_component_cells, 9);  // left: 6 + 3 cells; right: 7
   const std::uint32_t free = LabelOf(*m, {1, 1}), a = LabelOf(*m, {0, 0}), b = LabelOf(*m, {4, 1});
   std::vector<std::uint32_t> left = {free, a}, right = {free, b};
   std::sort(left.begin(), left.end());
@@ -69,6 +71,7 @@ TEST(SafeComponents, ACheckerboardIsOneComponentPerSafeCell) {
   ASSERT_EQ(sc.num_components(), 200);
   for (std::int32_t c = 0; c < sc.num_components(); ++c) EXPECT_EQ(sc.LabelsOf(c).size(), 1u);
   EXPECT_EQ(sc.label_ids.size(), 200u);
+  EXPECT_EQ(sc.largest_component_cells, 1);
 }
 
 TEST(SafeComponents, MatchTheFloodUnderBothConnectivitiesOnRandomMaps) {
@@ -78,11 +81,22 @@ TEST(SafeComponents, MatchTheFloodUnderBothConnectivitiesOnRandomMaps) {
     auto m = Prepare(testing::RandomRows(rng, w, h, 0.35, 0.2, "ab"));
     const GridGraph& g = *m->graph;
     const SafeComponents& sc = *m->components;
+    // The largest component's size, counted cell by cell (ComputeSafeComponents counts runs).
+    std::vector<std::int64_t> cells(static_cast<std::size_t>(sc.num_components()), 0);
+    for (std::int32_t id : sc.component) {
+      if (id >= 0) ++cells[id];
+    }
+    EXPECT_EQ(sc.largest_component_cells,
+              cells.empty() ? 0 : *std::max_element(cells.begin(), cells.end()))
+        << "trial " << trial;
     const map::Cell start{static_cast<int>(rng() % w), static_cast<int>(rng() % h)};
     if (!g.Safe(start)) continue;
     for (Connectivity conn : {Connectivity::k4, Connectivity::k8}) {
       auto flood = DijkstraFlood(g, conn, g.Pad(start));
       ASSERT_TRUE(flood.ok());
+      EXPECT_LE(std::count_if(flood->dist.begin(), flood->dist.end(),
+                              [](double d) { return std::isfinite(d); }),
+                sc.largest_component_cells);
       for (int r = 0; r < h; ++r) {
         for (int c = 0; c < w; ++c) {
           const PaddedIndex p = g.Pad({c, r});
