@@ -114,6 +114,9 @@ const EXPECT = {
     check(names.every((n) => (m.propositions || []).includes(n)), `UploadMap: propositions ${m.propositions}`);
     check(m.version === '1' && m.source === 'grid_json', `UploadMap: version "${m.version}" (int64 as a JSON string), source ${m.source}`);
     check(m.numSafeCells > 0, `UploadMap: ${m.numSafeCells} safe cells`);
+    const largest = Number(m.largestComponentCells);
+    check(m.numSafeComponents >= 1 && typeof m.largestComponentCells === 'string' && largest > 0 && largest <= m.numSafeCells,
+      `UploadMap: ${m.numSafeComponents} safe component(s), the largest "${m.largestComponentCells}" cells (int64 as a JSON string)`);
   },
   [`${P}/Translate`]: (c) => {
     const t = c.responses[0] || {};
