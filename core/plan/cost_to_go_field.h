@@ -6,7 +6,9 @@
 // while in state q:
 //   blocked      (T(q, class(y)) is a sink):              V(y) = +inf
 //   terminal     (class(y) changes the state or ends the task from q; the caller's seeds):
-//                                                         V(y) = seed(y), fixed
+//                                                         V(y) = seed(y), which the search's
+//                                                         moves never change (only the lazy
+//                                                         refinement below raises it)
 //   pass-through (T(q, class(y)) = q and stopping on y is not accepted):  V(y) = F(y)
 // and the field is
 //   F(x) = min over legal moves x -> y (grid_graph.h) of step(x, y) + V(y),

@@ -58,13 +58,30 @@ absl::StatusOr<LtlHeuristic> LtlHeuristic::Build(const ProductProblem& problem,
       }
     }
   }
-  // A state where stopping is accepted on every class makes every node a goal (h = 0); its
-  // events would only add useless regions (often the whole free space), so it is skipped as
-  // a source. Its potential is 0 on every region anyway.
+  // A state all of whose nodes are goals has h = 0 everywhere: stopping is accepted on every
+  // class the search can enter it with (from any reachable state, or as the start). Its events
+  // would only add useless regions, often the whole free space (once F(...) of F(...) & G !e
+  // is done, every class but e is a stop event), so it is skipped as a source. Seeds that lead
+  // into it are 0: the classes entering it stop there, and g is 0 on those regions.
+  std::vector<std::uint8_t> finished(lc.num_states, 0);
+  for (StateId q = 0; q < lc.num_states; ++q) finished[q] = h.reachable_[q] && !lc.IsSink(q);
   for (StateId q = 0; q < lc.num_states; ++q) {
-    bool all_stop = true;
-    for (std::int32_t k = 0; k < lc.num_classes && all_stop; ++k) all_stop = lc.Stop(q, k);
-    if (all_stop) h.reachable_[q] = 0;
+    if (!h.reachable_[q]) continue;
+    for (std::int32_t k = 0; k < lc.num_classes; ++k) {
+      if (!lc.Stop(lc.Next(q, k), k)) finished[lc.Next(q, k)] = 0;
+    }
+  }
+  if (!lc.Stop(problem.start_state, problem.cell_class[problem.start])) {
+    finished[problem.start_state] = 0;
+  }
+  // h is 0 on every node of a finished state, and on every goal. (A finished state's nodes
+  // that the search can create are all goals; 0 on the rest keeps h consistent there too.)
+  h.zero_.assign(static_cast<std::size_t>(lc.num_states) * lc.num_classes, 0);
+  for (StateId q = 0; q < lc.num_states; ++q) {
+    if (finished[q]) h.reachable_[q] = 0;
+    for (std::int32_t k = 0; k < lc.num_classes; ++k) {
+      h.zero_[static_cast<std::size_t>(q) * lc.num_classes + k] = finished[q] || lc.Stop(q, k);
+    }
   }
   h.is_event_.assign(lc.num_classes, 0);
   // Classes that change the state somewhere are split into regions; classes that are events
@@ -290,7 +307,9 @@ CostToGoField::Refined LtlHeuristic::RefinedSeed(StateId q, PaddedIndex y, doubl
   // running further up the stack (a cycle in the automaton) keeps g.
   const std::int32_t k = problem_->cell_class[y];
   const StateId q2 = classes_->Next(q, k);
-  if (classes_->Stop(q2, k) || busy_[q2]) return {-kInf, true};
+  if (zero_[static_cast<std::size_t>(q2) * classes_->num_classes + k] || busy_[q2]) {
+    return {-kInf, true};
+  }
   if (!Live(q2)) return {kInf, true};
   busy_[q2] = 1;
   CostToGoField& field = FieldAt(q2, y, /*forward=*/false);

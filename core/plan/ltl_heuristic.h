@@ -22,7 +22,11 @@
 //   g(r, q)    = 0 if Stop(q, k(r)), else min over regions r' with event(q, k(r')) of
 //                c(r, r') + g(r', T(q, k(r')))                                 (eq. 5)
 //                one backward Dijkstra over regions x Q.
-//   h(x, q)    = 0 if Stop(q, class(x)) (a goal), else
+//   finished   = a reachable state all of whose nodes the search can create are goals: Stop
+//                holds for every class it is entered with (from a reachable state, or at the
+//                start). Its events are left out (once F(...) & G !e has done its F part, every
+//                class but e would be a stop event: free space as one huge region for nothing).
+//   h(x, q)    = 0 if Stop(q, class(x)) (a goal) or q is finished, else
 //                F_q(x) = min over legal moves x -> y of step(x, y) + V_q(y), with
 //                V_q(y) = a lower bound of F_q'(y), q' = T(q, class(y)), for an event cell y
 //                of q (0 if it ends the task): g(r(y), q') to begin with, refined lazily to
@@ -59,7 +63,8 @@
 //
 // Consistency, h(x, q) <= d(x, x') + h(x', q') for every edge (x, q) -> (x', q'),
 // q' = T(q, class(x')), d = step(x, x'):
-//  - (x, q) a goal: h(x, q) = 0.
+//  - (x, q) a goal, or q finished: h(x, q) = 0. An edge into a finished q' enters it with a
+//    class on which q' stops, so the seed there is g = 0 = h(x', q') (last case below).
 //  - q' = q: if (x', q) is a goal, x' is an event cell of q with V_q(x') = 0, so
 //    h(x, q) <= d. Otherwise x' keeps the state and F_q(x) <= d + F_q(x') by definition;
 //    the values read are the reverse searches' lower bounds, which are consistent among
@@ -106,7 +111,7 @@ class LtlHeuristic {
 
   // h(p, q) for a node whose cell p has class k; +inf if no accepting path can exist.
   float Value(PaddedIndex p, StateId q, std::int32_t k) {
-    if (classes_->Stop(q, k)) return 0.0f;
+    if (zero_[static_cast<std::size_t>(q) * classes_->num_classes + k]) return 0.0f;
     return RoundDown(FieldValue(p, q, k));
   }
 
@@ -156,8 +161,12 @@ class LtlHeuristic {
 
   const ProductProblem* problem_ = nullptr;
   const LetterClasses* classes_ = nullptr;
-  std::vector<std::uint8_t> reachable_;  // per state, from the problem's start state
-  std::vector<std::uint8_t> is_event_;   // per class
+  // Per state, from the problem's start state; 0 for finished states (see Build), which are no
+  // source of events.
+  std::vector<std::uint8_t> reachable_;
+  // [q * classes + k]: h = 0 for nodes of state q and class k (a goal, or q is finished).
+  std::vector<std::uint8_t> zero_;
+  std::vector<std::uint8_t> is_event_;  // per class
   // [q * classes + k]: some reachable state other than q moves to q on class k, so a node
   // (x, q) of class k can be entered by a state change and needs the exact value.
   std::vector<std::uint8_t> entered_by_change_;

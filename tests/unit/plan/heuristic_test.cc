@@ -235,6 +235,35 @@ TEST(LtlHeuristic, RegionBoxesSpanEveryRowRun) {
             std::numeric_limits<double>::infinity());  // free space is no region here
 }
 
+TEST(LtlHeuristic, AFinishedStateAddsNoRegions) {
+  // F a & G !c: once a is reached every class but c stops the task, so the state after a is
+  // finished (h = 0 on all its nodes) and free space must not become a region of its events.
+  const ltl::Formula f =
+      ltl::Formula::And(ltl::Formula::Finally(ltl::Formula::Ap("a")),
+                        ltl::Formula::Globally(ltl::Formula::Not(ltl::Formula::Ap("c"))));
+  auto made = MakeAsciiProblem({"......", ".a..c.", "......"}, f, {5, 0});
+  ASSERT_NE(made, nullptr);
+  const auto& [map, lc, cls, problem] = *made;
+  auto heur = LtlHeuristic::Build(problem);
+  ASSERT_TRUE(heur.ok());
+  EXPECT_EQ(heur->num_regions(), 1);  // the a cell only
+  const GridGraph& g = *map->graph;
+  const PaddedIndex a = g.Pad({1, 1});
+  const StateId done = lc.Next(problem.start_state, cls[a]);
+  ASSERT_NE(done, problem.start_state);
+  for (map::Cell c : {map::Cell{0, 0}, map::Cell{1, 1}, map::Cell{5, 2}}) {
+    EXPECT_EQ(heur->Value(g.Pad(c), done, cls[g.Pad(c)]), 0.0f);
+  }
+  // (5,0) -> (1,1): 4 columns, 1 row.
+  EXPECT_NEAR(heur->Value(problem.start, problem.start_state, cls[problem.start]), 3 + kSqrt2,
+              1e-4);
+  auto astar = SearchProductAStar(problem, *heur);
+  auto dijkstra = SearchProductDijkstra(problem);
+  ASSERT_TRUE(astar.ok() && dijkstra.ok());
+  ASSERT_TRUE(astar->found && dijkstra->found);
+  EXPECT_DOUBLE_EQ(astar->CostCells(), dijkstra->CostCells());
+}
+
 TEST(LtlHeuristic, RejectsCellClassesOutOfRange) {
   auto f = ltl::Formula::Finally(ltl::Formula::Ap("a"));
   auto made = MakeAsciiProblem({"..a.."}, f, {0, 0});
