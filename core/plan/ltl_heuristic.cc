@@ -113,22 +113,28 @@ absl::StatusOr<LtlHeuristic> LtlHeuristic::Build(const ProductProblem& problem,
     return usable(n) && problem.cell_class[n] == k;
   };
   h.region_of_.assign(graph.padded_size(), -1);
+  // Each region's cells (the seeds of the per-state fields, region r's at
+  // region_cells_[region_start_[r], region_start_[r + 1])) and bounding box come from its flood
+  // fill; stop-only regions and the whole-class fallback are listed by ListRegionCells.
+  h.region_start_.assign(1, 0);
   std::vector<PaddedIndex> stack;
-  bool whole_classes = false;
+  bool whole_classes = false, stop_only_regions = false;
   for (std::int32_t r = 0; r < graph.height() && !whole_classes; ++r) {
     if (r % 256 == 0) {
       if (absl::Status s = cancel.Check(); !s.ok()) return s;
     }
     for (PaddedIndex p = graph.Pad({0, r}), end = p + graph.width(); p < end; ++p) {
-      if (!usable(p) || h.region_of_[p] >= 0) continue;
+      // Event cells are few (objects, doorways): the class test first skips the rest after
+      // one sequential read.
       const std::int32_t k = problem.cell_class[p];
-      if (!h.is_event_[k]) continue;
+      if (!h.is_event_[k] || !usable(p) || h.region_of_[p] >= 0) continue;
       if (!progress[k]) {
         if (class_region[k] < 0) {
           class_region[k] = static_cast<std::int32_t>(h.region_class_.size());
           h.region_class_.push_back(k);
         }
         h.region_of_[p] = class_region[k];
+        stop_only_regions = true;
         continue;
       }
       if (static_cast<std::int32_t>(h.region_class_.size()) == kMaxRegions) {
@@ -138,10 +144,13 @@ absl::StatusOr<LtlHeuristic> LtlHeuristic::Build(const ProductProblem& problem,
       const std::int32_t id = static_cast<std::int32_t>(h.region_class_.size());
       h.region_class_.push_back(k);
       h.region_of_[p] = id;
+      CellBox box;
       stack.assign(1, p);
       while (!stack.empty()) {
         const PaddedIndex x = stack.back();
         stack.pop_back();
+        h.region_cells_.push_back(x);
+        box.Add(graph.Unpad(x));
         for (std::int32_t off : offsets) {
           const PaddedIndex n = x + off;
           if (in_class(n, k) && h.region_of_[n] < 0) {
@@ -150,6 +159,8 @@ absl::StatusOr<LtlHeuristic> LtlHeuristic::Build(const ProductProblem& problem,
           }
         }
       }
+      h.region_start_.push_back(static_cast<std::uint32_t>(h.region_cells_.size()));
+      h.boxes_.push_back(box);
     }
   }
   if (whole_classes) {
@@ -166,40 +177,7 @@ absl::StatusOr<LtlHeuristic> LtlHeuristic::Build(const ProductProblem& problem,
       h.region_of_[p] = class_region[k];
     }
   }
-  // Each region's cells (the seeds of the per-state fields) and bounding box, visited as runs
-  // of one region along a row (two scans, so a hostile map of one-cell runs costs no memory
-  // beyond the cells): free space as one stop-only region is most of the map, and per-cell
-  // counter and box updates would be chains of dependent loads and stores.
-  auto for_each_run = [&](auto&& visit) {
-    for (std::int32_t row = 0; row < graph.height(); ++row) {
-      const PaddedIndex first = graph.Pad({0, row});
-      const std::int32_t* region = h.region_of_.data() + first;
-      for (std::int32_t col = 0; col < graph.width();) {
-        const std::int32_t r = region[col];
-        const std::int32_t begin = col;
-        while (col < graph.width() && region[col] == r) ++col;
-        if (r >= 0) visit(r, row, begin, col, first);
-      }
-    }
-  };
-  const std::size_t num_regions = h.region_class_.size();
-  h.region_start_.assign(num_regions + 1, 0);
-  for_each_run(
-      [&](std::int32_t r, std::int32_t, std::int32_t begin, std::int32_t end, PaddedIndex) {
-        h.region_start_[r + 1] += static_cast<std::uint32_t>(end - begin);
-      });
-  for (std::size_t r = 0; r < num_regions; ++r) h.region_start_[r + 1] += h.region_start_[r];
-  h.region_cells_.resize(h.region_start_[num_regions]);
-  h.boxes_.assign(num_regions, CellBox{});
-  std::vector<std::uint32_t> fill(h.region_start_.begin(), h.region_start_.end() - 1);
-  for_each_run([&](std::int32_t r, std::int32_t row, std::int32_t begin, std::int32_t end,
-                   PaddedIndex first) {
-    PaddedIndex* out = h.region_cells_.data() + fill[r];
-    for (std::int32_t col = begin; col < end; ++col) *out++ = first + col;
-    fill[r] += static_cast<std::uint32_t>(end - begin);
-    h.boxes_[r].Add({begin, row});
-    h.boxes_[r].Add({end - 1, row});
-  });
+  if (whole_classes || stop_only_regions) h.ListRegionCells(graph);
   if (absl::Status s = cancel.Check(); !s.ok()) return s;
   h.ComputePotentials();
   h.state_.assign(lc.num_states, kUnknown);
@@ -210,6 +188,42 @@ absl::StatusOr<LtlHeuristic> LtlHeuristic::Build(const ProductProblem& problem,
   h.seeds_.resize(lc.num_states);
   h.build_ms_ = MsSince(t0);
   return h;
+}
+
+void LtlHeuristic::ListRegionCells(const GridGraph& graph) {
+  // Visited as runs of one region along a row (two scans, so a hostile map of one-cell runs
+  // costs no memory beyond the cells): a stop-only region can be most of the map, and per-cell
+  // counter and box updates would be chains of dependent loads and stores.
+  auto for_each_run = [&](auto&& visit) {
+    for (std::int32_t row = 0; row < graph.height(); ++row) {
+      const PaddedIndex first = graph.Pad({0, row});
+      const std::int32_t* region = region_of_.data() + first;
+      for (std::int32_t col = 0; col < graph.width();) {
+        const std::int32_t r = region[col];
+        const std::int32_t begin = col;
+        while (col < graph.width() && region[col] == r) ++col;
+        if (r >= 0) visit(r, row, begin, col, first);
+      }
+    }
+  };
+  const std::size_t num_regions = region_class_.size();
+  region_start_.assign(num_regions + 1, 0);
+  for_each_run(
+      [&](std::int32_t r, std::int32_t, std::int32_t begin, std::int32_t end, PaddedIndex) {
+        region_start_[r + 1] += static_cast<std::uint32_t>(end - begin);
+      });
+  for (std::size_t r = 0; r < num_regions; ++r) region_start_[r + 1] += region_start_[r];
+  region_cells_.resize(region_start_[num_regions]);
+  boxes_.assign(num_regions, CellBox{});
+  std::vector<std::uint32_t> fill(region_start_.begin(), region_start_.end() - 1);
+  for_each_run([&](std::int32_t r, std::int32_t row, std::int32_t begin, std::int32_t end,
+                   PaddedIndex first) {
+    PaddedIndex* out = region_cells_.data() + fill[r];
+    for (std::int32_t col = begin; col < end; ++col) *out++ = first + col;
+    fill[r] += static_cast<std::uint32_t>(end - begin);
+    boxes_[r].Add({begin, row});
+    boxes_[r].Add({end - 1, row});
+  });
 }
 
 double LtlHeuristic::LabelCost(std::size_t a, std::size_t b) const {

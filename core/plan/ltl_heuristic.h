@@ -145,6 +145,8 @@ class LtlHeuristic {
   LtlHeuristic() = default;
   double LabelCost(std::size_t a, std::size_t b) const;  // c(a, b)
   void ComputePotentials();
+  // Fills region_start_, region_cells_ and boxes_ from region_of_ and region_class_.
+  void ListRegionCells(const GridGraph& graph);
   double FieldValue(PaddedIndex p, StateId q, std::int32_t k);
   // q's search to ask about cell p (state q started); `forward`: asked by the product search
   // (not to refine a seed), so a new search becomes the one its lower bounds resume.

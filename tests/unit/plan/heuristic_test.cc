@@ -264,6 +264,32 @@ TEST(LtlHeuristic, AFinishedStateAddsNoRegions) {
   EXPECT_DOUBLE_EQ(astar->CostCells(), dijkstra->CostCells());
 }
 
+TEST(LtlHeuristic, TooManyRegionsFallBackToWholeClasses) {
+  // 35 x 35 isolated a cells (more than kMaxRegions) and one b: the regions become whole
+  // classes, listed by the scan instead of the flood fill, and A* stays optimal.
+  std::vector<std::string> rows(70, std::string(70, '.'));
+  for (int r = 0; r < 70; r += 2) {
+    for (int c = 0; c < 70; c += 2) rows[r][c] = 'a';
+  }
+  rows[69][69] = 'b';
+  const ltl::Formula f = ltl::Formula::Finally(
+      ltl::Formula::And(ltl::Formula::Ap("a"), ltl::Formula::Finally(ltl::Formula::Ap("b"))));
+  auto made = MakeAsciiProblem(rows, f, {1, 1});
+  ASSERT_NE(made, nullptr);
+  const auto& [map, lc, cls, problem] = *made;
+  auto heur = LtlHeuristic::Build(problem);
+  ASSERT_TRUE(heur.ok());
+  EXPECT_EQ(heur->num_regions(), 2);
+  // g of the a class before a: the gap between the a class's box (cols and rows 0..68) and b
+  // at (69, 69), one diagonal step; per-cell regions would give (0, 0) its own 69 sqrt 2.
+  EXPECT_NEAR(heur->Potential(map->graph->Pad({0, 0}), problem.start_state), kSqrt2, 1e-9);
+  auto astar = SearchProductAStar(problem, *heur);
+  auto dijkstra = SearchProductDijkstra(problem);
+  ASSERT_TRUE(astar.ok() && dijkstra.ok());
+  ASSERT_TRUE(astar->found && dijkstra->found);
+  EXPECT_DOUBLE_EQ(astar->CostCells(), dijkstra->CostCells());
+}
+
 TEST(LtlHeuristic, RejectsCellClassesOutOfRange) {
   auto f = ltl::Formula::Finally(ltl::Formula::Ap("a"));
   auto made = MakeAsciiProblem({"..a.."}, f, {0, 0});
