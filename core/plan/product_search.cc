@@ -1,6 +1,7 @@
 #include "core/plan/product_search.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <limits>
 #include <memory>
@@ -35,22 +36,23 @@ class NodeTable {
     return page[p & kPageMask];
   }
 
-  // Cells closed in at least one state.
+  // Cells closed in at least one state: per page, the states' closed flags OR-ed together
+  // (straight loops over each state's page, no per-cell walk across the states).
   std::int64_t DistinctClosedCells() const {
     std::int64_t count = 0;
     const std::size_t num_pages = pages_.empty() ? 0 : pages_[0].size();
+    std::array<std::uint8_t, kPageMask + 1> closed;
     for (std::size_t i = 0; i < num_pages; ++i) {
-      const bool any = std::any_of(pages_.begin(), pages_.end(),
-                                   [i](const auto& state_pages) { return !!state_pages[i]; });
-      if (!any) continue;
-      for (std::uint32_t off = 0; off <= kPageMask; ++off) {
-        for (const auto& state_pages : pages_) {
-          if (state_pages[i] && state_pages[i][off].closed) {
-            ++count;
-            break;
-          }
-        }
+      bool any = false;
+      for (const auto& state_pages : pages_) {
+        const NodeRecord* page = state_pages[i].get();
+        if (page == nullptr) continue;
+        if (!any) closed.fill(0);
+        any = true;
+        for (std::uint32_t off = 0; off <= kPageMask; ++off) closed[off] |= page[off].closed;
       }
+      if (!any) continue;
+      for (std::uint8_t c : closed) count += c;
     }
     return count;
   }
