@@ -60,7 +60,7 @@ absl::StatusOr<LtlHeuristic> LtlHeuristic::Build(const ProductProblem& problem,
   }
   // A state all of whose nodes are goals has h = 0 everywhere: stopping is accepted on every
   // class the search can enter it with (from any reachable state, or as the start). Its events
-  // would only add useless regions, often the whole free space (once F(...) of F(...) & G !e
+  // would only add useless regions, often the whole free space (once the F part of F(...) & G !e
   // is done, every class but e is a stop event), so it is skipped as a source. Seeds that lead
   // into it are 0: the classes entering it stop there, and g is 0 on those regions.
   std::vector<std::uint8_t> finished(lc.num_states, 0);
