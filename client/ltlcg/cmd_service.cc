@@ -142,9 +142,10 @@ std::string SessionLine(const pb::Session& s) {
   if (s.has_map()) {
     const pb::MapInfo& m = s.map();
     absl::StrAppend(&line, "  map ", m.width(), "x", m.height(), "@", m.resolution(), "m v",
-                    m.version(), " (", m.source(), ", ", m.num_safe_cells(), " safe cells in ",
-                    m.num_safe_components(), " components, largest ", m.largest_component_cells(),
-                    "; ", absl::StrJoin(m.propositions(), ","), ")");
+                    m.version(), " (", m.source(), ", margin ", m.safety_margin_m(), "m, ",
+                    m.num_safe_cells(), " safe cells in ", m.num_safe_components(),
+                    " components, largest ", m.largest_component_cells(), "; ",
+                    absl::StrJoin(m.propositions(), ","), ")");
   } else {
     absl::StrAppend(&line, "  no map");
   }
@@ -330,10 +331,10 @@ int RunMapUpload(const std::vector<std::string>& argv) {
     const pb::MapInfo& m = resp.map();
     std::cout << "uploaded " << path << " to " << *session << ": " << m.width() << "x" << m.height()
               << " cells @ " << m.resolution() << " m, " << m.num_labels() << " labels, "
-              << m.num_safe_cells() << " safe cells in " << m.num_safe_components()
-              << " components (largest " << m.largest_component_cells() << "), version "
-              << m.version() << ", propositions " << absl::StrJoin(m.propositions(), ",") << " ("
-              << resp.prepare_ms() << " ms)\n";
+              << m.num_safe_cells() << " safe cells (margin " << m.safety_margin_m() << " m) in "
+              << m.num_safe_components() << " components (largest " << m.largest_component_cells()
+              << "), version " << m.version() << ", propositions "
+              << absl::StrJoin(m.propositions(), ",") << " (" << resp.prepare_ms() << " ms)\n";
   }
   return kExitOk;
 }

@@ -25,6 +25,7 @@ void FillMapInfo(const SessionMap& map, pb::MapInfo* out) {
   for (const auto& p : map.prepared->labels.propositions) out->add_propositions(p);
   out->set_num_labels(static_cast<std::int32_t>(map.prepared->labels.label_sets.size()));
   out->set_num_safe_cells(map.num_safe);
+  out->set_safety_margin_m(map.prepared->safety_margin);
   if (const auto& components = map.prepared->components) {
     out->set_num_safe_components(components->num_components());
     out->set_largest_component_cells(components->largest_component_cells);

@@ -113,6 +113,32 @@ TEST_F(ServerRpcs, UploadMapValidatesAndReportsTheMap) {
             grpc::StatusCode::RESOURCE_EXHAUSTED);
 }
 
+TEST_F(ServerRpcs, MapInfoReportsTheMarginItsMapWasPreparedWith) {
+  // The session's margin is 0; an upload that gives 1 m is inflated by 1 m (one cell here: the
+  // 18 x 8 room keeps 16 x 6 safe cells), and MapInfo says so, beside the session's own 0.
+  const std::string id = NewRoomSession(stub(), RoomMap());
+  pb::UploadMapRequest up;
+  up.set_session_id(id);
+  up.set_grid_json(RoomMap());
+  up.set_safety_margin_m(1.0);
+  pb::UploadMapResponse resp;
+  grpc::Status st = stub().UploadMap(Ctx().get(), up, &resp);
+  ASSERT_TRUE(st.ok()) << st.error_message();
+  EXPECT_DOUBLE_EQ(resp.map().safety_margin_m(), 1.0);
+  EXPECT_EQ(resp.map().num_safe_cells(), 16 * 6);
+  pb::GetSessionRequest get;
+  get.set_session_id(id);
+  pb::Session s;
+  ASSERT_TRUE(stub().GetSession(Ctx().get(), get, &s).ok());
+  EXPECT_DOUBLE_EQ(s.safety_margin_m(), 0.0);
+  EXPECT_DOUBLE_EQ(s.map().safety_margin_m(), 1.0);
+  // Without an override the session's margin applies again.
+  up.set_safety_margin_m(0);
+  ASSERT_TRUE(stub().UploadMap(Ctx().get(), up, &resp).ok());
+  EXPECT_DOUBLE_EQ(resp.map().safety_margin_m(), 0.0);
+  EXPECT_EQ(resp.map().num_safe_cells(), 18 * 8);
+}
+
 TEST_F(ServerRpcs, UploadMapStreamConcatenatesChunks) {
   pb::Session s;
   ASSERT_TRUE(stub().CreateSession(Ctx().get(), {}, &s).ok());
