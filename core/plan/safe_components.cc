@@ -66,9 +66,11 @@ SafeComponents ComputeSafeComponents(const GridGraph& graph,
     dense[i] = dense[root];
   }
   // (component, label) pairs; runs of equal pairs, the common case, are recorded once. The
-  // components' sizes are counted per run of safe cells along a row (one component each).
+  // components' sizes are counted per run of safe cells along a row (one component each), in
+  // 4 bytes per component (fewer than 2^32 cells): a hostile checkerboard has one component
+  // per two cells.
   std::vector<std::uint64_t> pairs;
-  std::vector<std::int64_t> cells(static_cast<std::size_t>(num_components), 0);
+  std::vector<std::uint32_t> cells(static_cast<std::size_t>(num_components), 0);
   std::uint64_t previous = ~std::uint64_t{0};
   for (std::int32_t r = 0; r < graph.height(); ++r) {
     const PaddedIndex row = graph.Pad({0, r});
@@ -89,8 +91,9 @@ SafeComponents ComputeSafeComponents(const GridGraph& graph,
     if (graph.width() > run_begin)
       cells[comp[row + graph.width() - 1]] += graph.width() - run_begin;
   }
-  for (std::int64_t n : cells)
-    out.largest_component_cells = std::max(out.largest_component_cells, n);
+  for (std::uint32_t n : cells) {
+    out.largest_component_cells = std::max<std::int64_t>(out.largest_component_cells, n);
+  }
   std::sort(pairs.begin(), pairs.end());
   pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
   // Sorted by component, then label: one pass fills the flat table.
