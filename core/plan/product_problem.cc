@@ -23,17 +23,9 @@ absl::Status ValidateProblem(const ProductProblem& p) {
       return absl::InvalidArgumentError(absl::StrCat("automaton transition to unknown state ", q));
     }
   }
-  // Runs on every plan over every cell (twice: heuristic and search): a branch-free scan the
-  // compiler vectorises, and only on failure a second one to name the bad class.
-  bool any_out_of_range = false;
   for (std::int32_t k : p.cell_class) {
-    any_out_of_range |= static_cast<std::uint32_t>(k) >= static_cast<std::uint32_t>(lc.num_classes);
-  }
-  if (any_out_of_range) {
-    for (std::int32_t k : p.cell_class) {
-      if (k < 0 || k >= lc.num_classes) {
-        return absl::InvalidArgumentError(absl::StrCat("cell class ", k, " out of range"));
-      }
+    if (k < 0 || k >= lc.num_classes) {
+      return absl::InvalidArgumentError(absl::StrCat("cell class ", k, " out of range"));
     }
   }
   if (p.start >= p.graph->padded_size() || !p.graph->InBounds(p.graph->Unpad(p.start))) {
