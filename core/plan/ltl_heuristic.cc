@@ -321,9 +321,7 @@ CostToGoField::Refined LtlHeuristic::RefinedSeed(StateId q, PaddedIndex y, doubl
   // running further up the stack (a cycle in the automaton) keeps g.
   const std::int32_t k = problem_->cell_class[y];
   const StateId q2 = classes_->Next(q, k);
-  if (zero_[static_cast<std::size_t>(q2) * classes_->num_classes + k] || busy_[q2]) {
-    return {-kInf, true};
-  }
+  if (Zero(q2, k) || busy_[q2]) return {-kInf, true};
   if (!Live(q2)) return {kInf, true};
   busy_[q2] = 1;
   CostToGoField& field = FieldAt(q2, y, /*forward=*/false);

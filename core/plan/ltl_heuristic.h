@@ -111,7 +111,7 @@ class LtlHeuristic {
 
   // h(p, q) for a node whose cell p has class k; +inf if no accepting path can exist.
   float Value(PaddedIndex p, StateId q, std::int32_t k) {
-    if (zero_[static_cast<std::size_t>(q) * classes_->num_classes + k]) return 0.0f;
+    if (Zero(q, k)) return 0.0f;
     return RoundDown(FieldValue(p, q, k));
   }
 
@@ -168,6 +168,9 @@ class LtlHeuristic {
   std::vector<std::uint8_t> reachable_;
   // [q * classes + k]: h = 0 for nodes of state q and class k (a goal, or q is finished).
   std::vector<std::uint8_t> zero_;
+  bool Zero(StateId q, std::int32_t k) const {
+    return zero_[static_cast<std::size_t>(q) * classes_->num_classes + k] != 0;
+  }
   std::vector<std::uint8_t> is_event_;  // per class
   // [q * classes + k]: some reachable state other than q moves to q on class k, so a node
   // (x, q) of class k can be entered by a state change and needs the exact value.
