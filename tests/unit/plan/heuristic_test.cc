@@ -176,6 +176,15 @@ std::unique_ptr<AsciiProblem> MakeAsciiProblem(const std::vector<std::string>& r
   return out;
 }
 
+// A* with `heur` finds a path, at product Dijkstra's cost.
+void ExpectOptimal(const ProductProblem& problem, LtlHeuristic& heur) {
+  auto astar = SearchProductAStar(problem, heur);
+  auto dijkstra = SearchProductDijkstra(problem);
+  ASSERT_TRUE(astar.ok() && dijkstra.ok());
+  ASSERT_TRUE(astar->found && dijkstra->found);
+  EXPECT_DOUBLE_EQ(astar->CostCells(), dijkstra->CostCells());
+}
+
 TEST(LtlHeuristic, SequenceBoundChainsLabelDistances) {
   // a at 0, b at 6, c at 12 on one row; from the start at 3, F(a & F(b & F c)) costs
   // 3 + 6 + 6 = 15, and the label-graph bound sees all of it.
@@ -257,11 +266,7 @@ TEST(LtlHeuristic, AFinishedStateAddsNoRegions) {
   // (5,0) -> (1,1): 4 columns, 1 row.
   EXPECT_NEAR(heur->Value(problem.start, problem.start_state, cls[problem.start]), 3 + kSqrt2,
               1e-4);
-  auto astar = SearchProductAStar(problem, *heur);
-  auto dijkstra = SearchProductDijkstra(problem);
-  ASSERT_TRUE(astar.ok() && dijkstra.ok());
-  ASSERT_TRUE(astar->found && dijkstra->found);
-  EXPECT_DOUBLE_EQ(astar->CostCells(), dijkstra->CostCells());
+  ExpectOptimal(problem, *heur);
 }
 
 TEST(LtlHeuristic, TooManyRegionsFallBackToWholeClasses) {
@@ -283,11 +288,7 @@ TEST(LtlHeuristic, TooManyRegionsFallBackToWholeClasses) {
   // g of the a class before a: the gap between the a class's box (cols and rows 0..68) and b
   // at (69, 69), one diagonal step; per-cell regions would give (0, 0) its own 69 sqrt 2.
   EXPECT_NEAR(heur->Potential(map->graph->Pad({0, 0}), problem.start_state), kSqrt2, 1e-9);
-  auto astar = SearchProductAStar(problem, *heur);
-  auto dijkstra = SearchProductDijkstra(problem);
-  ASSERT_TRUE(astar.ok() && dijkstra.ok());
-  ASSERT_TRUE(astar->found && dijkstra->found);
-  EXPECT_DOUBLE_EQ(astar->CostCells(), dijkstra->CostCells());
+  ExpectOptimal(problem, *heur);
 }
 
 TEST(LtlHeuristic, RejectsCellClassesOutOfRange) {
