@@ -136,15 +136,20 @@ std::optional<pb::TranslateMode> ParseMode(const std::string& text) {
   return std::nullopt;
 }
 
+// The map's safe cells as the session and upload lines show them.
+std::string SafeCellsSummary(const pb::MapInfo& m) {
+  return absl::StrCat(m.num_safe_cells(), " safe cells (margin ", m.safety_margin_m(), " m) in ",
+                      m.num_safe_components(), " components (largest ", m.largest_component_cells(),
+                      ")");
+}
+
 std::string SessionLine(const pb::Session& s) {
   std::string line =
       absl::StrCat(s.session_id(), "  name=\"", s.name(), "\"  margin=", s.safety_margin_m(), "m");
   if (s.has_map()) {
     const pb::MapInfo& m = s.map();
     absl::StrAppend(&line, "  map ", m.width(), "x", m.height(), "@", m.resolution(), "m v",
-                    m.version(), " (", m.source(), ", margin ", m.safety_margin_m(), "m, ",
-                    m.num_safe_cells(), " safe cells in ", m.num_safe_components(),
-                    " components, largest ", m.largest_component_cells(), "; ",
+                    m.version(), " (", m.source(), ", ", SafeCellsSummary(m), "; ",
                     absl::StrJoin(m.propositions(), ","), ")");
   } else {
     absl::StrAppend(&line, "  no map");
@@ -331,9 +336,7 @@ int RunMapUpload(const std::vector<std::string>& argv) {
     const pb::MapInfo& m = resp.map();
     std::cout << "uploaded " << path << " to " << *session << ": " << m.width() << "x" << m.height()
               << " cells @ " << m.resolution() << " m, " << m.num_labels() << " labels, "
-              << m.num_safe_cells() << " safe cells (margin " << m.safety_margin_m() << " m) in "
-              << m.num_safe_components() << " components (largest " << m.largest_component_cells()
-              << "), version " << m.version() << ", propositions "
+              << SafeCellsSummary(m) << ", version " << m.version() << ", propositions "
               << absl::StrJoin(m.propositions(), ",") << " (" << resp.prepare_ms() << " ms)\n";
   }
   return kExitOk;
