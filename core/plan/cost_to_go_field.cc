@@ -8,17 +8,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Min-heap order on key alone. Breaking ties towards the larger value (nearer the target)
-// changed the expansions by under 1 % on the ../shared/bench maps and by at most 4 % on the
-// generated ones, but its second, unpredictable comparison in every sift-down step cost 35 to
-// 40 % of the search time (`ltlcg bench plan`, session 8).
-struct EntryAfter {
-  template <typename E>
-  bool operator()(const E& a, const E& b) const {
-    return a.key > b.key;
-  }
-};
-
 }  // namespace
 
 CostToGoField::CostToGoField(const GridGraph& graph, Connectivity connectivity,
@@ -37,12 +26,10 @@ CostToGoField::CostToGoField(const GridGraph& graph, Connectivity connectivity,
     target_col_ = t.col;
     target_row_ = t.row;
   }
-  open_.reserve(seeds.size());
+  open_.Reserve(seeds.size());
   for (const Seed& s : seeds) {
-    if (std::isfinite(s.value))
-      open_.push_back({s.value + TargetDistance(s.cell), s.value, s.cell});
+    if (std::isfinite(s.value)) open_.Push(s.value + TargetDistance(s.cell), {s.value, s.cell});
   }
-  std::make_heap(open_.begin(), open_.end(), EntryAfter{});
 }
 
 std::unique_ptr<CostToGoField> CostToGoField::SteeredAt(PaddedIndex target) const {
@@ -53,18 +40,17 @@ std::unique_ptr<CostToGoField> CostToGoField::SteeredAt(PaddedIndex target) cons
     copy->pages_[i] = std::make_unique<Page>(*pages_[i]);
     ++copy->pages_allocated_;
   }
-  copy->open_.reserve(open_.size());
-  for (const Entry& e : open_) {
+  copy->open_.Reserve(open_.size());
+  open_.ForEach([&](double /*key*/, const Entry& e) {
     // Stale entries (Resume would skip them) are left behind. A seed's page may not exist
     // yet: the constructor queues seeds without touching their cells.
     if (const Page* page = pages_[e.cell >> kPageBits].get()) {
       const std::uint32_t off = e.cell & kPageMask;
-      if (page->closed[off] == kClosed) continue;
-      if (class_kind_[cell_class_[e.cell]] == Kind::kPass && e.value > page->f[off]) continue;
+      if (page->closed[off] == kClosed) return;
+      if (class_kind_[cell_class_[e.cell]] == Kind::kPass && e.value > page->f[off]) return;
     }
-    copy->open_.push_back({e.value + copy->TargetDistance(e.cell), e.value, e.cell});
-  }
-  std::make_heap(copy->open_.begin(), copy->open_.end(), EntryAfter{});
+    copy->open_.Push(e.value + copy->TargetDistance(e.cell), e);
+  });
   return copy;
 }
 
@@ -84,20 +70,17 @@ double CostToGoField::TargetDistance(PaddedIndex p) const {
 }
 
 void CostToGoField::Push(PaddedIndex p, double value) {
-  open_.push_back({value + TargetDistance(p), value, p});
-  std::push_heap(open_.begin(), open_.end(), EntryAfter{});
+  open_.Push(value + TargetDistance(p), {value, p});
 }
 
 void CostToGoField::Resume(PaddedIndex query, std::int64_t budget, double need) {
   const double query_h = TargetDistance(query);
-  const EntryAfter after;
   const std::int64_t stop_at = budget < 0 ? -1 : expanded_ + budget;
   while (!open_.empty() && expanded_ != stop_at) {
     // F(query) can no longer improve, or its bound is as high as asked.
-    if (open_.front().key >= std::min(F(query), need) + query_h) return;
-    std::pop_heap(open_.begin(), open_.end(), after);
-    const Entry e = open_.back();
-    open_.pop_back();
+    if (open_.TopKey() >= std::min(F(query), need) + query_h) return;
+    const Entry e = open_.Top();
+    open_.Pop();
     Page& page = PageOf(e.cell);
     const std::uint32_t off = e.cell & kPageMask;
     // Entries of pass-through cells carry F, superseded when F improved since; terminal
@@ -108,7 +91,7 @@ void CostToGoField::Resume(PaddedIndex query, std::int64_t budget, double need) 
     if (kind == Kind::kTerminal && refiner_ && page.closed[off] == kOpen) {
       // Worth refining only up to where the seed would be behind the next entry or past what
       // this question needs (plus a step, so a seed is not asked again for every expansion).
-      const double next = open_.empty() ? kInf : open_.front().key;
+      const double next = open_.empty() ? kInf : open_.TopKey();
       const double enough = std::min(next, std::min(F(query), need) + query_h);
       const double seed_need = enough - TargetDistance(e.cell) + kRefineStep;
       const Refined refined = refiner_(e.cell, seed_need);  // may resume other states' fields

@@ -35,8 +35,10 @@
 // (the refined values are), and the frontier bounds stay valid and growing, since a seed's key
 // only rises before the seed is expanded.
 //
-// Complexity: O(S + E log E) for S seeds and E cells expanded (at most the reachable cells,
-// one full Dijkstra flood), plus the refiner's cost, once per seed expanded; memory: 9 bytes
+// Complexity: O(S + E) queue operations for S seeds and E cells expanded (at most the
+// reachable cells, one full Dijkstra flood), each O(1) amortised plus its moves between the
+// radix heap's buckets (radix_heap.h: at most 64, two or three in practice), plus the
+// refiner's cost, once per seed expanded; memory: 9 bytes
 // per cell in pages of 1024 cells allocated on first touch, so proportional to what the
 // questions explored.
 #pragma once
@@ -49,6 +51,7 @@
 #include <vector>
 
 #include "core/plan/grid_graph.h"
+#include "core/plan/radix_heap.h"
 
 namespace ltlcg::plan {
 
@@ -88,7 +91,7 @@ class CostToGoField {
   double Exact(PaddedIndex p) {
     if (!graph_->Safe(p)) return std::numeric_limits<double>::infinity();
     double& f = F(p);
-    if (!open_.empty() && open_.front().key < f + TargetDistance(p)) Resume(p, -1);
+    if (!open_.empty() && open_.TopKey() < f + TargetDistance(p)) Resume(p, -1);
     return f;
   }
 
@@ -104,7 +107,7 @@ class CostToGoField {
     if (!graph_->Safe(p)) return std::numeric_limits<double>::infinity();
     const double h = TargetDistance(p);
     double& f = F(p);
-    if (open_.empty() || open_.front().key >= f + h) return f;
+    if (open_.empty() || open_.TopKey() >= f + h) return f;
     Resume(p, budget);
     return FrontierBound(p, h);
   }
@@ -115,7 +118,7 @@ class CostToGoField {
     if (!graph_->Safe(p)) return std::numeric_limits<double>::infinity();
     const double h = TargetDistance(p);
     double& f = F(p);
-    if (open_.empty() || open_.front().key >= std::min(f, need) + h) return FrontierBound(p, h);
+    if (open_.empty() || open_.TopKey() >= std::min(f, need) + h) return FrontierBound(p, h);
     Resume(p, -1, need);
     return FrontierBound(p, h);
   }
@@ -130,7 +133,7 @@ class CostToGoField {
 
   // F(p) can no longer change (Exact(p) would return at once).
   bool Settled(PaddedIndex p) {
-    return open_.empty() || open_.front().key >= F(p) + TargetDistance(p);
+    return open_.empty() || open_.TopKey() >= F(p) + TargetDistance(p);
   }
   // Octile (4-connected: Manhattan) distance from p to the target cell; 0 unsteered.
   double TargetDistance(PaddedIndex p) const;
@@ -152,8 +155,9 @@ class CostToGoField {
     double f[1u << kPageBits];
     std::uint8_t closed[1u << kPageBits];
   };
+  // A queued cell with the value it was pushed with; its key is value + TargetDistance(cell).
   struct Entry {
-    double key, value;
+    double value;
     PaddedIndex cell;
   };
 
@@ -172,7 +176,7 @@ class CostToGoField {
   double FrontierBound(PaddedIndex p, double target_distance) {
     const double f = F(p);
     if (open_.empty()) return f;
-    return std::max(0.0, std::min(f, open_.front().key - target_distance));
+    return std::max(0.0, std::min(f, open_.TopKey() - target_distance));
   }
 
   const GridGraph* graph_;
@@ -183,7 +187,7 @@ class CostToGoField {
   std::int32_t target_col_ = 0, target_row_ = 0;
   bool steered_ = true;
   std::vector<std::unique_ptr<Page>> pages_;
-  std::vector<Entry> open_;  // binary min-heap on key
+  RadixHeap<Entry> open_;
   std::int64_t expanded_ = 0, pages_allocated_ = 0;
 };
 

@@ -1,0 +1,125 @@
+// A monotone priority queue over non-negative double keys (Ahuja, Mehlhorn, Orlin and Tarjan's
+// radix heap, on the keys' IEEE-754 bit patterns, which order non-negative doubles like the
+// doubles themselves): the queue of the reverse searches (cost_to_go_field.h), whose keys
+// never drop below the last one taken out, as in every Dijkstra or A* with a consistent
+// heuristic.
+//
+// An entry lives in the bucket of the highest bit in which its key differs from the last key
+// taken out (bucket 0: equal to it). Taking out the minimum first empties the lowest non-empty
+// bucket into lower ones around its smallest key, so each entry moves down at most 64 times and
+// in practice two or three; there is no sift-down with its unpredictable comparisons, which was
+// 40 to 50 % of the reverse searches' time with a binary heap (BENCHMARKS.md, session 10).
+// Each bucket's smallest key is kept as entries arrive, so the smallest key can be read without
+// moving anything: a caller may look at it and still push a key between the last one taken
+// out and it (the reverse search's re-queued seeds do).
+//
+// Keys below the last one taken out (a consistent heuristic's rounding, one unit in the last
+// place) are raised to it, so the order is exact up to such rounding. Among equal keys the
+// last pushed comes out first.
+//
+// Complexity: Push and TopKey O(1); Top and Pop O(1) amortised over the entries' moves between
+// buckets; memory: the entries plus 65 vectors.
+#pragma once
+
+#include <array>
+#include <bit>
+#include <cassert>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace ltlcg::plan {
+
+template <typename Item>
+class RadixHeap {
+ public:
+  bool empty() const { return size_ == 0; }
+  std::size_t size() const { return size_; }
+
+  void Push(double key, const Item& item) {
+    assert(key >= 0);
+    std::uint64_t bits = std::bit_cast<std::uint64_t>(key);
+    if (bits < last_) bits = last_;
+    Place({bits, item});
+    ++size_;
+  }
+
+  // The smallest key; the queue must not be empty.
+  double TopKey() const {
+    assert(size_ > 0);
+    if (!buckets_[0].empty()) return std::bit_cast<double>(last_);
+    return std::bit_cast<double>(smallest_[LowestNonEmpty()]);
+  }
+  // An entry with the smallest key; the queue must not be empty.
+  const Item& Top() {
+    Refill();
+    return buckets_[0].back().item;
+  }
+  void Pop() {
+    Refill();
+    buckets_[0].pop_back();
+    --size_;
+  }
+
+  // Calls f(key, item) on every entry, in no particular order.
+  template <typename F>
+  void ForEach(F&& f) const {
+    for (const auto& bucket : buckets_) {
+      for (const Entry& e : bucket) f(std::bit_cast<double>(e.bits), e.item);
+    }
+  }
+
+  void Reserve(std::size_t n) { buckets_[0].reserve(n); }
+
+ private:
+  static constexpr std::uint64_t kNone = std::numeric_limits<std::uint64_t>::max();
+  struct Entry {
+    std::uint64_t bits;
+    Item item;
+  };
+
+  // Flattened: left to itself, -O2 calls vector::push_back out of line here, which was 14 % of
+  // a plan on big (perf).
+  [[gnu::flatten]] void Place(const Entry& e) {
+    if (e.bits == last_) {
+      buckets_[0].push_back(e);
+      return;
+    }
+    const int b = 64 - std::countl_zero(e.bits ^ last_);
+    buckets_[b].push_back(e);
+    if (e.bits < smallest_[b]) smallest_[b] = e.bits;
+    non_empty_ |= std::uint64_t{1} << (b - 1);
+  }
+  // The lowest non-empty bucket above 0; some bucket above 0 must hold an entry.
+  int LowestNonEmpty() const { return 1 + std::countr_zero(non_empty_); }
+
+  // Makes bucket 0 hold the smallest entries: empties the lowest non-empty bucket into lower
+  // ones around its smallest key. Every key in bucket i > 0 agrees with last_ above bit i - 1
+  // and has bit i - 1 set, as has the new, larger last_, so each lands in a bucket below i;
+  // the buckets above i keep their entries, whose highest differing bit stays the same.
+  void Refill() {
+    assert(size_ > 0);
+    if (!buckets_[0].empty()) return;
+    const int i = LowestNonEmpty();
+    std::vector<Entry>& from = buckets_[i];
+    last_ = smallest_[i];
+    smallest_[i] = kNone;
+    non_empty_ &= ~(std::uint64_t{1} << (i - 1));
+    for (const Entry& e : from) Place(e);
+    from.clear();
+  }
+
+  std::array<std::vector<Entry>, 65> buckets_;
+  std::array<std::uint64_t, 65> smallest_ = FilledWithNone();  // per bucket above 0
+  std::uint64_t non_empty_ = 0;  // bit b - 1: bucket b > 0 holds an entry
+  std::uint64_t last_ = 0;
+  std::size_t size_ = 0;
+
+  static constexpr std::array<std::uint64_t, 65> FilledWithNone() {
+    std::array<std::uint64_t, 65> a{};
+    a.fill(kNone);
+    return a;
+  }
+};
+
+}  // namespace ltlcg::plan

@@ -1,0 +1,107 @@
+// The radix heap of radix_heap.h against a sorted reference: the same keys come out in the
+// same order under monotone random pushes and pops, TopKey reads the next key without moving
+// the heap on, keys below the last one taken out are raised to it, and ForEach sees every
+// queued entry once.
+#include "core/plan/radix_heap.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <random>
+#include <vector>
+
+#include "gtest/gtest.h"
+
+namespace ltlcg::plan {
+namespace {
+
+TEST(RadixHeapTest, PopsInKeyOrderUnderMonotonePushes) {
+  std::mt19937 rng(7);
+  for (int round = 0; round < 200; ++round) {
+    RadixHeap<int> heap;
+    std::multimap<double, int> reference;
+    double last = 0;
+    int next_id = 0;
+    // Keys on a grid of orthogonal and diagonal steps, as the searches make them, so ties and
+    // keys that share most of their bits are common.
+    std::uniform_int_distribution<int> steps(0, 6);
+    std::uniform_int_distribution<int> action(0, 2);
+    for (int op = 0; op < 2000; ++op) {
+      if (reference.empty() || action(rng) != 0) {
+        const double key = last + steps(rng) + std::sqrt(2.0) * steps(rng);
+        heap.Push(key, next_id);
+        reference.emplace(key, next_id);
+        ++next_id;
+      } else {
+        ASSERT_FALSE(heap.empty());
+        const double smallest = reference.begin()->first;
+        ASSERT_EQ(heap.TopKey(), smallest);
+        const int id = heap.Top();
+        // Any entry with the smallest key may come out; it must be one of them.
+        auto [lo, hi] = reference.equal_range(smallest);
+        auto it = std::find_if(lo, hi, [&](const auto& kv) { return kv.second == id; });
+        ASSERT_NE(it, hi) << "popped an entry whose key is not the smallest";
+        reference.erase(it);
+        heap.Pop();
+        last = smallest;
+      }
+      ASSERT_EQ(heap.size(), reference.size());
+    }
+  }
+}
+
+TEST(RadixHeapTest, RaisesKeysBelowTheLastTakenOut) {
+  RadixHeap<int> heap;
+  heap.Push(5.0, 1);
+  heap.Push(9.0, 2);
+  EXPECT_EQ(heap.TopKey(), 5.0);
+  heap.Pop();
+  // One unit in the last place below 5, as a consistent heuristic's rounding can give.
+  heap.Push(std::nextafter(5.0, 0.0), 3);
+  EXPECT_EQ(heap.TopKey(), 5.0);
+  EXPECT_EQ(heap.Top(), 3);
+  heap.Pop();
+  EXPECT_EQ(heap.TopKey(), 9.0);
+  EXPECT_EQ(heap.Top(), 2);
+  heap.Pop();
+  EXPECT_TRUE(heap.empty());
+}
+
+// The reverse search's seed refinement: take an entry out, look at the next key, push the entry
+// back with a key between the two; it must come out before the next.
+TEST(RadixHeapTest, AKeyBetweenTheLastTakenOutAndTheNextBoundKeepsItsPlace) {
+  RadixHeap<int> heap;
+  heap.Push(10.0, 1);
+  heap.Push(10.75, 2);
+  heap.Push(40.0, 3);
+  EXPECT_EQ(heap.Top(), 1);
+  heap.Pop();
+  EXPECT_EQ(heap.TopKey(), 10.75);
+  heap.Push(10.5, 4);
+  EXPECT_EQ(heap.TopKey(), 10.5);
+  EXPECT_EQ(heap.Top(), 4);
+  heap.Pop();
+  EXPECT_EQ(heap.TopKey(), 10.75);
+  heap.Pop();
+  EXPECT_EQ(heap.TopKey(), 40.0);
+  heap.Pop();
+  EXPECT_TRUE(heap.empty());
+}
+
+TEST(RadixHeapTest, ForEachSeesEveryQueuedEntry) {
+  RadixHeap<int> heap;
+  std::vector<double> keys = {0.0, 1.0, 1.5, 1e6, 3.25, 0.5};
+  for (int i = 0; i < static_cast<int>(keys.size()); ++i) heap.Push(keys[i], i);
+  heap.Pop();  // key 0
+  heap.Pop();  // key 0.5, after a refill spread the rest over other buckets
+  std::vector<int> seen;
+  heap.ForEach([&](double key, int id) {
+    EXPECT_EQ(key, keys[id]);
+    seen.push_back(id);
+  });
+  std::sort(seen.begin(), seen.end());
+  EXPECT_EQ(seen, (std::vector<int>{1, 2, 3, 4}));
+}
+
+}  // namespace
+}  // namespace ltlcg::plan
