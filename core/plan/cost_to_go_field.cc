@@ -26,10 +26,12 @@ CostToGoField::CostToGoField(const GridGraph& graph, Connectivity connectivity,
     target_col_ = t.col;
     target_row_ = t.row;
   }
-  open_.Reserve(seeds.size());
+  seeds_.reserve(seeds.size());
   for (const Seed& s : seeds) {
-    if (std::isfinite(s.value)) open_.Push(s.value + TargetDistance(s.cell), {s.value, s.cell});
+    if (std::isfinite(s.value)) seeds_.push_back(s);
   }
+  open_.Reserve(seeds_.size());
+  for (std::uint32_t i = 0; i < seeds_.size(); ++i) PushSeed(i);
 }
 
 std::unique_ptr<CostToGoField> CostToGoField::SteeredAt(PaddedIndex target) const {
@@ -40,16 +42,21 @@ std::unique_ptr<CostToGoField> CostToGoField::SteeredAt(PaddedIndex target) cons
     copy->pages_[i] = std::make_unique<Page>(*pages_[i]);
     ++copy->pages_allocated_;
   }
+  copy->seeds_ = seeds_;
   copy->open_.Reserve(open_.size());
-  open_.ForEach([&](double /*key*/, const Entry& e) {
-    // Stale entries (Resume would skip them) are left behind. A seed's page may not exist
-    // yet: the constructor queues seeds without touching their cells.
-    if (const Page* page = pages_[e.cell >> kPageBits].get()) {
-      const std::uint32_t off = e.cell & kPageMask;
-      if (page->closed[off] == kClosed) return;
-      if (class_kind_[cell_class_[e.cell]] == Kind::kPass && e.value > page->f[off]) return;
+  open_.ForEach([&](double /*key*/, QueueItem item) {
+    // Entries of closed cells (Resume would skip them) are left behind. A seed's page may not
+    // exist yet: the constructor queues seeds without touching their cells.
+    if (item & kSeedTag) {
+      const PaddedIndex cell = seeds_[item & ~kSeedTag].cell;
+      const Page* page = pages_[cell >> kPageBits].get();
+      if (page == nullptr || page->closed[cell & kPageMask] != kClosed)
+        copy->PushSeed(item & ~kSeedTag);
+      return;
     }
-    copy->open_.Push(e.value + copy->TargetDistance(e.cell), e);
+    const Page& page = *pages_[item >> kPageBits];
+    const std::uint32_t off = item & kPageMask;
+    if (page.closed[off] != kClosed) copy->PushCell(item, page.f[off]);
   });
   return copy;
 }
@@ -69,47 +76,48 @@ double CostToGoField::TargetDistance(PaddedIndex p) const {
   return FreeGridDistance(dx, dy, connectivity_);
 }
 
-void CostToGoField::Push(PaddedIndex p, double value) {
-  open_.Push(value + TargetDistance(p), {value, p});
-}
-
 void CostToGoField::Resume(PaddedIndex query, std::int64_t budget, double need) {
   const double query_h = TargetDistance(query);
   const std::int64_t stop_at = budget < 0 ? -1 : expanded_ + budget;
   while (!open_.empty() && expanded_ != stop_at) {
     // F(query) can no longer improve, or its bound is as high as asked.
     if (open_.TopKey() >= std::min(F(query), need) + query_h) return;
-    const Entry e = open_.Top();
+    const QueueItem item = open_.Top();
     open_.Pop();
-    Page& page = PageOf(e.cell);
-    const std::uint32_t off = e.cell & kPageMask;
-    // Entries of pass-through cells carry F, superseded when F improved since; terminal
-    // entries carry the seed, pushed once and again each time a refinement raised it.
+    const bool is_seed = item & kSeedTag;
+    const PaddedIndex cell = is_seed ? seeds_[item & ~kSeedTag].cell : item;
+    Page& page = PageOf(cell);
+    const std::uint32_t off = cell & kPageMask;
     if (page.closed[off] == kClosed) continue;
-    const Kind kind = class_kind_[cell_class_[e.cell]];
-    if (kind == Kind::kPass && e.value > page.f[off]) continue;
-    if (kind == Kind::kTerminal && refiner_ && page.closed[off] == kOpen) {
-      // Worth refining only up to where the seed would be behind the next entry or past what
-      // this question needs (plus a step, so a seed is not asked again for every expansion).
-      const double next = open_.empty() ? kInf : open_.TopKey();
-      const double enough = std::min(next, std::min(F(query), need) + query_h);
-      const double seed_need = enough - TargetDistance(e.cell) + kRefineStep;
-      const Refined refined = refiner_(e.cell, seed_need);  // may resume other states' fields
-      if (refined.final) page.closed[off] = kRefined;
-      if (refined.value > e.value) {
-        if (refined.value < kInf) Push(e.cell, refined.value);
-        continue;
+    double value = page.f[off];
+    if (is_seed) {
+      Seed& seed = seeds_[item & ~kSeedTag];
+      value = seed.value;
+      if (refiner_ && page.closed[off] == kOpen) {
+        // Worth refining only up to where the seed would be behind the next entry or past
+        // what this question needs (plus a step, so a seed is not asked again for every
+        // expansion).
+        const double next = open_.empty() ? kInf : open_.TopKey();
+        const double enough = std::min(next, std::min(F(query), need) + query_h);
+        const double seed_need = enough - TargetDistance(cell) + kRefineStep;
+        const Refined refined = refiner_(cell, seed_need);  // may resume other states' fields
+        if (refined.final) page.closed[off] = kRefined;
+        if (refined.value > value) {
+          seed.value = refined.value;
+          if (refined.value < kInf) PushSeed(item & ~kSeedTag);
+          continue;
+        }
       }
     }
     page.closed[off] = kClosed;
     ++expanded_;
-    // Moves are symmetric (grid_graph.h), so the predecessors of e.cell are its neighbours.
-    graph_->ForEachMove(e.cell, connectivity_, [&](PaddedIndex x, int dir) {
-      const double fx = e.value + GridGraph::StepCost(dir);
+    // Moves are symmetric (grid_graph.h), so the predecessors of a cell are its neighbours.
+    graph_->ForEachMove(cell, connectivity_, [&](PaddedIndex x, int dir) {
+      const double fx = value + GridGraph::StepCost(dir);
       double& cur = F(x);
       if (fx >= cur) return;
       cur = fx;
-      if (class_kind_[cell_class_[x]] == Kind::kPass) Push(x, fx);
+      if (class_kind_[cell_class_[x]] == Kind::kPass) PushCell(x, fx);
     });
   }
 }

@@ -155,11 +155,13 @@ class CostToGoField {
     double f[1u << kPageBits];
     std::uint8_t closed[1u << kPageBits];
   };
-  // A queued cell with the value it was pushed with; its key is value + TargetDistance(cell).
-  struct Entry {
-    double value;
-    PaddedIndex cell;
-  };
+  // What the queue holds: a pass-through cell, whose value is its F when it comes out (a cell
+  // queued again after F improved comes out first with the lower key, and its older entries
+  // then find it closed), or kSeedTag | i for seeds_[i], whose value is the seed's. Four bytes
+  // instead of a cell and a value: the queue's entries move between the radix heap's buckets,
+  // and their size is most of that cost. Padded indices stay below 2^31 (the map cell limit).
+  using QueueItem = std::uint32_t;
+  static constexpr QueueItem kSeedTag = QueueItem{1} << 31;
 
   double& F(PaddedIndex p) { return PageOf(p).f[p & kPageMask]; }
   Page& PageOf(PaddedIndex p) {
@@ -168,7 +170,10 @@ class CostToGoField {
     return *page;
   }
   void NewPage(std::unique_ptr<Page>& page);
-  void Push(PaddedIndex p, double value);
+  void PushCell(PaddedIndex p, double f) { open_.Push(f + TargetDistance(p), p); }
+  void PushSeed(std::uint32_t i) {
+    open_.Push(seeds_[i].value + TargetDistance(seeds_[i].cell), kSeedTag | i);
+  }
   // Expands until F(p) is settled, its frontier bound reaches `need`, or `budget` cells were
   // expanded (budget < 0: no limit).
   void Resume(PaddedIndex p, std::int64_t budget,
@@ -187,7 +192,8 @@ class CostToGoField {
   std::int32_t target_col_ = 0, target_row_ = 0;
   bool steered_ = true;
   std::vector<std::unique_ptr<Page>> pages_;
-  RadixHeap<Entry> open_;
+  std::vector<Seed> seeds_;  // as refined so far
+  RadixHeap<QueueItem> open_;
   std::int64_t expanded_ = 0, pages_allocated_ = 0;
 };
 
