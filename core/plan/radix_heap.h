@@ -78,9 +78,9 @@ class RadixHeap {
     Item item;
   };
 
-  // Flattened: left to itself, -O2 calls vector::push_back out of line here, which was 14 % of
-  // a plan on big (perf).
-  [[gnu::flatten]] void Place(const Entry& e) {
+  // Inlined and flattened: left to itself, -O2 calls Place and vector::push_back out of line,
+  // which was 14 % of a plan on big (perf).
+  [[gnu::always_inline, gnu::flatten]] inline void Place(const Entry& e) {
     if (e.bits == last_) {
       buckets_[0].push_back(e);
       return;
