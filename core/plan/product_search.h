@@ -10,7 +10,9 @@
 // Memory is proportional to what the search touches: node records live in pages of 1024
 // consecutive padded cells per automaton state, allocated on first touch. The open list is a
 // binary heap with lazy deletion; ties on f prefer the larger g (the deeper node), which on
-// open maps walks straight to the goal instead of widening the front.
+// open maps walks straight to the goal instead of widening the front. (The reverse searches'
+// radix heap was 5 to 15 % faster here, but it breaks ties by push order and so returns other
+// paths of the same cost, which the robot followed with replans: BENCHMARKS.md, session 11.)
 // Complexity: O(N log N) for N generated nodes; the cancel token is checked every 4096
 // expansions.
 #pragma once
