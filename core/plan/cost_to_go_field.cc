@@ -30,7 +30,6 @@ CostToGoField::CostToGoField(const GridGraph& graph, Connectivity connectivity,
   for (const Seed& s : seeds) {
     if (std::isfinite(s.value)) seeds_.push_back(s);
   }
-  open_.Reserve(seeds_.size());
   for (std::uint32_t i = 0; i < seeds_.size(); ++i) PushSeed(i);
 }
 
@@ -43,7 +42,6 @@ std::unique_ptr<CostToGoField> CostToGoField::SteeredAt(PaddedIndex target) cons
     ++copy->pages_allocated_;
   }
   copy->seeds_ = seeds_;
-  copy->open_.Reserve(open_.size());
   open_.ForEach([&](double /*key*/, QueueItem item) {
     // Entries of closed cells (Resume would skip them) are left behind. A seed's page may not
     // exist yet: the constructor queues seeds without touching their cells.

@@ -37,10 +37,9 @@
 //
 // Complexity: O(S + E) queue operations for S seeds and E cells expanded (at most the
 // reachable cells, one full Dijkstra flood), each O(1) amortised plus its moves between the
-// radix heap's buckets (radix_heap.h: at most 64, two or three in practice), plus the
-// refiner's cost, once per seed expanded; memory: 9 bytes
-// per cell in pages of 1024 cells allocated on first touch, so proportional to what the
-// questions explored.
+// radix heap's buckets (radix_heap.h: at most 64 each), plus the refiner's cost, once per
+// seed expanded; memory: 9 bytes per cell in pages of 1024 cells allocated on first touch, so
+// proportional to what the questions explored.
 #pragma once
 
 #include <cstdint>

@@ -6,16 +6,16 @@
 //
 // An entry lives in the bucket of the highest bit in which its key differs from the last key
 // taken out (bucket 0: equal to it). Taking out the minimum first empties the lowest non-empty
-// bucket into lower ones around its smallest key, so each entry moves down at most 64 times and
-// in practice two or three; there is no sift-down with its unpredictable comparisons, which was
-// 40 to 50 % of the reverse searches' time with a binary heap (BENCHMARKS.md, session 10).
+// bucket into lower ones around its smallest key, so each entry moves down at most 64 times;
+// there is no sift-down with its unpredictable comparisons, which was 40 to 50 % of the
+// reverse searches' time with a binary heap (BENCHMARKS.md, session 10).
 // Each bucket's smallest key is kept as entries arrive, so the smallest key can be read without
 // moving anything: a caller may look at it and still push a key between the last one taken
 // out and it (the reverse search's re-queued seeds do).
 //
 // Keys below the last one taken out (a consistent heuristic's rounding, one unit in the last
-// place) are raised to it, so the order is exact up to such rounding. Among equal keys the
-// last pushed comes out first.
+// place) are raised to it, so the order is exact up to such rounding. Equal keys come out in
+// no promised order (within one bucket, the last pushed first).
 //
 // Complexity: Push and TopKey O(1); Top and Pop O(1) amortised over the entries' moves between
 // buckets; memory: the entries plus 65 vectors.
@@ -68,8 +68,6 @@ class RadixHeap {
       for (const Entry& e : bucket) f(std::bit_cast<double>(e.bits), e.item);
     }
   }
-
-  void Reserve(std::size_t n) { buckets_[0].reserve(n); }
 
  private:
   static constexpr std::uint64_t kNone = std::numeric_limits<std::uint64_t>::max();
