@@ -46,10 +46,10 @@ std::unique_ptr<CostToGoField> CostToGoField::SteeredAt(PaddedIndex target) cons
     // Entries of closed cells (Resume would skip them) are left behind. A seed's page may not
     // exist yet: the constructor queues seeds without touching their cells.
     if (item & kSeedTag) {
-      const PaddedIndex cell = seeds_[item & ~kSeedTag].cell;
+      const std::uint32_t seed = item & ~kSeedTag;
+      const PaddedIndex cell = seeds_[seed].cell;
       const Page* page = pages_[cell >> kPageBits].get();
-      if (page == nullptr || page->closed[cell & kPageMask] != kClosed)
-        copy->PushSeed(item & ~kSeedTag);
+      if (page == nullptr || page->closed[cell & kPageMask] != kClosed) copy->PushSeed(seed);
       return;
     }
     const Page& page = *pages_[item >> kPageBits];
@@ -82,29 +82,24 @@ void CostToGoField::Resume(PaddedIndex query, std::int64_t budget, double need) 
     if (open_.TopKey() >= std::min(F(query), need) + query_h) return;
     const QueueItem item = open_.Top();
     open_.Pop();
-    const bool is_seed = item & kSeedTag;
-    const PaddedIndex cell = is_seed ? seeds_[item & ~kSeedTag].cell : item;
+    Seed* const seed = item & kSeedTag ? &seeds_[item & ~kSeedTag] : nullptr;
+    const PaddedIndex cell = seed ? seed->cell : item;
     Page& page = PageOf(cell);
     const std::uint32_t off = cell & kPageMask;
     if (page.closed[off] == kClosed) continue;
-    double value = page.f[off];
-    if (is_seed) {
-      Seed& seed = seeds_[item & ~kSeedTag];
-      value = seed.value;
-      if (refiner_ && page.closed[off] == kOpen) {
-        // Worth refining only up to where the seed would be behind the next entry or past
-        // what this question needs (plus a step, so a seed is not asked again for every
-        // expansion).
-        const double next = open_.empty() ? kInf : open_.TopKey();
-        const double enough = std::min(next, std::min(F(query), need) + query_h);
-        const double seed_need = enough - TargetDistance(cell) + kRefineStep;
-        const Refined refined = refiner_(cell, seed_need);  // may resume other states' fields
-        if (refined.final) page.closed[off] = kRefined;
-        if (refined.value > value) {
-          seed.value = refined.value;
-          if (refined.value < kInf) PushSeed(item & ~kSeedTag);
-          continue;
-        }
+    const double value = seed ? seed->value : page.f[off];
+    if (seed && refiner_ && page.closed[off] == kOpen) {
+      // Worth refining only up to where the seed would be behind the next entry or past what
+      // this question needs (plus a step, so a seed is not asked again for every expansion).
+      const double next = open_.empty() ? kInf : open_.TopKey();
+      const double enough = std::min(next, std::min(F(query), need) + query_h);
+      const double seed_need = enough - TargetDistance(cell) + kRefineStep;
+      const Refined refined = refiner_(cell, seed_need);  // may resume other states' fields
+      if (refined.final) page.closed[off] = kRefined;
+      if (refined.value > value) {
+        seed->value = refined.value;
+        if (refined.value < kInf) PushSeed(item & ~kSeedTag);
+        continue;
       }
     }
     page.closed[off] = kClosed;

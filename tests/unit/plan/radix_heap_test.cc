@@ -69,7 +69,7 @@ TEST(RadixHeapTest, RaisesKeysBelowTheLastTakenOut) {
 
 // The reverse search's seed refinement: take an entry out, look at the next key, push the entry
 // back with a key between the two; it must come out before the next.
-TEST(RadixHeapTest, AKeyBetweenTheLastTakenOutAndTheNextBoundKeepsItsPlace) {
+TEST(RadixHeapTest, AKeyBetweenTheLastTakenOutAndTheNextKeepsItsPlace) {
   RadixHeap<int> heap;
   heap.Push(10.0, 1);
   heap.Push(10.75, 2);
