@@ -106,7 +106,19 @@ if [[ " $STEPS " == *" 1 "* ]]; then
     >"$OUT/mix64.json"
   echo "exit $? ($OUT/mix64.json)"
   set -e
-  python3 -c "import json;r=json.load(open('$OUT/mix64.json'));print('requests',r['requests'],'errors',r['errors'],'ok/s %.1f'%r['throughput_rps']);[print(' ',e) for e in r['error_details']]"
+  python3 - "$OUT/mix64.json" <<'EOF'
+import json, sys
+r = json.load(open(sys.argv[1]))
+print('requests', r['requests'], 'errors', r['errors'], 'ok/s %.1f' % r['throughput_rps'])
+for e in r['error_details']:
+    print(' ', e)
+# Which connections the errors came from, and whether they lost their connection.
+for i, c in enumerate(r['per_connection']):
+    if c['errors'] or c['lost'] or c['connect_failures']:
+        print(f"  connection {i}: {c['errors']} errors "
+              f"({c.get('first_error_s', 0):.1f} s to {c.get('last_error_s', 0):.1f} s), "
+              f"lost {c['lost']}x at {c['lost_at_s']}, {c['connect_failures']} failed connects")
+EOF
   for rpc in Plan Translate UploadMap; do summary "$OUT/mix64.json" $rpc; done
   stop_server
 fi

@@ -23,8 +23,11 @@
 // Report: throughput, per RPC the calls, errors, rate and p50/p95/p99/max latency (of the calls
 // that returned OK, nearest rank), and every non-OK outcome by RPC and code with a message
 // sample; a translation that returns OK with a failed TranslationStatus counts as an error
-// under that status. --json prints one object instead of the table. Exit 0 when every call
-// succeeded, 1 when any failed (or set-up did), 2 on bad input.
+// under that status. Per connection it reports its clients' calls and errors (with the times of
+// the first and last), how often its channel lost the connection and failed to reconnect, and
+// over the run the errors in each second, so that a client-side burst on one connection can be
+// told from errors the server returned. --json prints one object instead of the table. Exit 0
+// when every call succeeded, 1 when any failed (or set-up did), 2 on bad input.
 #include <unistd.h>
 
 #include <algorithm>
@@ -37,6 +40,7 @@
 #include <random>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "absl/strings/str_cat.h"
@@ -60,6 +64,7 @@ constexpr char kName[] = "loadtest";
 constexpr int kMaxClients = 1024;
 constexpr double kMaxDurationS = 3600;
 constexpr double kSafetyMarginM = 0.25;
+constexpr std::size_t kMaxLostTimes = 16;  // per connection, in the report
 
 int BadInput(const std::string& problem) {
   std::cerr << "ltlcg " << kName << ": " << problem << "\n";
@@ -92,14 +97,37 @@ struct ErrorStats {
   std::string sample;  // the first message seen
 };
 
+// When errors happened, in whole seconds since the run started: a burst on one connection
+// and errors spread over the run point at different causes.
+struct ErrorTimes {
+  std::int64_t count = 0;
+  double first_s = 0, last_s = 0;
+  std::map<int, std::int64_t> per_second;  // only seconds with errors
+
+  void Add(double at_s) {
+    if (count++ == 0 || at_s < first_s) first_s = at_s;
+    last_s = std::max(last_s, at_s);
+    ++per_second[static_cast<int>(at_s)];
+  }
+  void Merge(const ErrorTimes& other) {
+    if (other.count == 0) return;
+    if (count == 0 || other.first_s < first_s) first_s = other.first_s;
+    last_s = std::max(last_s, other.last_s);
+    count += other.count;
+    for (const auto& [second, n] : other.per_second) per_second[second] += n;
+  }
+};
+
 struct Stats {
   std::array<OpStats, loadtest::kNumOps> ops;
   // (operation, code name) -> count and sample.
   std::map<std::pair<int, std::string>, ErrorStats> errors;
+  ErrorTimes times;
 
-  void Error(Op op, const std::string& code, const std::string& message) {
+  void Error(Op op, const std::string& code, const std::string& message, double at_s) {
     ErrorStats& e = errors[{static_cast<int>(op), code}];
     if (e.count++ == 0) e.sample = message;
+    times.Add(at_s);
   }
   void Merge(Stats& other) {
     for (int i = 0; i < loadtest::kNumOps; ++i) {
@@ -113,7 +141,21 @@ struct Stats {
       if (mine.count == 0) mine.sample = e.sample;
       mine.count += e.count;
     }
+    times.Merge(other.times);
   }
+};
+
+// One connection over the run: its clients' calls and errors, and what its channel's
+// connectivity state did. A lost connection fails its clients' calls at once while gRPC backs
+// off between reconnects (the calls are not wait-for-ready), which shows here as errors on
+// one connection only, next to `lost` and `connect_failures`.
+struct ConnectionReport {
+  int clients = 0;
+  std::int64_t calls = 0;
+  ErrorTimes errors;
+  int lost = 0;              // times its state left READY
+  int connect_failures = 0;  // times it entered TRANSIENT_FAILURE
+  std::vector<double> lost_at_s;
 };
 
 std::string CodeName(grpc::StatusCode code) {
@@ -157,12 +199,24 @@ class LoadTest {
     std::vector<std::thread> workers;
     start_ = Clock::now();
     deadline_ = start_ + std::chrono::microseconds(static_cast<std::int64_t>(s_.duration_s * 1e6));
+    connections_.assign(clients_.size(), {});
+    std::vector<std::thread> watchers;
+    for (std::size_t c = 0; c < clients_.size(); ++c) {
+      watchers.emplace_back([this, c] { Watch(*clients_[c].channel(), &connections_[c]); });
+    }
     for (int w = 0; w < s_.clients; ++w) {
       workers.emplace_back([this, w, &per_worker] { Work(w, &per_worker[w]); });
     }
     for (auto& t : workers) t.join();
-    elapsed_s_ = std::chrono::duration<double>(Clock::now() - start_).count();
-    for (Stats& st : per_worker) stats_.Merge(st);
+    for (auto& t : watchers) t.join();
+    elapsed_s_ = SinceStart();
+    for (int w = 0; w < s_.clients; ++w) {
+      ConnectionReport& c = connections_[ConnectionOf(w)];
+      ++c.clients;
+      for (const OpStats& o : per_worker[w].ops) c.calls += o.calls;
+      c.errors.Merge(per_worker[w].times);
+      stats_.Merge(per_worker[w]);
+    }
   }
 
   // Deletes every session this run created.
@@ -194,10 +248,32 @@ class LoadTest {
   }
 
  private:
+  double SinceStart() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+  std::size_t ConnectionOf(int worker) const {
+    return static_cast<std::size_t>(worker) % stubs_.size();
+  }
+
+  // Follows one channel's connectivity state until the run's deadline, one wait per change
+  // (states passed through between two waits are not seen).
+  void Watch(grpc::Channel& channel, ConnectionReport* report) {
+    grpc_connectivity_state state = channel.GetState(/*try_to_connect=*/false);
+    while (Clock::now() < deadline_) {
+      const auto until = std::chrono::system_clock::now() + (deadline_ - Clock::now());
+      if (!channel.WaitForStateChange(state, until)) continue;
+      const grpc_connectivity_state next = channel.GetState(false);
+      if (state == GRPC_CHANNEL_READY && next != GRPC_CHANNEL_READY) {
+        ++report->lost;
+        if (report->lost_at_s.size() < kMaxLostTimes) report->lost_at_s.push_back(SinceStart());
+      }
+      if (next == GRPC_CHANNEL_TRANSIENT_FAILURE) ++report->connect_failures;
+      state = next;
+    }
+  }
+
   void Work(int worker, Stats* stats) {
     std::mt19937_64 rng(s_.seed * 1'000'003 + static_cast<std::uint64_t>(worker));
     const int total_weight = loadtest::TotalWeight(s_.mix);
-    const std::size_t conn = static_cast<std::size_t>(worker) % stubs_.size();
+    const std::size_t conn = ConnectionOf(worker);
     while (Clock::now() < deadline_) {
       const std::int64_t seq = issued_.fetch_add(1);
       if (seq >= s_.max_requests) break;
@@ -274,7 +350,7 @@ class LoadTest {
         auto ctx = clients_[conn].NewContext(s_.timeout);
         st = stubs_[conn]->Translate(ctx.get(), req, &resp);
         if (st.ok() && resp.status() != pb::TRANSLATION_STATUS_OK) {
-          stats->Error(op, pb::TranslationStatus_Name(resp.status()), resp.message());
+          stats->Error(op, pb::TranslationStatus_Name(resp.status()), resp.message(), SinceStart());
           return false;
         }
         break;
@@ -294,7 +370,7 @@ class LoadTest {
       }
     }
     if (!st.ok()) {
-      stats->Error(op, CodeName(st.error_code()), st.error_message());
+      stats->Error(op, CodeName(st.error_code()), st.error_message(), SinceStart());
       return false;
     }
     return true;
@@ -358,6 +434,22 @@ class LoadTest {
            {"count", e.count},
            {"message", e.sample}});
     }
+    j["errors_per_second"] = nlohmann::ordered_json::object();
+    for (const auto& [second, n] : stats_.times.per_second) {
+      j["errors_per_second"][std::to_string(second)] = n;
+    }
+    j["per_connection"] = nlohmann::ordered_json::array();
+    for (const ConnectionReport& c : connections_) {
+      nlohmann::ordered_json e = {
+          {"clients", c.clients},     {"calls", c.calls},
+          {"errors", c.errors.count}, {"lost", c.lost},
+          {"lost_at_s", c.lost_at_s}, {"connect_failures", c.connect_failures}};
+      if (c.errors.count > 0) {
+        e["first_error_s"] = c.errors.first_s;
+        e["last_error_s"] = c.errors.last_s;
+      }
+      j["per_connection"].push_back(std::move(e));
+    }
     j["cleanup_failures"] = cleanup_failures_;
     return j;
   }
@@ -392,6 +484,19 @@ class LoadTest {
                                      e.count, e.sample);
       }
     }
+    bool troubled_header = false;
+    for (std::size_t i = 0; i < connections_.size(); ++i) {
+      const ConnectionReport& c = connections_[i];
+      if (c.errors.count == 0 && c.lost == 0 && c.connect_failures == 0) continue;
+      if (!std::exchange(troubled_header, true)) std::cout << "connections with trouble:\n";
+      std::cout << absl::StrFormat("  connection %d (%d clients): %d calls, %d errors", i,
+                                   c.clients, c.calls, c.errors.count);
+      if (c.errors.count > 0) {
+        std::cout << absl::StrFormat(" from %.1f s to %.1f s", c.errors.first_s, c.errors.last_s);
+      }
+      std::cout << absl::StrFormat("; lost %d times, %d failed connects\n", c.lost,
+                                   c.connect_failures);
+    }
     if (cleanup_failures_ > 0) {
       std::cout << cleanup_failures_ << " of its sessions could not be deleted\n";
     }
@@ -407,6 +512,7 @@ class LoadTest {
   Clock::time_point start_, deadline_;
   double setup_ms_ = 0, elapsed_s_ = 0;
   Stats stats_;
+  std::vector<ConnectionReport> connections_;
   int cleanup_failures_ = 0;
 };
 

@@ -15,24 +15,6 @@ const char kFormula[] = "F (kitchen & F tv) & G !chair";
 
 std::string ApartmentMap() { return std::string(LTLCG_SOURCE_DIR) + "/deploy/demo/apartment.json"; }
 
-struct ToolRun {
-  testing::ExitStatus status;
-  std::string out, err;
-};
-
-ToolRun RunTool(const std::vector<std::string>& args, std::chrono::milliseconds timeout = 60s) {
-  ToolRun r;
-  auto p = testing::Process::Start({args});
-  EXPECT_TRUE(p.ok()) << p.status();
-  if (!p.ok()) return r;
-  auto st = (*p)->Wait(timeout);
-  if (!st) st = (*p)->Kill();
-  r.status = *st;
-  r.out = (*p)->ReadStdout();
-  r.err = (*p)->ReadStderr();
-  return r;
-}
-
 class RobotSim : public ::testing::Test {
  protected:
   void SetUp() override {

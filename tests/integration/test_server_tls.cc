@@ -9,23 +9,6 @@ namespace {
 
 const std::string kTlsDir = std::string(LTLCG_SOURCE_DIR) + "/tests/data/tls/";
 
-struct ToolRun {
-  testing::ExitStatus status;
-  std::string out, err;
-};
-
-ToolRun Tool(std::vector<std::string> args) {
-  ToolRun r;
-  auto p = testing::Process::Start({std::move(args)});
-  EXPECT_TRUE(p.ok()) << p.status();
-  if (!p.ok()) return r;
-  auto st = (*p)->Wait(60s);
-  r.status = st ? *st : (*p)->Kill();
-  r.out = (*p)->ReadStdout();
-  r.err = (*p)->ReadStderr();
-  return r;
-}
-
 TEST(ServerTls, HealthAndRpcsOverTlsPlaintextRefused) {
   auto server = testing::Process::Start(
       {{Bin("ltlcg-server"), "--listen=127.0.0.1:0", "--metrics_listen=127.0.0.1:0",
@@ -35,20 +18,20 @@ TEST(ServerTls, HealthAndRpcsOverTlsPlaintextRefused) {
   ASSERT_TRUE(port.ok()) << port.status();
   const std::string target = "127.0.0.1:" + std::to_string(*port);
 
-  ToolRun health = Tool(
+  ToolRun health = RunTool(
       {Bin("ltlcg"), "health", "--target", target, "--tls_ca", kTlsDir + "server.crt", "--json"});
   EXPECT_EQ(health.status.exit_code, 0) << health.err;
   EXPECT_NE(health.out.find("SERVING"), std::string::npos) << health.out;
 
-  ToolRun created = Tool({Bin("ltlcg"), "session", "create", "--name", "over-tls", "--target",
-                          target, "--tls_ca", kTlsDir + "server.crt", "--json"});
+  ToolRun created = RunTool({Bin("ltlcg"), "session", "create", "--name", "over-tls", "--target",
+                             target, "--tls_ca", kTlsDir + "server.crt", "--json"});
   ASSERT_EQ(created.status.exit_code, 0) << created.err;
   auto j = nlohmann::json::parse(created.out, nullptr, false);
   ASSERT_TRUE(j.is_object() && j.contains("session_id")) << created.out;
   EXPECT_FALSE(j["session_id"].get<std::string>().empty());
 
   // A plaintext client cannot talk to the TLS port.
-  ToolRun plain = Tool({Bin("ltlcg"), "health", "--target", target, "--timeout", "3"});
+  ToolRun plain = RunTool({Bin("ltlcg"), "health", "--target", target, "--timeout", "3"});
   EXPECT_NE(plain.status.exit_code, 0) << plain.out;
 
   // The start-up log says TLS is on.
@@ -59,8 +42,8 @@ TEST(ServerTls, HealthAndRpcsOverTlsPlaintextRefused) {
 }
 
 TEST(ServerTls, CertificateWithoutKeyIsAConfigurationError) {
-  ToolRun r = Tool({Bin("ltlcg-server"), "--listen=127.0.0.1:0", "--metrics_listen=127.0.0.1:0",
-                    "--tls_cert=" + kTlsDir + "server.crt"});
+  ToolRun r = RunTool({Bin("ltlcg-server"), "--listen=127.0.0.1:0", "--metrics_listen=127.0.0.1:0",
+                       "--tls_cert=" + kTlsDir + "server.crt"});
   EXPECT_NE(r.status.exit_code, 0);
   EXPECT_NE(r.err.find("--tls_cert and --tls_key go together"), std::string::npos) << r.err;
 }

@@ -45,6 +45,28 @@ inline std::string ReadFile(const std::string& path) {
   return std::string((std::istreambuf_iterator<char>(in)), {});
 }
 
+// A tool run to its end: exit status and everything it printed.
+struct ToolRun {
+  testing::ExitStatus status;
+  std::string out, err;
+};
+
+// Starts args[0] with args, waits up to `timeout` for it to exit (then SIGKILLs it) and
+// collects its output; failing to start it fails the test and gives an empty ToolRun.
+inline ToolRun RunTool(const std::vector<std::string>& args,
+                       std::chrono::milliseconds timeout = 60s) {
+  ToolRun r;
+  auto p = testing::Process::Start({args});
+  EXPECT_TRUE(p.ok()) << p.status();
+  if (!p.ok()) return r;
+  auto st = (*p)->Wait(timeout);
+  if (!st) st = (*p)->Kill();
+  r.status = *st;
+  r.out = (*p)->ReadStdout();
+  r.err = (*p)->ReadStderr();
+  return r;
+}
+
 // A fresh directory under $TMPDIR (or /tmp), removed with everything in it.
 class TempDir {
  public:
