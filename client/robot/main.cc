@@ -5,7 +5,7 @@
 //               [--sim --start X,Y [--yaw RAD] [--noise SIGMA] [--seed S] [--rate HZ]
 //                [--max_steps N] [--push STEP:X,Y]]
 //               [--lookahead M] [--max_v V] [--max_w W] [--goal_tolerance M]
-//               [--deviation M] [--connectivity 8|4] [--timeout S]
+//               [--deviation M] [--connectivity 8|4] [--timeout S] [--reconnect S]
 //
 // It opens Execute, streams odometry and follows the plan's waypoints with pure pursuit,
 // switching to every REPLAN as it arrives. Progress (task parts done, replans, violations) goes
@@ -17,8 +17,14 @@
 // forbidden cell). Without --sim it reads odometry lines
 // "t x y yaw" on stdin (the first one is the start of the plan) and writes one velocity command
 // "v w" per line on stdout.
+// When the stream is lost (UNAVAILABLE: the server crashed or restarted), it waits up to
+// --reconnect seconds (default 30; 0: give up at once) for the server and opens a new Execute
+// that continues the task with what the last update said was left of it, from where the robot
+// is then (ExecuteStart.resume when still in that update's cell, whose label the obligation has
+// read; otherwise the new cell is read first); the server must still know the session
+// (--session_dir). At most 10 resumes per run. --timeout bounds each stream (default 120 s).
 // Exit: 0 when the server reports the task accepted (DONE), 1 on a violation, a server error,
-// a closed stream or the step bound, 2 on bad input.
+// a closed stream, a server that did not come back, or the step bound; 2 on bad input.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -49,6 +55,9 @@ namespace pb = ::ltlcodegen::v1;
 using Stream = grpc::ClientReaderWriter<pb::ExecuteRequest, pb::ExecuteUpdate>;
 
 constexpr int kOk = 0, kFail = 1, kBadInput = 2;
+// Streams a task may be resumed on after losing the server, so a server that keeps dying
+// cannot keep a robot waiting forever.
+constexpr int kMaxResumes = 10;
 
 int BadInput(const std::string& msg) {
   std::cerr << "ltlcg-robot: " << msg << "\n";
@@ -90,6 +99,11 @@ class UpdateQueue {
   bool ended() {
     std::lock_guard<std::mutex> lock(mu_);
     return ended_ && queue_.empty();
+  }
+  // The stream has ended (updates may still wait in the queue).
+  bool reader_done() {
+    std::lock_guard<std::mutex> lock(mu_);
+    return ended_;
   }
 
  private:
@@ -133,7 +147,13 @@ class Follower {
     }
     replans_ = std::max(replans_, u.replans());
     const auto& p = u.progress();
-    const std::string visited = absl::StrJoin(p.visited(), ",");
+    if (u.has_progress()) {
+      remaining_ = p.remaining();
+      remaining_at_ = {p.cell().col(), p.cell().row()};
+    }
+    std::vector<std::string> parts = done_before_;
+    parts.insert(parts.end(), p.visited().begin(), p.visited().end());
+    const std::string visited = absl::StrJoin(parts, ",");
     if (visited != visited_) {
       visited_ = visited;
       std::cerr << "ltlcg-robot: at (" << p.cell().col() << "," << p.cell().row()
@@ -156,10 +176,21 @@ class Follower {
   }
 
   PurePursuit& pursuit() { return pursuit_; }
+  // What the last update said is left of the task (empty before the first update): the formula
+  // a resumed Execute continues with.
+  const std::string& remaining() const { return remaining_; }
+  // The cell that update was about: the obligation counts its label as read.
+  std::pair<long, long> remaining_at() const { return remaining_at_; }
+  // A new stream resumes the task: what the server reports as visited starts over, after what
+  // the lost stream had reported.
+  void Resumed() { done_before_ = absl::StrSplit(visited_, ',', absl::SkipEmpty()); }
 
  private:
   PurePursuit pursuit_;
-  std::string visited_;
+  std::string visited_;  // as reported on stderr, comma-separated
+  std::vector<std::string> done_before_;
+  std::string remaining_;
+  std::pair<long, long> remaining_at_{0, 0};
   int replans_ = 0;
 };
 
@@ -218,13 +249,123 @@ Outcome SendAndCollect(Stream* stream, UpdateQueue* updates, Follower* follower,
   return Outcome::kRunning;
 }
 
+struct Settings {
+  bool sim = false;
+  Point2 start;
+  double yaw = 0, noise = 0, rate = 20;
+  int seed = 1, max_steps = 20000;
+  std::optional<Push> push;
+  std::chrono::milliseconds timeout{120'000};
+};
+
+// The robot across Execute streams: a resumed stream picks up the simulated robot, its clock,
+// its step count and the controller where the lost stream left them.
+struct Drive {
+  explicit Drive(const Settings& s, PursuitParams params) : follower(params) {
+    if (s.sim)
+      sim.emplace(Pose2{s.start.x, s.start.y, s.yaw}, UnicycleNoise{s.noise, 0},
+                  static_cast<std::uint64_t>(s.seed));
+  }
+  Follower follower;
+  std::optional<Unicycle> sim;
+  double t = 0;
+  int step = 0, idle = 0;
+  std::optional<Pose2> pose;  // stdin mode: the last odometry line read
+
+  // Where the robot is now, i.e. the first odometry of a resumed stream; none before any.
+  std::optional<Pose2> Current() const { return sim ? std::optional<Pose2>(sim->pose()) : pose; }
+};
+
+struct StreamEnd {
+  Outcome outcome = Outcome::kRunning;
+  std::string failure;  // the robot's own reason to stop, if any
+  grpc::Status status;
+};
+
+// One Execute stream from `first` to its end: the simulated robot or the odometry on stdin
+// drives it until a verdict, the robot's own failure, or the stream ends.
+StreamEnd RunStream(pb::PlannerService::Stub& stub, const client::RpcClient& client,
+                    const pb::ExecuteRequest& first, const Settings& s, const Geometry& geometry,
+                    Drive* d) {
+  StreamEnd end;
+  auto ctx = client.NewContext(s.timeout);
+  std::unique_ptr<Stream> stream = stub.Execute(ctx.get());
+  stream->Write(first);
+  {
+    UpdateQueue updates(stream.get());
+    std::pair<long, long> last_cell{std::numeric_limits<long>::min(), 0};
+    Outcome& outcome = end.outcome;
+    if (d->sim) {
+      Unicycle& robot = *d->sim;
+      const double dt = 1.0 / s.rate;
+      outcome = SendAndCollect(stream.get(), &updates, &d->follower, geometry, &last_cell, d->t,
+                               robot.pose());
+      for (; outcome == Outcome::kRunning && d->step < s.max_steps; ++d->step) {
+        if (updates.ended()) break;
+        const VelocityCommand cmd = d->follower.pursuit().Step(robot.pose());
+        robot.Step(cmd, dt);
+        if (s.push && s.push->step == d->step) {
+          robot.Displace(s.push->to.x, s.push->to.y);
+          std::cerr << "ltlcg-robot: pushed to (" << s.push->to.x << ", " << s.push->to.y << ")\n";
+        }
+        d->t += dt;
+        outcome = SendAndCollect(stream.get(), &updates, &d->follower, geometry, &last_cell, d->t,
+                                 robot.pose());
+        // At the end of the path with no verdict: give the server a moment, then give up.
+        if (outcome == Outcome::kRunning && d->follower.pursuit().goal_reached() &&
+            ++d->idle > 100) {
+          end.failure = "reached the end of the plan but the server did not accept the task";
+          break;
+        }
+        std::this_thread::yield();
+      }
+      if (outcome == Outcome::kRunning && end.failure.empty() && !updates.ended()) {
+        end.failure = absl::StrCat("no verdict after --max_steps=", s.max_steps, " steps (",
+                                   s.max_steps / s.rate, " s simulated)");
+      }
+    } else {
+      // A resumed stream starts where the robot is now.
+      if (d->pose) {
+        outcome = SendAndCollect(stream.get(), &updates, &d->follower, geometry, &last_cell, d->t,
+                                 *d->pose);
+      }
+      std::string line;
+      while (outcome == Outcome::kRunning && !updates.ended() && std::getline(std::cin, line)) {
+        std::istringstream in(line);
+        Pose2 pose;
+        if (!(in >> d->t >> pose.x >> pose.y >> pose.yaw)) {
+          if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+          end.failure = "bad odometry line '" + line + "' (want: t x y yaw)";
+          break;
+        }
+        d->pose = pose;
+        outcome =
+            SendAndCollect(stream.get(), &updates, &d->follower, geometry, &last_cell, d->t, pose);
+        const VelocityCommand cmd =
+            outcome == Outcome::kRunning ? d->follower.pursuit().Step(pose) : VelocityCommand{};
+        std::printf("%.4f %.4f\n", cmd.v, cmd.w);
+        std::fflush(stdout);
+      }
+      if (outcome == Outcome::kRunning && end.failure.empty() && !updates.ended()) {
+        end.failure = "odometry ended before the task was done";
+      }
+    }
+    stream->WritesDone();
+    // On our own failure, unblock the reader; a stream that ended keeps its status for Finish.
+    if (outcome == Outcome::kRunning && !updates.reader_done()) ctx->TryCancel();
+  }  // joins the reader
+  end.status = stream->Finish();
+  return end;
+}
+
 int Main(int argc, char** argv) {
   std::vector<std::string> argv_vec(argv + 1, argv + argc);
   auto args = cli::Args::Parse(
       argv_vec,
-      {"target", "token_file",     "tls_ca",    "session",      "instruction", "formula",   "start",
-       "yaw",    "noise",          "seed",      "rate",         "max_steps",   "lookahead", "max_v",
-       "max_w",  "goal_tolerance", "deviation", "connectivity", "timeout",     "push"},
+      {"target",    "token_file", "tls_ca",   "session",        "instruction", "formula",
+       "start",     "yaw",        "noise",    "seed",           "rate",        "max_steps",
+       "lookahead", "max_v",      "max_w",    "goal_tolerance", "deviation",   "connectivity",
+       "timeout",   "push",       "reconnect"},
       {"sim"});
   if (!args.ok()) return BadInput(std::string(args.status().message()));
   auto session = args->Get("session");
@@ -237,7 +378,7 @@ int Main(int argc, char** argv) {
   }
   const bool sim = args->Has("sim");
   PursuitParams params;
-  double yaw = 0, noise = 0, rate = 20, deviation = 0, timeout_s = 120;
+  double yaw = 0, noise = 0, rate = 20, deviation = 0, timeout_s = 120, reconnect_s = 30;
   int seed = 1, max_steps = 20000;
   for (auto [flag, out] : std::initializer_list<std::pair<const char*, double*>>{
            {"lookahead", &params.lookahead_m},
@@ -248,7 +389,8 @@ int Main(int argc, char** argv) {
            {"noise", &noise},
            {"rate", &rate},
            {"deviation", &deviation},
-           {"timeout", &timeout_s}}) {
+           {"timeout", &timeout_s},
+           {"reconnect", &reconnect_s}}) {
     auto v = args->GetDouble(flag, *out);
     if (!v.ok()) return BadInput(std::string(v.status().message()));
     if (!std::isfinite(*v)) return BadInput(absl::StrCat("--", flag, " must be finite"));
@@ -261,10 +403,10 @@ int Main(int argc, char** argv) {
   max_steps = *m;
   if (params.lookahead_m <= 0 || params.max_v <= 0 || params.max_w <= 0 ||
       params.goal_tolerance_m <= 0 || rate <= 0 || noise < 0 || deviation < 0 || timeout_s <= 0 ||
-      max_steps <= 0) {
+      max_steps <= 0 || reconnect_s < 0) {
     return BadInput(
         "--lookahead, --max_v, --max_w, --goal_tolerance, --rate, --timeout and "
-        "--max_steps must be > 0; --noise and --deviation >= 0");
+        "--max_steps must be > 0; --noise, --deviation and --reconnect >= 0");
   }
   const std::string conn = args->GetOr("connectivity", "8");
   if (conn != "8" && conn != "4") return BadInput("--connectivity must be 8 or 4");
@@ -312,8 +454,18 @@ int Main(int argc, char** argv) {
     geometry = {resp.map().origin_x(), resp.map().origin_y(), resp.map().resolution()};
   }
 
-  auto ctx = client->NewContext(timeout);
-  std::unique_ptr<Stream> stream = stub->Execute(ctx.get());
+  Settings settings;
+  settings.sim = sim;
+  if (start) settings.start = *start;
+  settings.yaw = yaw;
+  settings.noise = noise;
+  settings.rate = rate;
+  settings.seed = seed;
+  settings.max_steps = max_steps;
+  settings.push = push;
+  settings.timeout = timeout;
+  Drive drive(settings, params);
+
   pb::ExecuteRequest first;
   first.mutable_start()->set_session_id(*session);
   if (formula) first.mutable_start()->set_formula(*formula);
@@ -321,83 +473,55 @@ int Main(int argc, char** argv) {
   first.mutable_start()->mutable_options()->set_connectivity(conn == "8" ? pb::CONNECTIVITY_8
                                                                          : pb::CONNECTIVITY_4);
   first.mutable_start()->set_deviation_threshold_m(deviation);
-  stream->Write(first);
 
-  Outcome outcome = Outcome::kRunning;
-  std::string failure;
-  {
-    UpdateQueue updates(stream.get());
-    Follower follower(params);
-    std::pair<long, long> last_cell{std::numeric_limits<long>::min(), 0};
-    if (sim) {
-      Unicycle robot({start->x, start->y, yaw}, {noise, 0}, static_cast<std::uint64_t>(seed));
-      const double dt = 1.0 / rate;
-      double t = 0;
-      int idle = 0;
-      outcome =
-          SendAndCollect(stream.get(), &updates, &follower, geometry, &last_cell, t, robot.pose());
-      for (int step = 0; outcome == Outcome::kRunning && step < max_steps; ++step) {
-        if (updates.ended()) break;
-        const VelocityCommand cmd = follower.pursuit().Step(robot.pose());
-        robot.Step(cmd, dt);
-        if (push && push->step == step) {
-          robot.Displace(push->to.x, push->to.y);
-          std::cerr << "ltlcg-robot: pushed to (" << push->to.x << ", " << push->to.y << ")\n";
-        }
-        t += dt;
-        outcome = SendAndCollect(stream.get(), &updates, &follower, geometry, &last_cell, t,
-                                 robot.pose());
-        // At the end of the path with no verdict: give the server a moment, then give up.
-        if (outcome == Outcome::kRunning && follower.pursuit().goal_reached() && ++idle > 100) {
-          failure = "reached the end of the plan but the server did not accept the task";
-          break;
-        }
-        std::this_thread::yield();
+  for (int resumes = 0;; ++resumes) {
+    const StreamEnd end = RunStream(*stub, *client, first, settings, geometry, &drive);
+    if (end.outcome == Outcome::kDone) return kOk;
+    if (end.outcome == Outcome::kViolated) return kFail;
+    if (!end.failure.empty()) {
+      std::cerr << "ltlcg-robot: " << end.failure << "\n";
+      return kFail;
+    }
+    const grpc::Status& st = end.status;
+    if (st.error_code() == grpc::StatusCode::UNAVAILABLE && reconnect_s > 0 &&
+        resumes < kMaxResumes) {
+      // The server went away mid-task (a crash or a restart): wait for it, then continue with
+      // what the last update said is left, from where the robot is now.
+      std::cerr << "ltlcg-robot: lost the server (" << client::FromGrpc(st).ToString()
+                << "); waiting up to " << reconnect_s << " s for it\n";
+      const auto until = std::chrono::system_clock::now() +
+                         std::chrono::milliseconds(static_cast<std::int64_t>(reconnect_s * 1000));
+      if (!client->channel()->WaitForConnected(until)) {
+        std::cerr << "ltlcg-robot: " << options.target << " did not come back within "
+                  << reconnect_s << " s\n";
+        return kFail;
       }
-      if (outcome == Outcome::kRunning && failure.empty() && !updates.ended()) {
-        failure = absl::StrCat("no verdict after --max_steps=", max_steps, " steps (",
-                               max_steps / rate, " s simulated)");
+      if (!drive.follower.remaining().empty()) {
+        // Still in the cell of the last update: its label is read already (resume). Moved on
+        // since: the new cell is the next one to read, as a fresh start reads it.
+        const auto here = drive.Current();
+        const bool same_cell =
+            here && geometry.CellOf(here->x, here->y) == drive.follower.remaining_at();
+        first.mutable_start()->set_formula(drive.follower.remaining());
+        first.mutable_start()->set_resume(same_cell);
+        drive.follower.Resumed();
+        std::cerr << "ltlcg-robot: resuming with " << drive.follower.remaining()
+                  << (same_cell ? "" : " (from the next cell)") << "\n";
+      }  // else no update arrived yet: the same request again
+      continue;
+    }
+    if (!st.ok()) {
+      std::cerr << "ltlcg-robot: " << options.target << ": " << client::FromGrpc(st).ToString()
+                << "\n";
+      if (st.error_code() == grpc::StatusCode::INVALID_ARGUMENT ||
+          st.error_code() == grpc::StatusCode::NOT_FOUND) {
+        return kBadInput;
       }
     } else {
-      std::string line;
-      while (outcome == Outcome::kRunning && !updates.ended() && std::getline(std::cin, line)) {
-        std::istringstream in(line);
-        double t = 0;
-        Pose2 pose;
-        if (!(in >> t >> pose.x >> pose.y >> pose.yaw)) {
-          if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-          failure = "bad odometry line '" + line + "' (want: t x y yaw)";
-          break;
-        }
-        outcome = SendAndCollect(stream.get(), &updates, &follower, geometry, &last_cell, t, pose);
-        const VelocityCommand cmd =
-            outcome == Outcome::kRunning ? follower.pursuit().Step(pose) : VelocityCommand{};
-        std::printf("%.4f %.4f\n", cmd.v, cmd.w);
-        std::fflush(stdout);
-      }
-      if (outcome == Outcome::kRunning && failure.empty() && !updates.ended()) {
-        failure = "odometry ended before the task was done";
-      }
+      std::cerr << "ltlcg-robot: the server ended the stream without a verdict\n";
     }
-    stream->WritesDone();
-    if (outcome == Outcome::kRunning) ctx->TryCancel();  // unblock the reader on our failure
-  }                                                      // joins the reader
-  grpc::Status st = stream->Finish();
-  if (outcome == Outcome::kDone) return kOk;
-  if (outcome == Outcome::kViolated) return kFail;
-  if (!failure.empty()) {
-    std::cerr << "ltlcg-robot: " << failure << "\n";
-  } else if (!st.ok()) {
-    std::cerr << "ltlcg-robot: " << options.target << ": " << client::FromGrpc(st).ToString()
-              << "\n";
-    if (st.error_code() == grpc::StatusCode::INVALID_ARGUMENT ||
-        st.error_code() == grpc::StatusCode::NOT_FOUND) {
-      return kBadInput;
-    }
-  } else {
-    std::cerr << "ltlcg-robot: the server ended the stream without a verdict\n";
+    return kFail;
   }
-  return kFail;
 }
 
 }  // namespace

@@ -31,11 +31,19 @@ ExecutionMonitor::ExecutionMonitor(std::shared_ptr<const plan::PreparedMap> map,
       threshold_(deviation_threshold > 0 ? deviation_threshold : 2 * map_->grid->resolution()) {}
 
 MonitorStep ExecutionMonitor::Start(map::Cell start, plan::PlanResult plan) {
+  return Begin(start, std::move(plan), /*read_start=*/true);
+}
+
+MonitorStep ExecutionMonitor::Resume(map::Cell start, plan::PlanResult plan) {
+  return Begin(start, std::move(plan), /*read_start=*/false);
+}
+
+MonitorStep ExecutionMonitor::Begin(map::Cell start, plan::PlanResult plan, bool read_start) {
   cell_ = start;
   label_ = map_->labels.cell_label[map_->grid->Index(start)];
   SetPlan(std::move(plan));
-  if (plan_.states.empty()) state_ = dfa_->Next(dfa_->initial, label_);
-  Read(label_);
+  if (plan_.states.empty()) state_ = read_start ? dfa_->Next(dfa_->initial, label_) : dfa_->initial;
+  if (read_start) Read(label_);
   MonitorStep step;
   step.cell = cell_;
   step.state = state_;

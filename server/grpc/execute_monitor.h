@@ -55,6 +55,10 @@ class ExecutionMonitor {
   // follow and its automaton the one to run. states[0] is the state after the start cell.
   // Returns the step at the start (kDone when the task is already satisfied there).
   MonitorStep Start(map::Cell start, plan::PlanResult plan);
+  // As Start, for a task resumed at `start` (ExecuteStart.resume): the formula is an obligation
+  // that already counts start's label as read, so the label is not read again and `plan` (from
+  // PlanTask with start_state = its automaton's initial state) starts in that initial state.
+  MonitorStep Resume(map::Cell start, plan::PlanResult plan);
   // A new plan from the current cell (after a replan).
   void SetPlan(plan::PlanResult plan);
   // A new map: the task continues with the residual obligation as its formula, so the caller
@@ -80,6 +84,7 @@ class ExecutionMonitor {
   double threshold() const { return threshold_; }
 
  private:
+  MonitorStep Begin(map::Cell start, plan::PlanResult plan, bool read_start);
   // Reads `label` (the cell just entered): residual and visited propositions.
   void Read(std::uint32_t label);
   double DistanceToPath(double x, double y) const;

@@ -41,6 +41,11 @@ grpc::Status PlannerServiceImpl::Execute(grpc::ServerContext* ctx, Stream* strea
       return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
                           "deviation_threshold_m must be finite and >= 0");
     }
+    if (start.resume() && start.task_case() != pb::ExecuteStart::kFormula) {
+      return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
+                          "resume needs the formula: the TaskProgress.remaining of the Execute "
+                          "being resumed");
+    }
     // The first pose is where the plan starts.
     if (!stream->Read(&req) || req.msg_case() != pb::ExecuteRequest::kOdometry) {
       return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
@@ -66,6 +71,14 @@ grpc::Status PlannerServiceImpl::Execute(grpc::ServerContext* ctx, Stream* strea
         !s.ok()) {
       return s;
     }
+    if (start.resume()) {
+      // The start cell's label is already read: the plan starts before the next cell.
+      auto dfa = map->automata->Get(p.formula, map->prepared->labels, call.token());
+      if (!dfa.ok()) return ToGrpc(dfa.status());
+      p.dfa = *dfa;
+      p.start_state = p.dfa->initial;
+      call.Note("resume", "true");
+    }
     plan::PlanResult result;
     if (grpc::Status s = RunPlan(*env_, call, *map, p, &result, std::move(checked_plan)); !s.ok()) {
       return s;
@@ -75,7 +88,8 @@ grpc::Status PlannerServiceImpl::Execute(grpc::ServerContext* ctx, Stream* strea
     ExecutionMonitor monitor(map->prepared, p.formula, start.deviation_threshold_m());
     std::int64_t map_version = map->version;
     int replans = 0;
-    MonitorStep step = monitor.Start(*start_cell, std::move(result));
+    MonitorStep step = start.resume() ? monitor.Resume(*start_cell, std::move(result))
+                                      : monitor.Start(*start_cell, std::move(result));
     FillProgress(monitor, step, update.mutable_progress());
     if (step.kind == MonitorStep::Kind::kDone) {
       stream->Write(update);

@@ -4,6 +4,7 @@
 // after a shove off the path (a replan), and a shove into the avoided area (a violation).
 #include <cstdio>
 #include <fstream>
+#include <thread>
 
 #include "nlohmann/json.hpp"
 #include "tests/integration/support/server_fixture.h"
@@ -18,7 +19,9 @@ std::string ApartmentMap() { return std::string(LTLCG_SOURCE_DIR) + "/deploy/dem
 class RobotSim : public ::testing::Test {
  protected:
   void SetUp() override {
-    server_ = std::make_unique<Server>(dir_, ServerOptions{.with_llm = false});
+    // With a session directory, so that a restarted server still knows the robot's session.
+    server_ = std::make_unique<Server>(
+        dir_, ServerOptions{.with_llm = false, .session_subdir = "sessions"});
     ASSERT_TRUE(server_->ok());
     target_ = server_->target();
   }
@@ -169,6 +172,56 @@ TEST_F(RobotSim, RobotStackOnStdinStdoutCompletesTheTask) {
   ASSERT_EQ(std::sscanf(robot.err.c_str() + at, "stdin_robot: %d commands", &commands), 1)
       << robot.err;
   EXPECT_GT(commands, 20);  // it drove there on the commands, not in one jump
+}
+
+// The server crashes while the robot is on its way and comes back on the same address with the
+// same --session_dir: the robot waits for it and resumes the task with what was left (the
+// kitchen already done), from where it is, and the task completes.
+TEST_F(RobotSim, RobotResumesTheTaskAfterTheServerIsKilledAndRestarted) {
+  const std::string id = ApartmentSession();
+  ASSERT_FALSE(id.empty());
+  testing::ProcessOptions po;
+  po.args = {"/usr/bin/python3",
+             std::string(LTLCG_SOURCE_DIR) + "/tests/integration/support/stdin_robot.py",
+             "2.0",
+             "2.0",
+             Bin("ltlcg-robot"),
+             "--target",
+             target_,
+             "--session",
+             id,
+             "--formula",
+             kFormula,
+             "--connectivity",
+             "4"};
+  po.env = {{"STDIN_ROBOT_STEP_S", "0.005"}};  // a few seconds of real time to the goal
+  auto robot = testing::Process::Start(po);
+  ASSERT_TRUE(robot.ok()) << robot.status();
+  // Kill the server once the robot reports the kitchen done.
+  const auto give_up = std::chrono::steady_clock::now() + 60s;
+  while ((*robot)->ReadStderr().find("kitchen], remaining") == std::string::npos) {
+    ASSERT_TRUE((*robot)->running()) << (*robot)->ReadStderr();
+    ASSERT_LT(std::chrono::steady_clock::now(), give_up) << (*robot)->ReadStderr();
+    std::this_thread::sleep_for(5ms);
+  }
+  server_->KillAndRestartOnSamePort();
+  ASSERT_TRUE(server_->ok());
+
+  const auto st = (*robot)->Wait(120s);
+  ASSERT_TRUE(st.has_value()) << (*robot)->ReadStderr();
+  const std::string err = (*robot)->ReadStderr();
+  EXPECT_TRUE(st->success()) << st->ToString() << "\n" << err;
+  EXPECT_NE(err.find("lost the server (UNAVAILABLE"), std::string::npos) << err;
+  // It resumed with what was left: the TV, still avoiding the chairs; not the kitchen again.
+  const std::size_t resumed = err.find("resuming with ");
+  ASSERT_NE(resumed, std::string::npos) << err;
+  const std::string with = err.substr(resumed, err.find('\n', resumed) - resumed);
+  EXPECT_NE(with.find("tv"), std::string::npos) << with;
+  EXPECT_NE(with.find("chair"), std::string::npos) << with;
+  EXPECT_EQ(with.find("kitchen"), std::string::npos) << with;
+  EXPECT_NE(err.find("DONE: task accepted", resumed), std::string::npos) << err;
+  // The restarted server ran the resumed Execute to its verdict.
+  EXPECT_NE(server_->process().ReadStderr().find(R"("outcome":"done")"), std::string::npos);
 }
 
 TEST_F(RobotSim, BadPushIsBadInput) {

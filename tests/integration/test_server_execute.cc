@@ -285,6 +285,22 @@ TEST_F(ServerExecute, ProtocolErrors) {
     s->WritesDone();
     EXPECT_EQ(s->Finish().error_code(), grpc::StatusCode::FAILED_PRECONDITION);
   }
+  {
+    // A resume continues a formula (an earlier stream's remaining obligation), never an
+    // instruction, which could translate differently the second time.
+    grpc::ClientContext ctx;
+    auto s = server_->stub().Execute(&ctx);
+    pb::ExecuteRequest r;
+    *r.mutable_start() = StartFor(id, "F goal");
+    r.mutable_start()->set_instruction("go to the goal");
+    r.mutable_start()->set_resume(true);
+    s->Write(r);
+    s->WritesDone();
+    const grpc::Status st = s->Finish();
+    EXPECT_EQ(st.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+    EXPECT_NE(st.error_message().find("resume needs the formula"), std::string::npos)
+        << st.error_message();
+  }
 }
 
 }  // namespace

@@ -174,7 +174,8 @@ struct ServerOptions {
 };
 
 // One ltlcg-server (plus its mock LLM) for a test. Every Start() is a new process with the same
-// options (so a restart finds the same session directory) on a new port.
+// options (so a restart finds the same session directory), on a new port unless asked for the
+// old one (clients that must find the restarted server where they left it).
 class Server {
  public:
   explicit Server(const TempDir& dir, ServerOptions options = {})
@@ -186,12 +187,13 @@ class Server {
     Start();
   }
 
-  // Starts the server process; on failure ok() stays false (and the test has failed).
-  void Start() {
+  // Starts the server process on `listen_port` (0: any free one); on failure ok() stays false (and
+  // the test has failed).
+  void Start(int listen_port = 0) {
     ok_ = false;
     std::vector<std::string> args = {Bin("ltlcg-server"),
                                      "--listen",
-                                     "127.0.0.1:0",
+                                     absl::StrCat("127.0.0.1:", listen_port),
                                      "--metrics_listen",
                                      "127.0.0.1:0",
                                      "--prompt_dir",
@@ -234,10 +236,14 @@ class Server {
     Start();
     return st;
   }
-  // SIGKILL (a crash), then start again.
+  // SIGKILL (a crash), then start again: on a new port, or on the same one.
   void KillAndRestart() {
     Kill();
     Start();
+  }
+  void KillAndRestartOnSamePort() {
+    Kill();
+    Start(port_);
   }
 
   // SIGTERM, wait up to `grace`, then SIGKILL; returns the exit status.

@@ -127,6 +127,61 @@ TEST(ExecutionMonitor, MapChangeReanchorsTheTaskOnItsObligation) {
   EXPECT_EQ(last.kind, MonitorStep::Kind::kDone);
 }
 
+// A robot that lost its stream (the server restarted) resumes with the remaining obligation
+// the last stream reported, at the cell it reported it at, in a new monitor.
+TEST(ExecutionMonitor, ResumeContinuesFromTheReportedObligationWithoutRereadingTheCell) {
+  auto map = Prepare(RoomJson(12, 3, 10, 1, 6, 2));
+  const ltl::Formula f = F("F (hazard & F goal)");
+  ExecutionMonitor before(map, f, 0);
+  before.Start({0, 1}, PlanFrom(*map, f, {0, 1}));
+  for (int col = 1; col <= 6; ++col) {
+    ASSERT_TRUE(before.Observe(col + 0.5, col == 6 ? 2.5 : 1.5).ok());
+  }
+  // What the client got over the wire: TaskProgress.remaining, as text.
+  const ltl::Formula remaining = F(before.remaining().ToString().c_str());
+  ASSERT_EQ(remaining.Propositions(), std::vector<std::string>{"goal"}) << remaining.ToString();
+
+  ExecutionMonitor after(map, remaining, 0);
+  auto dfa = automaton::BuildPlanningDfa(remaining, map->labels.LetterNames());
+  ASSERT_TRUE(dfa.ok());
+  MonitorStep s =
+      after.Resume(before.cell(), PlanFrom(*map, remaining, before.cell(), dfa->initial));
+  EXPECT_EQ(s.kind, MonitorStep::Kind::kProgress);
+  EXPECT_EQ(after.state(), dfa->initial);
+  EXPECT_TRUE(after.visited().empty()) << "the resumed cell is not read again";
+  for (std::size_t i = 1; i < after.plan().cells.size(); ++i) {
+    const auto c = after.plan().cells[i];
+    s = *after.Observe(Cx(*map, c), Cy(*map, c));
+  }
+  EXPECT_EQ(s.kind, MonitorStep::Kind::kDone);
+  EXPECT_EQ(after.cell(), (map::Cell{10, 1}));
+}
+
+// Why the resumed cell must not be read again: with X the obligation is about the next cell.
+// "!goal" left at the goal cell (as after reading it for F (goal & X !goal)) means: leave it.
+// Read again, the goal cell itself would break the obligation.
+TEST(ExecutionMonitor, ResumeAtACellTheObligationForbidsLeavesIt) {
+  auto map = Prepare(RoomJson(12, 3, 10, 1));
+  const ltl::Formula leave = F("!goal");
+  const map::Cell goal{10, 1};
+  plan::PlanRequest reread;
+  reread.formula = leave;
+  reread.start = goal;
+  auto infeasible = plan::PlanTask(*map, reread);
+  ASSERT_TRUE(infeasible.ok());
+  EXPECT_EQ(infeasible->status, plan::PlanStatus::kInfeasible);
+
+  ExecutionMonitor m(map, leave, 0);
+  auto dfa = automaton::BuildPlanningDfa(leave, map->labels.LetterNames());
+  ASSERT_TRUE(dfa.ok());
+  MonitorStep s = m.Resume(goal, PlanFrom(*map, leave, goal, dfa->initial));
+  EXPECT_EQ(s.kind, MonitorStep::Kind::kProgress) << "staying on the goal does not satisfy it";
+  ASSERT_EQ(m.plan().cells.size(), 2u) << "one step off the goal";
+  const auto next = m.plan().cells[1];
+  EXPECT_NE(next, goal);
+  EXPECT_EQ(m.Observe(Cx(*map, next), Cy(*map, next))->kind, MonitorStep::Kind::kDone);
+}
+
 TEST(ExecutionMonitor, RejectsPosesOutsideTheMap) {
   auto map = Prepare(RoomJson(4, 4, 3, 3));
   ExecutionMonitor m(map, F("F goal"), 0);
