@@ -249,6 +249,7 @@ Outcome SendAndCollect(Stream* stream, UpdateQueue* updates, Follower* follower,
   return Outcome::kRunning;
 }
 
+// How the robot drives (--sim and its flags) and how long a stream may take.
 struct Settings {
   bool sim = false;
   Point2 start;
@@ -376,18 +377,18 @@ int Main(int argc, char** argv) {
         "usage: ltlcg-robot --session ID (--formula F | --instruction TEXT) "
         "[--sim --start X,Y] [--target ADDR]");
   }
-  const bool sim = args->Has("sim");
+  Settings settings;
+  settings.sim = args->Has("sim");
   PursuitParams params;
-  double yaw = 0, noise = 0, rate = 20, deviation = 0, timeout_s = 120, reconnect_s = 30;
-  int seed = 1, max_steps = 20000;
+  double deviation = 0, timeout_s = 120, reconnect_s = 30;
   for (auto [flag, out] : std::initializer_list<std::pair<const char*, double*>>{
            {"lookahead", &params.lookahead_m},
            {"max_v", &params.max_v},
            {"max_w", &params.max_w},
            {"goal_tolerance", &params.goal_tolerance_m},
-           {"yaw", &yaw},
-           {"noise", &noise},
-           {"rate", &rate},
+           {"yaw", &settings.yaw},
+           {"noise", &settings.noise},
+           {"rate", &settings.rate},
            {"deviation", &deviation},
            {"timeout", &timeout_s},
            {"reconnect", &reconnect_s}}) {
@@ -396,33 +397,34 @@ int Main(int argc, char** argv) {
     if (!std::isfinite(*v)) return BadInput(absl::StrCat("--", flag, " must be finite"));
     *out = *v;
   }
-  auto s = args->GetInt("seed", seed);
-  auto m = args->GetInt("max_steps", max_steps);
+  auto s = args->GetInt("seed", settings.seed);
+  auto m = args->GetInt("max_steps", settings.max_steps);
   if (!s.ok() || !m.ok()) return BadInput("--seed and --max_steps must be integers");
-  seed = *s;
-  max_steps = *m;
+  settings.seed = *s;
+  settings.max_steps = *m;
   if (params.lookahead_m <= 0 || params.max_v <= 0 || params.max_w <= 0 ||
-      params.goal_tolerance_m <= 0 || rate <= 0 || noise < 0 || deviation < 0 || timeout_s <= 0 ||
-      max_steps <= 0 || reconnect_s < 0) {
+      params.goal_tolerance_m <= 0 || settings.rate <= 0 || settings.noise < 0 || deviation < 0 ||
+      timeout_s <= 0 || settings.max_steps <= 0 || reconnect_s < 0) {
     return BadInput(
         "--lookahead, --max_v, --max_w, --goal_tolerance, --rate, --timeout and "
         "--max_steps must be > 0; --noise, --deviation and --reconnect >= 0");
   }
   const std::string conn = args->GetOr("connectivity", "8");
   if (conn != "8" && conn != "4") return BadInput("--connectivity must be 8 or 4");
-  std::optional<Point2> start;
   if (auto text = args->Get("start")) {
-    start = ParsePoint(*text);
+    auto start = ParsePoint(*text);
     if (!start) return BadInput("--start must be X,Y in metres, got '" + *text + "'");
+    settings.start = *start;
+  } else if (settings.sim) {
+    return BadInput("--sim needs --start X,Y");
   }
-  if (sim && !start) return BadInput("--sim needs --start X,Y");
-  std::optional<Push> push;
   if (auto text = args->Get("push")) {
-    push = ParsePush(*text);
-    if (!push || !std::isfinite(push->to.x) || !std::isfinite(push->to.y)) {
+    settings.push = ParsePush(*text);
+    if (!settings.push || !std::isfinite(settings.push->to.x) ||
+        !std::isfinite(settings.push->to.y)) {
       return BadInput("--push must be STEP:X,Y (step >= 0, metres), got '" + *text + "'");
     }
-    if (!sim) return BadInput("--push needs --sim");
+    if (!settings.sim) return BadInput("--push needs --sim");
   }
 
   client::ChannelOptions options;
@@ -432,7 +434,7 @@ int Main(int argc, char** argv) {
   auto client = client::RpcClient::Create(options);
   if (!client.ok()) return BadInput(std::string(client.status().message()));
   auto stub = pb::PlannerService::NewStub(client->channel());
-  const auto timeout = std::chrono::milliseconds(static_cast<std::int64_t>(timeout_s * 1000));
+  settings.timeout = std::chrono::milliseconds(static_cast<std::int64_t>(timeout_s * 1000));
 
   // The map geometry tells the loop when the robot enters a new cell.
   Geometry geometry;
@@ -440,7 +442,7 @@ int Main(int argc, char** argv) {
     pb::GetSessionRequest req;
     req.set_session_id(*session);
     pb::Session resp;
-    auto ctx = client->NewContext(timeout);
+    auto ctx = client->NewContext(settings.timeout);
     grpc::Status st = stub->GetSession(ctx.get(), req, &resp);
     if (!st.ok()) {
       std::cerr << "ltlcg-robot: " << options.target << ": " << client::FromGrpc(st).ToString()
@@ -454,16 +456,6 @@ int Main(int argc, char** argv) {
     geometry = {resp.map().origin_x(), resp.map().origin_y(), resp.map().resolution()};
   }
 
-  Settings settings;
-  settings.sim = sim;
-  if (start) settings.start = *start;
-  settings.yaw = yaw;
-  settings.noise = noise;
-  settings.rate = rate;
-  settings.seed = seed;
-  settings.max_steps = max_steps;
-  settings.push = push;
-  settings.timeout = timeout;
   Drive drive(settings, params);
 
   pb::ExecuteRequest first;
