@@ -15,6 +15,7 @@
 // Cost: O(registered calls) per wake-up of the watcher, plus the polls that are due.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
@@ -43,6 +44,10 @@ class CancelWatcher {
   void Unregister(grpc::ServerContext* ctx);
   // Shutdown past its grace period: cancel every registered call.
   void CancelAll();
+  // The server has begun to shut down: calls cancelled from now on are cancelled by it (its
+  // grace period ended), and RpcCall reports them as UNAVAILABLE instead of blaming the client.
+  void BeginShutdown() { shutting_down_.store(true, std::memory_order_relaxed); }
+  bool shutting_down() const { return shutting_down_.load(std::memory_order_relaxed); }
 
   // IsCancelled() polls made so far (for tests and benchmarks).
   std::int64_t polls() const;
@@ -63,6 +68,7 @@ class CancelWatcher {
   grpc::ServerContext* polling_ = nullptr;  // the call being polled (outside mu_), if any
   Clock::time_point wake_at_ = Clock::time_point::max();
   std::int64_t polls_ = 0;
+  std::atomic<bool> shutting_down_{false};
   std::thread thread_;
 };
 

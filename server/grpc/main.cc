@@ -195,6 +195,7 @@ int Main(int argc, char** argv) {
        absl::StrCat(LogField("signal", std::int64_t{signo}),
                     LogField("grace_ms", absl::ToInt64Milliseconds(env.config.shutdown_grace))));
   health.SetServing(false);
+  watcher.BeginShutdown();
   // Shutdown stops accepting at once and waits for in-flight calls until the deadline, then
   // cancels them; our kernels see the cancellation through their tokens.
   std::thread canceller([&] {

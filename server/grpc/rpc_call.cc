@@ -133,10 +133,19 @@ void RpcCall::Note(absl::string_view key, absl::string_view value) {
 grpc::Status RpcCall::Finish(grpc::Status status) {
   if (finished_) return status;
   finished_ = true;
-  // A kernel that stopped because the client went away reports CANCELLED, whatever it said.
-  if (!status.ok() && ctx_->IsCancelled() &&
-      status.error_code() != grpc::StatusCode::DEADLINE_EXCEEDED) {
-    status = grpc::Status(grpc::StatusCode::CANCELLED, "cancelled by the client");
+  // A kernel that stopped because its call was cancelled reports why, whatever it said. While
+  // the server shuts down, the cancel is almost always its own (the grace period ended: the watcher
+  // cancelled the tokens, gRPC the calls), and the client gets UNAVAILABLE, which says "try again,
+  // here once the server is back or elsewhere" (a client that cancelled itself no longer listens).
+  // Otherwise the client went away.
+  const bool cancelled = status.error_code() == grpc::StatusCode::CANCELLED || ctx_->IsCancelled();
+  if (!status.ok() && cancelled && status.error_code() != grpc::StatusCode::DEADLINE_EXCEEDED) {
+    if (watcher_ != nullptr && watcher_->shutting_down()) {
+      status = grpc::Status(grpc::StatusCode::UNAVAILABLE,
+                            "the server is shutting down and its grace period ended");
+    } else if (ctx_->IsCancelled()) {
+      status = grpc::Status(grpc::StatusCode::CANCELLED, "cancelled by the client");
+    }
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();

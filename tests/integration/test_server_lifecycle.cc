@@ -230,11 +230,17 @@ TEST(ServerLifecycle, SigtermCancelsCallsPastTheGracePeriod) {
   const auto t0 = std::chrono::steady_clock::now();
   server.process().Signal(SIGTERM);
   slow.join();
-  EXPECT_FALSE(st.ok());
+  // UNAVAILABLE: a client may retry elsewhere or once the server is back.
+  EXPECT_EQ(st.error_code(), grpc::StatusCode::UNAVAILABLE) << st.error_message();
   auto exit = server.process().Wait(10s);
   ASSERT_TRUE(exit.has_value());
   EXPECT_EQ(exit->exit_code, 0);
   EXPECT_LT(std::chrono::steady_clock::now() - t0, 2500ms);
+  // Its log line says who ended the call, under the status the client got.
+  const std::string log = server.process().ReadStderr();
+  EXPECT_NE(log.find("the server is shutting down and its grace period ended"), std::string::npos)
+      << log;
+  EXPECT_EQ(log.find("cancelled by the client"), std::string::npos) << log;
 }
 
 TEST(ServerMetrics, PrometheusTextHasTheServiceMetrics) {
