@@ -208,6 +208,7 @@ class LoadTest {
       workers.emplace_back([this, w, &per_worker] { Work(w, &per_worker[w]); });
     }
     for (auto& t : workers) t.join();
+    workers_done_.store(true);
     for (auto& t : watchers) t.join();
     elapsed_s_ = SinceStart();
     for (int w = 0; w < s_.clients; ++w) {
@@ -253,12 +254,13 @@ class LoadTest {
     return static_cast<std::size_t>(worker) % stubs_.size();
   }
 
-  // Follows one channel's connectivity state until the run's deadline, one wait per change
-  // (states passed through between two waits are not seen).
+  // Follows one channel's connectivity state until the workers are done, one wait per change
+  // (states passed through between two waits are not seen); waits end every 100 ms to notice
+  // the end of a run that --requests cut short.
   void Watch(grpc::Channel& channel, ConnectionReport* report) {
     grpc_connectivity_state state = channel.GetState(/*try_to_connect=*/false);
-    while (Clock::now() < deadline_) {
-      const auto until = std::chrono::system_clock::now() + (deadline_ - Clock::now());
+    while (!workers_done_.load()) {
+      const auto until = std::chrono::system_clock::now() + std::chrono::milliseconds(100);
       if (!channel.WaitForStateChange(state, until)) continue;
       const grpc_connectivity_state next = channel.GetState(false);
       if (state == GRPC_CHANNEL_READY && next != GRPC_CHANNEL_READY) {
@@ -509,6 +511,7 @@ class LoadTest {
   std::mutex flood_mu_;
   std::vector<std::string> flood_sessions_;
   std::atomic<std::int64_t> issued_{0};
+  std::atomic<bool> workers_done_{false};
   Clock::time_point start_, deadline_;
   double setup_ms_ = 0, elapsed_s_ = 0;
   Stats stats_;

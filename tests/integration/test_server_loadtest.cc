@@ -1,7 +1,8 @@
 // `ltlcg loadtest` end to end against a real ltlcg-server (and the mock LLM with the load
 // test's own fixtures, a test tool replaying canned replies after 1 s): a short run of every
-// operation reports each call and cleans its sessions up, and a server killed mid-run shows as
-// UNAVAILABLE errors that start after the kill, on connections that report the loss.
+// operation reports each call and cleans its sessions up, --requests ends a run early, and a
+// server killed mid-run shows as UNAVAILABLE errors that start after the kill, on connections
+// that report the loss.
 #include <numeric>
 #include <thread>
 
@@ -78,6 +79,21 @@ TEST(Loadtest, ReportsEveryCallOfEachOperationAndDeletesItsSessions) {
 
   EXPECT_EQ(r["cleanup_failures"], 0);
   EXPECT_EQ(LoadtestSessions(server), 0);
+}
+
+// --requests ends the run before --duration does: the connection watchers do not hold it.
+TEST(Loadtest, TheRequestBoundEndsTheRunEarly) {
+  TempDir dir;
+  Server server(dir, ServerOptions{.with_llm = false});
+  ASSERT_TRUE(server.ok());
+  std::vector<std::string> args = LoadtestArgs(server, "600");
+  args.insert(args.end(), {"--mix", "plan:1", "--requests", "40"});
+  ToolRun run = RunTool(args, 120s);
+  ASSERT_EQ(run.status.exit_code, 0) << run.out << run.err;
+  const auto r = nlohmann::json::parse(run.out);
+  EXPECT_EQ(r["requests"], 40);
+  EXPECT_EQ(r["rpcs"]["Plan"]["ok"], 40);
+  EXPECT_LT(r["elapsed_s"].get<double>(), 60.0) << "ran on towards --duration 600";
 }
 
 TEST(Loadtest, AServerKilledMidRunShowsAsLostConnectionsAndUnavailable) {
