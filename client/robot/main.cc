@@ -17,6 +17,7 @@
 // forbidden cell). Without --sim it reads odometry lines
 // "t x y yaw" on stdin (the first one is the start of the plan) and writes one velocity command
 // "v w" per line on stdout.
+// A robot may start before its server: the first call waits up to --reconnect seconds for it.
 // When the stream is lost (UNAVAILABLE: the server crashed or restarted), it waits up to
 // --reconnect seconds (default 30; 0: give up at once) for the server and opens a new Execute
 // that continues the task with what the last update said was left of it, from where the robot
@@ -435,6 +436,8 @@ int Main(int argc, char** argv) {
   if (!client.ok()) return BadInput(std::string(client.status().message()));
   auto stub = pb::PlannerService::NewStub(client->channel());
   settings.timeout = std::chrono::milliseconds(static_cast<std::int64_t>(timeout_s * 1000));
+  const auto reconnect_window =
+      std::chrono::milliseconds(static_cast<std::int64_t>(reconnect_s * 1000));
 
   // The map geometry tells the loop when the robot enters a new cell.
   Geometry geometry;
@@ -442,8 +445,15 @@ int Main(int argc, char** argv) {
     pb::GetSessionRequest req;
     req.set_session_id(*session);
     pb::Session resp;
-    auto ctx = client->NewContext(settings.timeout);
+    // A robot may boot before its server: wait for it up to --reconnect (0: fail at once).
+    auto ctx = client->NewContext(reconnect_s > 0 ? reconnect_window : settings.timeout);
+    ctx->set_wait_for_ready(reconnect_s > 0);
     grpc::Status st = stub->GetSession(ctx.get(), req, &resp);
+    if (st.error_code() == grpc::StatusCode::DEADLINE_EXCEEDED && reconnect_s > 0) {
+      std::cerr << "ltlcg-robot: no server at " << options.target << " within " << reconnect_s
+                << " s (--reconnect)\n";
+      return kFail;
+    }
     if (!st.ok()) {
       std::cerr << "ltlcg-robot: " << options.target << ": " << client::FromGrpc(st).ToString()
                 << "\n";
@@ -481,9 +491,8 @@ int Main(int argc, char** argv) {
       // what the last update said is left, from where the robot is now.
       std::cerr << "ltlcg-robot: lost the server (" << client::FromGrpc(st).ToString()
                 << "); waiting up to " << reconnect_s << " s for it\n";
-      const auto until = std::chrono::system_clock::now() +
-                         std::chrono::milliseconds(static_cast<std::int64_t>(reconnect_s * 1000));
-      if (!client->channel()->WaitForConnected(until)) {
+      if (!client->channel()->WaitForConnected(std::chrono::system_clock::now() +
+                                               reconnect_window)) {
         std::cerr << "ltlcg-robot: " << options.target << " did not come back within "
                   << reconnect_s << " s\n";
         return kFail;

@@ -49,12 +49,15 @@ class RobotSim : public ::testing::Test {
   // so a robot on that segment is on the area's boundary and the least drift reads `chair`.
   // The planner's model allows it (a diagonal move checks its side cells for safety, not for
   // their labels); with 4-connectivity no step passes a corner.
-  ToolRun Robot(const std::string& session, std::vector<std::string> extra) {
+  std::vector<std::string> RobotArgs(const std::string& session, std::vector<std::string> extra) {
     std::vector<std::string> args = {
         Bin("ltlcg-robot"), "--target", target_,   "--session",      session, "--formula",
         kFormula,           "--start",  "2.0,2.0", "--connectivity", "4",     "--sim"};
     args.insert(args.end(), extra.begin(), extra.end());
-    return RunTool(args, 120s);
+    return args;
+  }
+  ToolRun Robot(const std::string& session, std::vector<std::string> extra) {
+    return RunTool(RobotArgs(session, std::move(extra)), 120s);
   }
 
   TempDir dir_;
@@ -222,6 +225,32 @@ TEST_F(RobotSim, RobotResumesTheTaskAfterTheServerIsKilledAndRestarted) {
   EXPECT_NE(err.find("DONE: task accepted", resumed), std::string::npos) << err;
   // The restarted server ran the resumed Execute to its verdict.
   EXPECT_NE(server_->process().ReadStderr().find(R"("outcome":"done")"), std::string::npos);
+}
+
+// A robot that boots before its server waits for it (up to --reconnect) and then does its
+// task; with no server at all it gives up after that window, saying so.
+TEST_F(RobotSim, RobotStartedBeforeItsServerWaitsForIt) {
+  const std::string id = ApartmentSession();
+  ASSERT_FALSE(id.empty());
+  const int port = server_->port();
+  server_->Kill();
+
+  ToolRun alone = Robot(id, {"--reconnect", "1"});
+  EXPECT_EQ(alone.status.exit_code, 1) << alone.err;
+  EXPECT_NE(alone.err.find("no server at " + target_ + " within 1 s"), std::string::npos)
+      << alone.err;
+
+  auto robot = testing::Process::Start({RobotArgs(id, {})});
+  ASSERT_TRUE(robot.ok()) << robot.status();
+  std::this_thread::sleep_for(1s);
+  EXPECT_TRUE((*robot)->running()) << "it did not wait: " << (*robot)->ReadStderr();
+  server_->Start(port);  // same address, same --session_dir
+  ASSERT_TRUE(server_->ok());
+  const auto st = (*robot)->Wait(120s);
+  ASSERT_TRUE(st.has_value()) << (*robot)->ReadStderr();
+  EXPECT_TRUE(st->success()) << st->ToString() << "\n" << (*robot)->ReadStderr();
+  EXPECT_NE((*robot)->ReadStderr().find("DONE: task accepted"), std::string::npos)
+      << (*robot)->ReadStderr();
 }
 
 TEST_F(RobotSim, BadPushIsBadInput) {
