@@ -282,15 +282,19 @@ struct StreamEnd {
   Outcome outcome = Outcome::kRunning;
   std::string failure;  // the robot's own reason to stop, if any
   grpc::Status status;
+  long updates = 0;  // received on this stream
 };
 
 // One Execute stream from `first` to its end: the simulated robot or the odometry on stdin
-// drives it until a verdict, the robot's own failure, or the stream ends.
+// drives it until a verdict, the robot's own failure, or the stream ends. With
+// `wait_for_server` > 0 the stream waits that much longer for a server that is not reachable
+// yet (wait-for-ready) instead of failing at once.
 StreamEnd RunStream(pb::PlannerService::Stub& stub, const client::RpcClient& client,
                     const pb::ExecuteRequest& first, const Settings& s, const Geometry& geometry,
-                    Drive* d) {
+                    std::chrono::milliseconds wait_for_server, Drive* d) {
   StreamEnd end;
-  auto ctx = client.NewContext(s.timeout);
+  auto ctx = client.NewContext(s.timeout + wait_for_server);
+  ctx->set_wait_for_ready(wait_for_server.count() > 0);
   std::unique_ptr<Stream> stream = stub.Execute(ctx.get());
   stream->Write(first);
   {
@@ -355,6 +359,7 @@ StreamEnd RunStream(pb::PlannerService::Stub& stub, const client::RpcClient& cli
     stream->WritesDone();
     // On our own failure, unblock the reader; a stream that ended keeps its status for Finish.
     if (outcome == Outcome::kRunning && !updates.reader_done()) ctx->TryCancel();
+    end.updates = updates.received();
   }  // joins the reader
   end.status = stream->Finish();
   return end;
@@ -476,8 +481,10 @@ int Main(int argc, char** argv) {
                                                                          : pb::CONNECTIVITY_4);
   first.mutable_start()->set_deviation_threshold_m(deviation);
 
+  std::chrono::milliseconds wait_for_server{0};  // after losing the server: --reconnect
   for (int resumes = 0;; ++resumes) {
-    const StreamEnd end = RunStream(*stub, *client, first, settings, geometry, &drive);
+    const StreamEnd end =
+        RunStream(*stub, *client, first, settings, geometry, wait_for_server, &drive);
     if (end.outcome == Outcome::kDone) return kOk;
     if (end.outcome == Outcome::kViolated) return kFail;
     if (!end.failure.empty()) {
@@ -485,18 +492,19 @@ int Main(int argc, char** argv) {
       return kFail;
     }
     const grpc::Status& st = end.status;
+    if (wait_for_server.count() > 0 && end.updates == 0 &&
+        st.error_code() == grpc::StatusCode::DEADLINE_EXCEEDED) {
+      std::cerr << "ltlcg-robot: " << options.target << " did not come back within " << reconnect_s
+                << " s\n";
+      return kFail;
+    }
     if (st.error_code() == grpc::StatusCode::UNAVAILABLE && reconnect_s > 0 &&
         resumes < kMaxResumes) {
-      // The server went away mid-task (a crash or a restart): wait for it, then continue with
-      // what the last update said is left, from where the robot is now.
+      // The server went away mid-task (a crash or a restart): the next stream waits for it,
+      // then continues with what the last update said is left, from where the robot is now.
       std::cerr << "ltlcg-robot: lost the server (" << client::FromGrpc(st).ToString()
                 << "); waiting up to " << reconnect_s << " s for it\n";
-      if (!client->channel()->WaitForConnected(std::chrono::system_clock::now() +
-                                               reconnect_window)) {
-        std::cerr << "ltlcg-robot: " << options.target << " did not come back within "
-                  << reconnect_s << " s\n";
-        return kFail;
-      }
+      wait_for_server = reconnect_window;
       if (!drive.follower.remaining().empty()) {
         // Still in the cell of the last update: its label is read already (resume). Moved on
         // since: the new cell is the next one to read, as a fresh start reads it.
