@@ -97,23 +97,35 @@ struct ErrorStats {
   std::string sample;  // the first message seen
 };
 
-// When errors happened, in whole seconds since the run started: a burst on one connection
-// and errors spread over the run point at different causes.
-struct ErrorTimes {
+// How many errors, and when the first and the last happened (seconds since the run started):
+// a burst on one connection and errors spread over the run point at different causes.
+struct ErrorSpan {
   std::int64_t count = 0;
   double first_s = 0, last_s = 0;
-  std::map<int, std::int64_t> per_second;  // only seconds with errors
 
   void Add(double at_s) {
     if (count++ == 0 || at_s < first_s) first_s = at_s;
     last_s = std::max(last_s, at_s);
-    ++per_second[static_cast<int>(at_s)];
   }
-  void Merge(const ErrorTimes& other) {
+  void Merge(const ErrorSpan& other) {
     if (other.count == 0) return;
     if (count == 0 || other.first_s < first_s) first_s = other.first_s;
     last_s = std::max(last_s, other.last_s);
     count += other.count;
+  }
+};
+
+// The same over the whole run, with the errors of each second.
+struct ErrorTimes {
+  ErrorSpan span;
+  std::map<int, std::int64_t> per_second;  // only seconds with errors
+
+  void Add(double at_s) {
+    span.Add(at_s);
+    ++per_second[static_cast<int>(at_s)];
+  }
+  void Merge(const ErrorTimes& other) {
+    span.Merge(other.span);
     for (const auto& [second, n] : other.per_second) per_second[second] += n;
   }
 };
@@ -152,7 +164,7 @@ struct Stats {
 struct ConnectionReport {
   int clients = 0;
   std::int64_t calls = 0;
-  ErrorTimes errors;
+  ErrorSpan errors;
   int lost = 0;              // times its state left READY
   int connect_failures = 0;  // times it entered TRANSIENT_FAILURE
   std::vector<double> lost_at_s;
@@ -215,7 +227,7 @@ class LoadTest {
       ConnectionReport& c = connections_[ConnectionOf(w)];
       ++c.clients;
       for (const OpStats& o : per_worker[w].ops) c.calls += o.calls;
-      c.errors.Merge(per_worker[w].times);
+      c.errors.Merge(per_worker[w].times.span);
       stats_.Merge(per_worker[w]);
     }
   }

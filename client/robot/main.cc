@@ -152,13 +152,13 @@ class Follower {
       remaining_ = p.remaining();
       remaining_at_ = {p.cell().col(), p.cell().row()};
     }
-    std::vector<std::string> parts = done_before_;
-    parts.insert(parts.end(), p.visited().begin(), p.visited().end());
-    const std::string visited = absl::StrJoin(parts, ",");
+    std::vector<std::string> visited = done_before_;
+    visited.insert(visited.end(), p.visited().begin(), p.visited().end());
     if (visited != visited_) {
-      visited_ = visited;
+      visited_ = std::move(visited);
       std::cerr << "ltlcg-robot: at (" << p.cell().col() << "," << p.cell().row()
-                << ") done so far: [" << visited << "], remaining: " << p.remaining() << "\n";
+                << ") done so far: [" << absl::StrJoin(visited_, ",")
+                << "], remaining: " << p.remaining() << "\n";
     }
     if (u.event() == pb::EXECUTE_EVENT_PROGRESS && !u.reason().empty()) {
       std::cerr << "ltlcg-robot: " << u.reason() << "\n";
@@ -184,12 +184,12 @@ class Follower {
   std::pair<long, long> remaining_at() const { return remaining_at_; }
   // A new stream resumes the task: what the server reports as visited starts over, after what
   // the lost stream had reported.
-  void Resumed() { done_before_ = absl::StrSplit(visited_, ',', absl::SkipEmpty()); }
+  void Resumed() { done_before_ = visited_; }
 
  private:
   PurePursuit pursuit_;
-  std::string visited_;  // as reported on stderr, comma-separated
-  std::vector<std::string> done_before_;
+  std::vector<std::string> visited_;      // done so far, over every stream of the task
+  std::vector<std::string> done_before_;  // what the streams before this one reported
   std::string remaining_;
   std::pair<long, long> remaining_at_{0, 0};
   int replans_ = 0;
