@@ -282,20 +282,62 @@ struct StreamEnd {
   Outcome outcome = Outcome::kRunning;
   std::string failure;  // the robot's own reason to stop, if any
   grpc::Status status;
-  long updates = 0;  // received on this stream
+  long updates = 0;             // received on this stream
+  bool server_missing = false;  // no server within `wait_for_server`: the stream was cancelled
+};
+
+// Bounds the wait of a wait-for-ready stream for its server. The call's deadline must cover
+// the whole task (--timeout), so it cannot also bound the wait: opening the stream blocks
+// until the call's initial metadata is sent, i.e. until the channel connects, and this cancels
+// the call when that has not happened within `window`.
+class ServerWait {
+ public:
+  ServerWait(grpc::ClientContext* ctx, std::chrono::milliseconds window)
+      : thread_([this, ctx, window] {
+          std::unique_lock<std::mutex> lock(mu_);
+          if (cv_.wait_for(lock, window, [this] { return reached_; })) return;
+          expired_ = true;
+          ctx->TryCancel();
+        }) {}
+  ~ServerWait() { Reached(); }
+  // The stream is open (or failed): stop the clock.
+  void Reached() {
+    {
+      std::lock_guard<std::mutex> lock(mu_);
+      reached_ = true;
+    }
+    cv_.notify_all();
+    if (thread_.joinable()) thread_.join();
+  }
+  // Call after Reached().
+  bool expired() const { return expired_; }
+
+ private:
+  std::mutex mu_;
+  std::condition_variable cv_;
+  bool reached_ = false, expired_ = false;
+  std::thread thread_;  // last: starts after the members it uses exist
 };
 
 // One Execute stream from `first` to its end: the simulated robot or the odometry on stdin
 // drives it until a verdict, the robot's own failure, or the stream ends. With
-// `wait_for_server` > 0 the stream waits that much longer for a server that is not reachable
+// `wait_for_server` > 0 the stream waits up to that long for a server that is not reachable
 // yet (wait-for-ready) instead of failing at once.
 StreamEnd RunStream(pb::PlannerService::Stub& stub, const client::RpcClient& client,
                     const pb::ExecuteRequest& first, const Settings& s, const Geometry& geometry,
                     std::chrono::milliseconds wait_for_server, Drive* d) {
   StreamEnd end;
   auto ctx = client.NewContext(s.timeout + wait_for_server);
-  ctx->set_wait_for_ready(wait_for_server.count() > 0);
-  std::unique_ptr<Stream> stream = stub.Execute(ctx.get());
+  std::unique_ptr<Stream> stream;
+  if (wait_for_server.count() > 0) {
+    ctx->set_wait_for_ready(true);
+    ServerWait wait(ctx.get(), wait_for_server);
+    stream = stub.Execute(ctx.get());
+    wait.Reached();
+    end.server_missing = wait.expired();
+  } else {
+    stream = stub.Execute(ctx.get());
+  }
   stream->Write(first);
   {
     UpdateQueue updates(stream.get());
@@ -492,8 +534,8 @@ int Main(int argc, char** argv) {
       return kFail;
     }
     const grpc::Status& st = end.status;
-    if (wait_for_server.count() > 0 && end.updates == 0 &&
-        st.error_code() == grpc::StatusCode::DEADLINE_EXCEEDED) {
+    if (end.server_missing || (wait_for_server.count() > 0 && end.updates == 0 &&
+                               st.error_code() == grpc::StatusCode::DEADLINE_EXCEEDED)) {
       std::cerr << "ltlcg-robot: " << options.target << " did not come back within " << reconnect_s
                 << " s\n";
       return kFail;

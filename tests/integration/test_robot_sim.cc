@@ -227,6 +227,48 @@ TEST_F(RobotSim, RobotResumesTheTaskAfterTheServerIsKilledAndRestarted) {
   EXPECT_NE(server_->process().ReadStderr().find(R"("outcome":"done")"), std::string::npos);
 }
 
+// A server that dies for good: the robot waits --reconnect seconds for it, not its whole
+// --timeout (which bounds the task), and says so.
+TEST_F(RobotSim, RobotGivesUpOnAServerThatDoesNotComeBack) {
+  const std::string id = ApartmentSession();
+  ASSERT_FALSE(id.empty());
+  testing::ProcessOptions po;
+  po.args = {"/usr/bin/python3",
+             std::string(LTLCG_SOURCE_DIR) + "/tests/integration/support/stdin_robot.py",
+             "2.0",
+             "2.0",
+             Bin("ltlcg-robot"),
+             "--target",
+             target_,
+             "--session",
+             id,
+             "--formula",
+             kFormula,
+             "--connectivity",
+             "4",
+             "--reconnect",
+             "1"};
+  po.env = {{"STDIN_ROBOT_STEP_S", "0.005"}};
+  auto robot = testing::Process::Start(po);
+  ASSERT_TRUE(robot.ok()) << robot.status();
+  const auto give_up = std::chrono::steady_clock::now() + 60s;
+  while ((*robot)->ReadStderr().find("plan for ") == std::string::npos) {
+    ASSERT_TRUE((*robot)->running()) << (*robot)->ReadStderr();
+    ASSERT_LT(std::chrono::steady_clock::now(), give_up) << (*robot)->ReadStderr();
+    std::this_thread::sleep_for(5ms);
+  }
+  server_->Kill();
+  const auto killed = std::chrono::steady_clock::now();
+  // Well under the default --timeout of 120 s that the stream's deadline also covers.
+  const auto st = (*robot)->Wait(60s);
+  ASSERT_TRUE(st.has_value()) << "still waiting after 60 s: " << (*robot)->ReadStderr();
+  EXPECT_LT(std::chrono::steady_clock::now() - killed, 30s);
+  const std::string err = (*robot)->ReadStderr();
+  EXPECT_EQ(st->exit_code, 1) << st->ToString() << "\n" << err;
+  EXPECT_NE(err.find("lost the server (UNAVAILABLE"), std::string::npos) << err;
+  EXPECT_NE(err.find(target_ + " did not come back within 1 s"), std::string::npos) << err;
+}
+
 // A robot that boots before its server waits for it (up to --reconnect) and then does its
 // task; with no server at all it gives up after that window, saying so.
 TEST_F(RobotSim, RobotStartedBeforeItsServerWaitsForIt) {
