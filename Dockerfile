@@ -37,8 +37,13 @@ USER 10001:10001
 WORKDIR /var/lib/ltlcg
 EXPOSE 50051 9464
 VOLUME /var/lib/ltlcg/sessions
+# The health check probes the plaintext health-only endpoint on the container's loopback, so it
+# keeps working when the server runs with --tls_cert (an ENV, not a CMD flag, so it stays when
+# CMD is overridden). Kubernetes' gRPC probes cannot do TLS either: point them at
+# LTLCG_HEALTH_LISTEN=0.0.0.0:50052.
+ENV LTLCG_HEALTH_LISTEN=127.0.0.1:50052
 HEALTHCHECK --interval=10s --timeout=3s --start-period=5s --retries=3 \
-  CMD ["ltlcg", "health", "--target", "127.0.0.1:50051"]
+  CMD ["ltlcg", "health", "--target", "127.0.0.1:50052"]
 ENTRYPOINT ["ltlcg-server"]
 CMD ["--listen=0.0.0.0:50051", "--metrics_listen=0.0.0.0:9464", \
      "--session_dir=/var/lib/ltlcg/sessions", "--prompt_dir=/usr/share/ltlcg/prompts"]

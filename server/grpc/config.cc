@@ -16,6 +16,9 @@
 ABSL_FLAG(std::string, listen, "0.0.0.0:50051", "gRPC address (host:port; port 0 picks one)");
 ABSL_FLAG(std::string, metrics_listen, "0.0.0.0:9464",
           "Prometheus /metrics address (host:port; empty disables)");
+ABSL_FLAG(std::string, health_listen, "",
+          "also serve grpc.health.v1 alone, in plaintext and without auth, on this address, for "
+          "probes that cannot use TLS (Docker HEALTHCHECK, Kubernetes gRPC probes); empty: off");
 ABSL_FLAG(std::string, llm_url, "",
           "OpenAI-compatible base URL up to the version, e.g. http://127.0.0.1:8000/v1; empty: "
           "no LLM (Translate answers UNAVAILABLE)");
@@ -65,6 +68,7 @@ namespace {
 constexpr const char* kFlagNames[] = {
     "listen",
     "metrics_listen",
+    "health_listen",
     "llm_url",
     "llm_model",
     "llm_api_key_file",
@@ -140,6 +144,7 @@ absl::StatusOr<ServerConfig> LoadConfig(int argc, char** argv) {
   ServerConfig c;
   c.listen = absl::GetFlag(FLAGS_listen);
   c.metrics_listen = absl::GetFlag(FLAGS_metrics_listen);
+  c.health_listen = absl::GetFlag(FLAGS_health_listen);
   c.llm_url = absl::GetFlag(FLAGS_llm_url);
   c.llm.base_url = c.llm_url;
   c.llm.model = absl::GetFlag(FLAGS_llm_model);

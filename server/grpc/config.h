@@ -16,6 +16,8 @@ namespace ltlcg::server {
 struct ServerConfig {
   std::string listen = "0.0.0.0:50051";
   std::string metrics_listen = "0.0.0.0:9464";  // empty: no metrics endpoint
+  // Health alone, always plaintext, for probes that cannot do TLS; empty: none.
+  std::string health_listen;
 
   // LLM. Empty llm_url: no LLM; Translate (and Plan with an instruction) answer UNAVAILABLE.
   std::string llm_url;

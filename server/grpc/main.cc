@@ -1,10 +1,11 @@
 // ltlcg-server: the LTLCodeGen planning service (ltlcodegen.v1.PlannerService) with server
 // reflection, grpc.health.v1.Health, Prometheus metrics and durable sessions.
 //
-// Start-up prints "listening on HOST:PORT" (gRPC) and "metrics listening on HOST:PORT" on
-// stdout once each endpoint accepts connections. SIGTERM / SIGINT: health turns NOT_SERVING,
-// the server stops accepting calls, in-flight calls get --shutdown_grace to finish (then they
-// are cancelled), sessions are flushed, exit 0.
+// Start-up prints "listening on HOST:PORT" (gRPC), "metrics listening on HOST:PORT" and
+// "health listening on HOST:PORT" (--health_listen) on stdout once each endpoint accepts
+// connections. SIGTERM / SIGINT: health turns NOT_SERVING, the server stops accepting calls,
+// in-flight calls get --shutdown_grace to finish (then they are cancelled), sessions are
+// flushed, exit 0.
 #include <signal.h>
 
 #include <chrono>
@@ -159,11 +160,36 @@ int Main(int argc, char** argv) {
   }
   std::unique_ptr<grpc::Server> server = std::move(started->server);
   const int port = started->port;
+  // Probes that cannot use TLS (Docker's HEALTHCHECK inside the container, Kubernetes' gRPC
+  // probes) get the health service alone, in plaintext, on its own address: it tells nothing
+  // but SERVING / NOT_SERVING, and needs no token anyway.
+  std::unique_ptr<grpc::Server> health_server;
+  int health_port = -1;
+  if (!env.config.health_listen.empty()) {
+    ServerConfig health_config = env.config;
+    health_config.listen = env.config.health_listen;
+    health_config.tls_cert_pem.clear();
+    health_config.tls_key_pem.clear();
+    grpc::Service* const health_only[] = {&health};
+    auto health_started = StartServer(health_config, health_only);
+    if (!health_started.ok()) {
+      std::fprintf(stderr, "ltlcg-server: --health_listen: %s\n",
+                   std::string(health_started.status().message()).c_str());
+      server->Shutdown();
+      return 2;
+    }
+    health_server = std::move(health_started->server);
+    health_port = health_started->port;
+  }
   // gRPC first: tools wait for the first "listening on" line to find the gRPC port.
   std::printf("listening on %s:%d\n", DialHost(env.config.listen).c_str(), port);
   if (metrics_port >= 0) {
     std::printf("metrics listening on %s:%d\n", DialHost(env.config.metrics_listen).c_str(),
                 metrics_port);
+  }
+  if (health_port >= 0) {
+    std::printf("health listening on %s:%d\n", DialHost(env.config.health_listen).c_str(),
+                health_port);
   }
   std::fflush(stdout);
   Info("started", absl::StrCat(LogField("port", std::int64_t{port}),
@@ -208,6 +234,8 @@ int Main(int argc, char** argv) {
   server->Shutdown(std::chrono::system_clock::now() +
                    absl::ToChronoMilliseconds(env.config.shutdown_grace));
   server->Wait();
+  // Health's Watch streams end once it said NOT_SERVING, so this returns at once.
+  if (health_server) health_server->Shutdown(std::chrono::system_clock::now());
   {
     std::lock_guard<std::mutex> lock(stop_mu);
     stopping = true;
