@@ -60,7 +60,8 @@ ABSL_FLAG(std::string, auth_token_file, "",
 ABSL_FLAG(std::string, tls_cert, "", "PEM certificate chain (with --tls_key: TLS)");
 ABSL_FLAG(std::string, tls_key, "", "PEM private key");
 ABSL_FLAG(absl::Duration, shutdown_grace, absl::Seconds(10),
-          "on SIGTERM: time in-flight calls get to finish");
+          "on SIGTERM: time in-flight calls get to finish (Execute streams are handed back to "
+          "their robots at once)");
 
 namespace ltlcg::server {
 namespace {

@@ -4,8 +4,9 @@
 // Start-up prints "listening on HOST:PORT" (gRPC), "metrics listening on HOST:PORT" and
 // "health listening on HOST:PORT" (--health_listen) on stdout once each endpoint accepts
 // connections. SIGTERM / SIGINT: health turns NOT_SERVING, the server stops accepting calls,
-// in-flight calls get --shutdown_grace to finish (then they are cancelled), sessions are
-// flushed, exit 0.
+// in-flight calls get --shutdown_grace to finish (then they are cancelled), except Execute
+// streams, which end at their robot's next odometry with UNAVAILABLE so that it resumes the task
+// on the next server; sessions are flushed, exit 0.
 #include <signal.h>
 
 #include <chrono>

@@ -136,6 +136,16 @@ grpc::Status PlannerServiceImpl::Execute(grpc::ServerContext* ctx, Stream* strea
         return grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
                             "only odometry may follow the first message");
       }
+      // A mission outlasts any grace period, so at shutdown a task stream does not hold the
+      // server until it is cut off: it ends at the robot's next odometry with UNAVAILABLE, the
+      // robot's cue to resume on the next server with what the last progress said was left
+      // (that odometry is not read: the robot resumes from where it is then).
+      if (env_->cancels->shutting_down()) {
+        call.Note("outcome", "handed_over");
+        return grpc::Status(grpc::StatusCode::UNAVAILABLE,
+                            "the server is shutting down: resume the task with the remaining "
+                            "formula of the last progress");
+      }
       session->Touch(absl::Now());
       if (session->map_version() != map_version) {
         auto fresh = session->map();

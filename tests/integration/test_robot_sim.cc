@@ -2,6 +2,7 @@
 // commands (`ltlcg health`, `session create|get|list|delete`, `map upload`, `rpc plan`,
 // `render`) as child processes, and ltlcg-robot --sim following the plan to an accepted task,
 // after a shove off the path (a replan), and a shove into the avoided area (a violation).
+#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <thread>
@@ -225,6 +226,61 @@ TEST_F(RobotSim, RobotResumesTheTaskAfterTheServerIsKilledAndRestarted) {
   EXPECT_NE(err.find("DONE: task accepted", resumed), std::string::npos) << err;
   // The restarted server ran the resumed Execute to its verdict.
   EXPECT_NE(server_->process().ReadStderr().find(R"("outcome":"done")"), std::string::npos);
+}
+
+// A server stopped on purpose (SIGTERM, as a rolling restart does) does not keep the robot's
+// stream for its whole grace period (10 s here, the default): it hands the task back at the
+// next odometry, exits, and the robot resumes on the server that comes back.
+TEST_F(RobotSim, AServerStoppingHandsTheTaskBackAtOnceAndTheRobotResumes) {
+  const std::string id = ApartmentSession();
+  ASSERT_FALSE(id.empty());
+  testing::ProcessOptions po;
+  po.args = {"/usr/bin/python3",
+             std::string(LTLCG_SOURCE_DIR) + "/tests/integration/support/stdin_robot.py",
+             "2.0",
+             "2.0",
+             Bin("ltlcg-robot"),
+             "--target",
+             target_,
+             "--session",
+             id,
+             "--formula",
+             kFormula,
+             "--connectivity",
+             "4"};
+  po.env = {{"STDIN_ROBOT_STEP_S", "0.005"}};
+  auto robot = testing::Process::Start(po);
+  ASSERT_TRUE(robot.ok()) << robot.status();
+  const auto give_up = std::chrono::steady_clock::now() + 60s;
+  while ((*robot)->ReadStderr().find("kitchen], remaining") == std::string::npos) {
+    ASSERT_TRUE((*robot)->running()) << (*robot)->ReadStderr();
+    ASSERT_LT(std::chrono::steady_clock::now(), give_up) << (*robot)->ReadStderr();
+    std::this_thread::sleep_for(5ms);
+  }
+  const int port = server_->port();
+  const auto stopping = std::chrono::steady_clock::now();
+  server_->process().Signal(SIGTERM);
+  const auto stopped = server_->process().Wait(20s);
+  ASSERT_TRUE(stopped.has_value()) << server_->process().ReadStderr();
+  EXPECT_EQ(stopped->exit_code, 0) << server_->process().ReadStderr();
+  EXPECT_LT(std::chrono::steady_clock::now() - stopping, 5s) << "held for the grace period";
+  EXPECT_NE(server_->process().ReadStderr().find(R"("outcome":"handed_over")"), std::string::npos)
+      << server_->process().ReadStderr();
+  server_->Start(port);  // same address, same --session_dir
+  ASSERT_TRUE(server_->ok());
+
+  const auto st = (*robot)->Wait(120s);
+  ASSERT_TRUE(st.has_value()) << (*robot)->ReadStderr();
+  const std::string err = (*robot)->ReadStderr();
+  EXPECT_TRUE(st->success()) << st->ToString() << "\n" << err;
+  EXPECT_NE(err.find("lost the server (UNAVAILABLE: the server is shutting down"),
+            std::string::npos)
+      << err;
+  const std::size_t resumed = err.find("resuming with ");
+  ASSERT_NE(resumed, std::string::npos) << err;
+  const std::string with = err.substr(resumed, err.find('\n', resumed) - resumed);
+  EXPECT_EQ(with.find("kitchen"), std::string::npos) << with;
+  EXPECT_NE(err.find("DONE: task accepted", resumed), std::string::npos) << err;
 }
 
 // A server that dies for good: the robot waits --reconnect seconds for it, not its whole
