@@ -18,7 +18,8 @@
 // "t x y yaw" on stdin (the first one is the start of the plan) and writes one velocity command
 // "v w" per line on stdout.
 // A robot may start before its server: the first call waits up to --reconnect seconds for it.
-// When the stream is lost (UNAVAILABLE: the server crashed or restarted), it waits up to
+// When the stream is lost (UNAVAILABLE: the server crashed, restarted or is shutting down and
+// handed the task back; or CANCELLED: the server reset it), it backs off briefly, waits up to
 // --reconnect seconds (default 30; 0: give up at once) for the server and opens a new Execute
 // that continues the task with what the last update said was left of it, from where the robot
 // is then (ExecuteStart.resume when still in that update's cell, whose label the obligation has
@@ -540,12 +541,18 @@ int Main(int argc, char** argv) {
                 << " s\n";
       return kFail;
     }
-    if (st.error_code() == grpc::StatusCode::UNAVAILABLE && reconnect_s > 0 &&
-        resumes < kMaxResumes) {
+    // This robot cancels a stream only on its own failure (handled above) or in ServerWait, so
+    // a CANCELLED stream was reset by the server: one that is shutting down resets a call that
+    // reached it just before it stopped accepting calls.
+    const bool lost = st.error_code() == grpc::StatusCode::UNAVAILABLE ||
+                      st.error_code() == grpc::StatusCode::CANCELLED;
+    if (lost && reconnect_s > 0 && resumes < kMaxResumes) {
       // The server went away mid-task (a crash or a restart): the next stream waits for it,
       // then continues with what the last update said is left, from where the robot is now.
       std::cerr << "ltlcg-robot: lost the server (" << client::FromGrpc(st).ToString()
                 << "); waiting up to " << reconnect_s << " s for it\n";
+      // Backing off keeps a server that is still shutting down from using up the resumes.
+      std::this_thread::sleep_for(std::chrono::milliseconds(std::min(50L << resumes, 2000L)));
       wait_for_server = reconnect_window;
       if (!drive.follower.remaining().empty()) {
         // Still in the cell of the last update: its label is read already (resume). Moved on
