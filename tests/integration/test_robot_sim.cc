@@ -1,7 +1,8 @@
 // End to end through the client executables: ltlcg-server on a loopback port, the operator
 // commands (`ltlcg health`, `session create|get|list|delete`, `map upload`, `rpc plan`,
 // `render`) as child processes, and ltlcg-robot --sim following the plan to an accepted task,
-// after a shove off the path (a replan), and a shove into the avoided area (a violation).
+// after a shove off the path (a replan), and a shove into the avoided area (a violation); and
+// the robot across a server that crashes, is stopped, is not up yet or never comes back.
 #include <csignal>
 #include <cstdio>
 #include <fstream>
@@ -59,6 +60,44 @@ class RobotSim : public ::testing::Test {
   }
   ToolRun Robot(const std::string& session, std::vector<std::string> extra) {
     return RunTool(RobotArgs(session, std::move(extra)), 120s);
+  }
+
+  // ltlcg-robot behind support/stdin_robot.py (odometry on stdin), paced to take a few seconds
+  // of real time to the goal, so that a test can act on the server while the robot is on its
+  // way.
+  std::unique_ptr<testing::Process> StartPacedRobot(const std::string& session,
+                                                    std::vector<std::string> extra = {}) {
+    testing::ProcessOptions po;
+    po.args = {"/usr/bin/python3",
+               std::string(LTLCG_SOURCE_DIR) + "/tests/integration/support/stdin_robot.py",
+               "2.0",
+               "2.0",
+               Bin("ltlcg-robot"),
+               "--target",
+               target_,
+               "--session",
+               session,
+               "--formula",
+               kFormula,
+               "--connectivity",
+               "4"};
+    po.args.insert(po.args.end(), extra.begin(), extra.end());
+    po.env = {{"STDIN_ROBOT_STEP_S", "0.005"}};
+    auto robot = testing::Process::Start(po);
+    EXPECT_TRUE(robot.ok()) << robot.status();
+    return robot.ok() ? *std::move(robot) : nullptr;
+  }
+  // Waits (up to 60 s) until the robot's stderr holds `text`.
+  static ::testing::AssertionResult RobotSays(testing::Process& robot, const std::string& text) {
+    const auto give_up = std::chrono::steady_clock::now() + 60s;
+    while (robot.ReadStderr().find(text) == std::string::npos) {
+      if (!robot.running() || std::chrono::steady_clock::now() > give_up) {
+        return ::testing::AssertionFailure()
+               << "no '" << text << "' from the robot: " << robot.ReadStderr();
+      }
+      std::this_thread::sleep_for(5ms);
+    }
+    return ::testing::AssertionSuccess();
   }
 
   TempDir dir_;
@@ -184,36 +223,16 @@ TEST_F(RobotSim, RobotStackOnStdinStdoutCompletesTheTask) {
 TEST_F(RobotSim, RobotResumesTheTaskAfterTheServerIsKilledAndRestarted) {
   const std::string id = ApartmentSession();
   ASSERT_FALSE(id.empty());
-  testing::ProcessOptions po;
-  po.args = {"/usr/bin/python3",
-             std::string(LTLCG_SOURCE_DIR) + "/tests/integration/support/stdin_robot.py",
-             "2.0",
-             "2.0",
-             Bin("ltlcg-robot"),
-             "--target",
-             target_,
-             "--session",
-             id,
-             "--formula",
-             kFormula,
-             "--connectivity",
-             "4"};
-  po.env = {{"STDIN_ROBOT_STEP_S", "0.005"}};  // a few seconds of real time to the goal
-  auto robot = testing::Process::Start(po);
-  ASSERT_TRUE(robot.ok()) << robot.status();
+  auto robot = StartPacedRobot(id);
+  ASSERT_NE(robot, nullptr);
   // Kill the server once the robot reports the kitchen done.
-  const auto give_up = std::chrono::steady_clock::now() + 60s;
-  while ((*robot)->ReadStderr().find("kitchen], remaining") == std::string::npos) {
-    ASSERT_TRUE((*robot)->running()) << (*robot)->ReadStderr();
-    ASSERT_LT(std::chrono::steady_clock::now(), give_up) << (*robot)->ReadStderr();
-    std::this_thread::sleep_for(5ms);
-  }
+  ASSERT_TRUE(RobotSays(*robot, "kitchen], remaining"));
   server_->KillAndRestartOnSamePort();
   ASSERT_TRUE(server_->ok());
 
-  const auto st = (*robot)->Wait(120s);
-  ASSERT_TRUE(st.has_value()) << (*robot)->ReadStderr();
-  const std::string err = (*robot)->ReadStderr();
+  const auto st = robot->Wait(120s);
+  ASSERT_TRUE(st.has_value()) << robot->ReadStderr();
+  const std::string err = robot->ReadStderr();
   EXPECT_TRUE(st->success()) << st->ToString() << "\n" << err;
   EXPECT_NE(err.find("lost the server (UNAVAILABLE"), std::string::npos) << err;
   // It resumed with what was left: the TV, still avoiding the chairs; not the kitchen again.
@@ -234,29 +253,9 @@ TEST_F(RobotSim, RobotResumesTheTaskAfterTheServerIsKilledAndRestarted) {
 TEST_F(RobotSim, AServerStoppingHandsTheTaskBackAtOnceAndTheRobotResumes) {
   const std::string id = ApartmentSession();
   ASSERT_FALSE(id.empty());
-  testing::ProcessOptions po;
-  po.args = {"/usr/bin/python3",
-             std::string(LTLCG_SOURCE_DIR) + "/tests/integration/support/stdin_robot.py",
-             "2.0",
-             "2.0",
-             Bin("ltlcg-robot"),
-             "--target",
-             target_,
-             "--session",
-             id,
-             "--formula",
-             kFormula,
-             "--connectivity",
-             "4"};
-  po.env = {{"STDIN_ROBOT_STEP_S", "0.005"}};
-  auto robot = testing::Process::Start(po);
-  ASSERT_TRUE(robot.ok()) << robot.status();
-  const auto give_up = std::chrono::steady_clock::now() + 60s;
-  while ((*robot)->ReadStderr().find("kitchen], remaining") == std::string::npos) {
-    ASSERT_TRUE((*robot)->running()) << (*robot)->ReadStderr();
-    ASSERT_LT(std::chrono::steady_clock::now(), give_up) << (*robot)->ReadStderr();
-    std::this_thread::sleep_for(5ms);
-  }
+  auto robot = StartPacedRobot(id);
+  ASSERT_NE(robot, nullptr);
+  ASSERT_TRUE(RobotSays(*robot, "kitchen], remaining"));
   const int port = server_->port();
   const auto stopping = std::chrono::steady_clock::now();
   server_->process().Signal(SIGTERM);
@@ -269,9 +268,9 @@ TEST_F(RobotSim, AServerStoppingHandsTheTaskBackAtOnceAndTheRobotResumes) {
   server_->Start(port);  // same address, same --session_dir
   ASSERT_TRUE(server_->ok());
 
-  const auto st = (*robot)->Wait(120s);
-  ASSERT_TRUE(st.has_value()) << (*robot)->ReadStderr();
-  const std::string err = (*robot)->ReadStderr();
+  const auto st = robot->Wait(120s);
+  ASSERT_TRUE(st.has_value()) << robot->ReadStderr();
+  const std::string err = robot->ReadStderr();
   EXPECT_TRUE(st->success()) << st->ToString() << "\n" << err;
   EXPECT_NE(err.find("lost the server (UNAVAILABLE: the server is shutting down"),
             std::string::npos)
@@ -288,38 +287,16 @@ TEST_F(RobotSim, AServerStoppingHandsTheTaskBackAtOnceAndTheRobotResumes) {
 TEST_F(RobotSim, RobotGivesUpOnAServerThatDoesNotComeBack) {
   const std::string id = ApartmentSession();
   ASSERT_FALSE(id.empty());
-  testing::ProcessOptions po;
-  po.args = {"/usr/bin/python3",
-             std::string(LTLCG_SOURCE_DIR) + "/tests/integration/support/stdin_robot.py",
-             "2.0",
-             "2.0",
-             Bin("ltlcg-robot"),
-             "--target",
-             target_,
-             "--session",
-             id,
-             "--formula",
-             kFormula,
-             "--connectivity",
-             "4",
-             "--reconnect",
-             "1"};
-  po.env = {{"STDIN_ROBOT_STEP_S", "0.005"}};
-  auto robot = testing::Process::Start(po);
-  ASSERT_TRUE(robot.ok()) << robot.status();
-  const auto give_up = std::chrono::steady_clock::now() + 60s;
-  while ((*robot)->ReadStderr().find("plan for ") == std::string::npos) {
-    ASSERT_TRUE((*robot)->running()) << (*robot)->ReadStderr();
-    ASSERT_LT(std::chrono::steady_clock::now(), give_up) << (*robot)->ReadStderr();
-    std::this_thread::sleep_for(5ms);
-  }
+  auto robot = StartPacedRobot(id, {"--reconnect", "1"});
+  ASSERT_NE(robot, nullptr);
+  ASSERT_TRUE(RobotSays(*robot, "plan for "));
   server_->Kill();
   const auto killed = std::chrono::steady_clock::now();
   // Well under the default --timeout of 120 s that the stream's deadline also covers.
-  const auto st = (*robot)->Wait(60s);
-  ASSERT_TRUE(st.has_value()) << "still waiting after 60 s: " << (*robot)->ReadStderr();
+  const auto st = robot->Wait(60s);
+  ASSERT_TRUE(st.has_value()) << "still waiting after 60 s: " << robot->ReadStderr();
   EXPECT_LT(std::chrono::steady_clock::now() - killed, 30s);
-  const std::string err = (*robot)->ReadStderr();
+  const std::string err = robot->ReadStderr();
   EXPECT_EQ(st->exit_code, 1) << st->ToString() << "\n" << err;
   EXPECT_NE(err.find("lost the server (UNAVAILABLE"), std::string::npos) << err;
   EXPECT_NE(err.find(target_ + " did not come back within 1 s"), std::string::npos) << err;
@@ -338,17 +315,18 @@ TEST_F(RobotSim, RobotStartedBeforeItsServerWaitsForIt) {
   EXPECT_NE(alone.err.find("no server at " + target_ + " within 1 s"), std::string::npos)
       << alone.err;
 
-  auto robot = testing::Process::Start({RobotArgs(id, {})});
-  ASSERT_TRUE(robot.ok()) << robot.status();
+  auto started = testing::Process::Start({RobotArgs(id, {})});
+  ASSERT_TRUE(started.ok()) << started.status();
+  std::unique_ptr<testing::Process> robot = *std::move(started);
   std::this_thread::sleep_for(1s);
-  EXPECT_TRUE((*robot)->running()) << "it did not wait: " << (*robot)->ReadStderr();
+  EXPECT_TRUE(robot->running()) << "it did not wait: " << robot->ReadStderr();
   server_->Start(port);  // same address, same --session_dir
   ASSERT_TRUE(server_->ok());
-  const auto st = (*robot)->Wait(120s);
-  ASSERT_TRUE(st.has_value()) << (*robot)->ReadStderr();
-  EXPECT_TRUE(st->success()) << st->ToString() << "\n" << (*robot)->ReadStderr();
-  EXPECT_NE((*robot)->ReadStderr().find("DONE: task accepted"), std::string::npos)
-      << (*robot)->ReadStderr();
+  const auto st = robot->Wait(120s);
+  ASSERT_TRUE(st.has_value()) << robot->ReadStderr();
+  EXPECT_TRUE(st->success()) << st->ToString() << "\n" << robot->ReadStderr();
+  EXPECT_NE(robot->ReadStderr().find("DONE: task accepted"), std::string::npos)
+      << robot->ReadStderr();
 }
 
 TEST_F(RobotSim, BadPushIsBadInput) {
