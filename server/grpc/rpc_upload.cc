@@ -207,6 +207,19 @@ grpc::Status PlannerServiceImpl::StreamPointCloud(grpc::ServerContext* ctx,
 
     FusedPointCloud& fused = (*session)->point_cloud();
     std::lock_guard<std::mutex> lock(fused.mu);
+    // Only the projected map survives a restart, not the octree (session_store.h). Fusing into
+    // no octree would replace a map fused before the restart with this stream's scans alone,
+    // so the scans acknowledged then would vanish from it: that takes an explicit reset.
+    if (fused.octree == nullptr && !opts.reset()) {
+      if (auto current = (*session)->map();
+          current != nullptr && current->source == "point_cloud") {
+        return grpc::Status(
+            grpc::StatusCode::FAILED_PRECONDITION,
+            "this session's map was fused from point clouds before the server restarted, and a "
+            "restart keeps the projected map but not its octree: fusing now would replace the map "
+            "with this stream's scans alone. Send every scan again with options.reset = true");
+      }
+    }
     auto octree =
         FuseScans(fused.octree.get(), opts, scans, env_->config.max_ray_voxels, call.token());
     if (!octree.ok()) return ToGrpc(octree.status());

@@ -44,7 +44,8 @@ struct SessionMap {
 // StreamPointCloud calls fuse into (its 2D projection is the session's map). `mu` serialises
 // fusions and map replacements of the session so that scans accumulate in order and an upload
 // of a whole map drops the octree it replaces. In memory only: what persists is the projected
-// map, so after a restart the next stream starts a new octree.
+// map, so after a restart a stream into a map fused before it needs `reset` (StreamPointCloud
+// refuses to replace that map with its own scans alone).
 struct FusedPointCloud {
   std::mutex mu;
   std::unique_ptr<map::SemanticOctree> octree;  // guarded by mu; null before the first stream

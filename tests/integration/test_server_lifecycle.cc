@@ -1,6 +1,6 @@
 // ltlcg-server as a process: durable sessions across a graceful restart and across kill -9
-// during uploads, SIGTERM while calls are in flight, the Prometheus text on /metrics and the
-// structured JSON logs on stderr.
+// during uploads, a point-cloud fusion across a restart, SIGTERM while calls are in flight, the
+// Prometheus text on /metrics and the structured JSON logs on stderr.
 #include <signal.h>
 
 #include <atomic>
@@ -151,6 +151,62 @@ TEST(ServerLifecycle, KillDuringUploadsLosesNothingAcknowledged) {
 // Every stderr line is one JSON object, whatever the strings in it: a session directory whose
 // name has a quote and a backslash, a damaged record in it, a client-chosen session id with a
 // quote and a newline.
+// A restart keeps a point-cloud fusion's projected map but not its octree. A stream after it
+// would replace that map with its own scans alone, losing the scans acknowledged before, so it
+// is refused and changes nothing, unless it asks for a new fusion (reset).
+TEST(ServerLifecycle, AFusionFromBeforeARestartIsNotReplacedByTheNextStream) {
+  TempDir dir;
+  Server server(dir, {.with_llm = false, .session_subdir = "sessions"});
+  ASSERT_TRUE(server.ok());
+  pb::Session s;
+  ASSERT_TRUE(server.stub().CreateSession(Ctx().get(), {}, &s).ok());
+  pb::PointCloudOptions options;
+  options.set_voxel_size(0.5);
+  pb::SemanticClass* box = options.mutable_projection()->add_classes();
+  box->set_id(5);
+  box->set_name("box");
+  box->set_radius(0.5);
+  pb::UploadMapResponse resp;
+  grpc::Status st = StreamScans(server.stub(), s.session_id(), &options,
+                                {Scan(0.25, 0.25, {{3.25, 0.25, 5}})}, &resp);
+  ASSERT_TRUE(st.ok()) << st.error_message();
+  ASSERT_EQ(resp.map().version(), 1);
+  // Before the restart the next stream fuses into the octree: both rays are in the map.
+  st = StreamScans(server.stub(), s.session_id(), nullptr, {Scan(0.25, 0.25, {{0.25, 3.25, 5}})},
+                   &resp);
+  ASSERT_TRUE(st.ok()) << st.error_message();
+  ASSERT_EQ(resp.map().version(), 2);
+  ASSERT_EQ(resp.map().height(), 7);
+
+  server.KillAndRestart();
+  ASSERT_TRUE(server.ok());
+  // The robot streams on as before, with its usual options.
+  st = StreamScans(server.stub(), s.session_id(), &options, {Scan(0.25, 0.25, {{2.25, 0.25, 5}})},
+                   &resp);
+  EXPECT_EQ(st.error_code(), grpc::StatusCode::FAILED_PRECONDITION) << st.error_message();
+  EXPECT_NE(st.error_message().find("reset"), std::string::npos) << st.error_message();
+  pb::GetSessionRequest get;
+  get.set_session_id(s.session_id());
+  pb::Session now;
+  ASSERT_TRUE(server.stub().GetSession(Ctx().get(), get, &now).ok());
+  EXPECT_EQ(now.map().version(), 2);
+  EXPECT_EQ(now.map().width(), 7);
+  EXPECT_EQ(now.map().height(), 7);
+
+  // A reset starts a new fusion, which accumulates again.
+  options.set_reset(true);
+  st = StreamScans(server.stub(), s.session_id(), &options, {Scan(0.25, 0.25, {{3.25, 0.25, 5}})},
+                   &resp);
+  ASSERT_TRUE(st.ok()) << st.error_message();
+  EXPECT_EQ(resp.map().version(), 3);
+  EXPECT_EQ(resp.map().height(), 1);
+  st = StreamScans(server.stub(), s.session_id(), nullptr, {Scan(0.25, 0.25, {{0.25, 3.25, 5}})},
+                   &resp);
+  ASSERT_TRUE(st.ok()) << st.error_message();
+  EXPECT_EQ(resp.map().version(), 4);
+  EXPECT_EQ(resp.map().height(), 7);
+}
+
 TEST(ServerLogs, EveryLineIsOneJsonObjectWithEscapedStrings) {
   TempDir dir;
   const std::string subdir = "ses\"s\\ions";

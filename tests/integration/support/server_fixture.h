@@ -11,6 +11,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -302,6 +303,42 @@ inline std::unique_ptr<grpc::ClientContext> Ctx(std::chrono::milliseconds timeou
 
 inline std::unique_ptr<grpc::ClientContext> Server::Ctx(std::chrono::milliseconds timeout) const {
   return server_test::Ctx(timeout, options_.auth_token);
+}
+
+// One scan from `origin` to `points` (x, y, class id), all at z = 1.0.
+inline pb::LabelledScan Scan(double ox, double oy, std::vector<std::array<double, 3>> points) {
+  pb::LabelledScan scan;
+  scan.mutable_origin()->set_x(ox);
+  scan.mutable_origin()->set_y(oy);
+  scan.mutable_origin()->set_z(1.0);
+  for (const auto& [x, y, cls] : points) {
+    pb::LabelledPoint* p = scan.add_points();
+    p->set_x(static_cast<float>(x));
+    p->set_y(static_cast<float>(y));
+    p->set_z(1.0f);
+    p->set_class_id(static_cast<int>(cls));
+  }
+  return scan;
+}
+
+// Sends `scans` as one StreamPointCloud call, one scan per chunk.
+inline grpc::Status StreamScans(pb::PlannerService::Stub& stub, const std::string& session,
+                                const pb::PointCloudOptions* options,
+                                const std::vector<pb::LabelledScan>& scans,
+                                pb::UploadMapResponse* resp) {
+  auto ctx = Ctx();
+  auto writer = stub.StreamPointCloud(ctx.get(), resp);
+  for (std::size_t i = 0; i < scans.size(); ++i) {
+    pb::PointCloudChunk chunk;
+    if (i == 0) {
+      chunk.set_session_id(session);
+      if (options != nullptr) *chunk.mutable_options() = *options;
+    }
+    *chunk.add_scans() = scans[i];
+    if (!writer->Write(chunk)) break;
+  }
+  writer->WritesDone();
+  return writer->Finish();
 }
 
 // Creates a session holding `map_json`; returns its id ("" after a failed expectation).
