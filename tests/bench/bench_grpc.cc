@@ -14,6 +14,8 @@
 //                     machines. Its counter server_us is the child's CPU time per plan
 //                     (CLOCK_PROCESS_CPUTIME_ID, read over a pipe before and after the timed
 //                     loop): the service's own cost, which bounds its throughput.
+//   BM_UnaryCallGrpcRemote GetSession to the child: the server's fixed cost of a unary call
+//                     (server_us), which every Plan pays on top of planning.
 //
 // for three maps (the loadtest's 48 x 32 sample apartment, a generated 100 x 100 map and the
 // 211 x 117 office of ../shared/bench) and 1 and 4 concurrent callers (threads in both cases,
@@ -326,16 +328,29 @@ void BM_PlanInProcess(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
+// A stub on a connection of its own: one per calling thread, like separate robots.
+std::unique_ptr<pb::PlannerService::Stub> OwnConnectionStub(const std::string& target) {
+  grpc::ChannelArguments args;
+  args.SetInt(GRPC_ARG_USE_LOCAL_SUBCHANNEL_POOL, 1);
+  args.SetMaxReceiveMessageSize(64 << 20);
+  return pb::PlannerService::NewStub(
+      grpc::CreateCustomChannel(target, grpc::InsecureChannelCredentials(), args));
+}
+
+// Thread 0's share of the child's CPU per call since `before` (Google Benchmark sums a
+// counter over threads; only thread 0 sets it).
+void SetServerUs(benchmark::State& state, RemoteService& remote, std::int64_t before) {
+  if (state.thread_index() != 0) return;
+  const double calls = static_cast<double>(state.iterations()) * state.threads();
+  state.counters["server_us"] =
+      static_cast<double>(remote.CpuNanos() - before) / 1e3 / std::max(calls, 1.0);
+}
+
 // Plan over gRPC to the service at `target`, where `w` is session `session_id`. Thread 0
 // calls `at_start` in the first timed iteration (after every thread has connected).
 void RunPlanGrpc(benchmark::State& state, const Workload& w, const std::string& target,
                  const std::string& session_id, const std::function<void()>& at_start = {}) {
-  // One connection per calling thread, like separate robots.
-  grpc::ChannelArguments args;
-  args.SetInt(GRPC_ARG_USE_LOCAL_SUBCHANNEL_POOL, 1);
-  args.SetMaxReceiveMessageSize(64 << 20);
-  auto channel = grpc::CreateCustomChannel(target, grpc::InsecureChannelCredentials(), args);
-  auto stub = pb::PlannerService::NewStub(channel);
+  auto stub = OwnConnectionStub(target);
   pb::PlanRequest req;
   req.set_session_id(session_id);
   req.mutable_start()->mutable_cell()->set_col(w.start.col);
@@ -386,12 +401,44 @@ void BM_PlanGrpcRemote(benchmark::State& state) {
   std::int64_t before = 0;
   RunPlanGrpc(state, *found, remote->target(), found->remote_session_id,
               [&] { before = remote->CpuNanos(); });
-  if (state.thread_index() == 0) {
-    const double plans = static_cast<double>(state.iterations()) * state.threads();
-    // Summed over threads; only thread 0 contributes.
-    state.counters["server_us"] =
-        static_cast<double>(remote->CpuNanos() - before) / 1e3 / std::max(plans, 1.0);
+  SetServerUs(state, *remote, before);
+}
+
+// The server's fixed cost of a unary call: GetSession to the child, whose handler only looks
+// the session up. Every Plan pays it on top of planning, so for gRPC to keep 70 % of the
+// in-process throughput a plan has to cost at least 0.7 / 0.3 times this in process.
+void BM_UnaryCallGrpcRemote(benchmark::State& state) {
+  RemoteService* remote = RemoteService::Get();
+  const auto& workloads = Fixture::Get().workloads();
+  if (remote == nullptr || workloads.empty() || workloads[0].remote_session_id.empty()) {
+    state.SkipWithError("no child server");
+    return;
   }
+  auto stub = OwnConnectionStub(remote->target());
+  pb::GetSessionRequest req;
+  req.set_session_id(workloads[0].remote_session_id);
+  {  // connect outside the timed loop
+    grpc::ClientContext ctx;
+    pb::Session session;
+    (void)stub->GetSession(&ctx, req, &session);
+  }
+  std::int64_t before = 0;
+  bool first = state.thread_index() == 0;
+  for (auto _ : state) {
+    if (first) {
+      before = remote->CpuNanos();
+      first = false;
+    }
+    grpc::ClientContext ctx;
+    pb::Session session;
+    grpc::Status s = stub->GetSession(&ctx, req, &session);
+    if (!s.ok()) {
+      state.SkipWithError(s.error_message().c_str());
+      break;
+    }
+  }
+  state.SetItemsProcessed(state.iterations());
+  SetServerUs(state, *remote, before);
 }
 
 // Arg: the workload (0 apartment, 1 generated, 2 office; a missing one is skipped).
@@ -417,6 +464,8 @@ BENCHMARK(BM_PlanGrpcRemote)
     ->UseRealTime()
     ->MeasureProcessCPUTime();
 
+BENCHMARK(BM_UnaryCallGrpcRemote)->Threads(1)->Threads(4)->UseRealTime()->MeasureProcessCPUTime();
+
 // Console output plus the ratio table at the end.
 class RatioReporter : public benchmark::ConsoleReporter {
  public:
@@ -433,6 +482,11 @@ class RatioReporter : public benchmark::ConsoleReporter {
       const std::string name = r.benchmark_name();
       auto it = r.counters.find("items_per_second");
       if (it == r.counters.end()) continue;
+      if (name.rfind("BM_UnaryCallGrpcRemote", 0) == 0) {
+        auto server = r.counters.find("server_us");
+        if (server != r.counters.end()) unary_server_us_[r.threads] = server->second.value;
+        continue;
+      }
       Entry& e = entries_[r.report_label + " threads:" + std::to_string(r.threads)];
       if (name.rfind("BM_PlanGrpcRemote", 0) == 0) {
         auto server = r.counters.find("server_us");
@@ -452,7 +506,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
                 "map / concurrent callers", "in-proc/s", "gRPC/s", "ratio", "cpu us in",
                 "cpu us rpc", "cpu ratio", "added us", "server us", "client us", "srv ratio");
     for (const auto& [key, e] : entries_) {
-      if (e.local_rate <= 0 || e.grpc_rate <= 0) continue;
+      if (e.local_rate <= 0 || (e.grpc_rate <= 0 && e.remote_server_us <= 0)) continue;
       // Added wall latency per call only for one caller (with several, time per iteration is
       // the inverse throughput). cpu = process CPU per plan (every thread of the process);
       // cpu ratio = in-process / gRPC CPU per plan, the throughput ratio when the cores are
@@ -460,9 +514,14 @@ class RatioReporter : public benchmark::ConsoleReporter {
       const bool one = key.size() > 10 && key.compare(key.size() - 10, 10, " threads:1") == 0;
       const std::string added =
           one ? std::to_string(static_cast<long>((e.grpc_ns - e.local_ns) / 1e3)) : "-";
-      std::printf("%-30s %10.1f %8.1f %6.3f %10.1f %10.1f %9.3f %8s", key.c_str(), e.local_rate,
-                  e.grpc_rate, e.grpc_rate / e.local_rate, e.local_cpu_ns / 1e3,
-                  e.grpc_cpu_ns / 1e3, e.local_cpu_ns / e.grpc_cpu_ns, added.c_str());
+      if (e.grpc_rate > 0) {
+        std::printf("%-30s %10.1f %8.1f %6.3f %10.1f %10.1f %9.3f %8s", key.c_str(), e.local_rate,
+                    e.grpc_rate, e.grpc_rate / e.local_rate, e.local_cpu_ns / 1e3,
+                    e.grpc_cpu_ns / 1e3, e.local_cpu_ns / e.grpc_cpu_ns, added.c_str());
+      } else {  // BM_PlanGrpc filtered out: the remote columns only
+        std::printf("%-30s %10.1f %8s %6s %10.1f %10s %9s %8s", key.c_str(), e.local_rate, "-", "-",
+                    e.local_cpu_ns / 1e3, "-", "-", "-");
+      }
       if (e.remote_server_us > 0) {
         std::printf(" | %10.1f %10.1f %9.3f\n", e.remote_server_us, e.remote_client_us,
                     e.local_cpu_ns / 1e3 / e.remote_server_us);
@@ -476,6 +535,12 @@ class RatioReporter : public benchmark::ConsoleReporter {
         "target >= 0.70\n"
         "server us / client us = CPU per plan of the server process / of the calling process "
         "when the service runs in a child process; srv ratio = cpu us in / server us\n");
+    for (const auto& [threads, us] : unary_server_us_) {
+      std::printf(
+          "unary call (GetSession), %d caller(s): %.1f us of server CPU per call, so a plan "
+          "needs >= %.0f us in process for srv ratio >= 0.70\n",
+          threads, us, us * 0.7 / 0.3);
+    }
   }
 
  private:
@@ -484,6 +549,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
            grpc_cpu_ns = 0, remote_server_us = 0, remote_client_us = 0;
   };
   std::map<std::string, Entry> entries_;
+  std::map<int, double> unary_server_us_;  // by callers
 };
 
 }  // namespace
