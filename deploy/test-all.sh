@@ -44,6 +44,9 @@ took $t "main build and tests"
 # ctest --output-on-failure shows.
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 export ASAN_OPTIONS="detect_leaks=1"
+# print_suppressions=0: a matched suppression would otherwise print a table to stderr, which
+# tests read.
+export LSAN_OPTIONS="suppressions=$PWD/tests/sanitizers/lsan.supp:print_suppressions=0"
 # -O1 with line tables only: what the sanitizers' own docs recommend for usable reports, and
 # 2.6x faster to compile than -O2 -g with g++ 12 (simplify.cc: 7.5 s against 20 s), which
 # keeps CI within its time on two cores.
