@@ -346,8 +346,30 @@ void SetServerUs(benchmark::State& state, RemoteService& remote, std::int64_t be
       static_cast<double>(remote.CpuNanos() - before) / 1e3 / std::max(calls, 1.0);
 }
 
-// Plan over gRPC to the service at `target`, where `w` is session `session_id`. Thread 0
-// calls `at_start` in the first timed iteration (after every thread has connected).
+// One unary call per timed iteration: `call(i)` makes this thread's i-th call (i starts at the
+// thread's index, so threads spread over a workload's formulas). One untimed call first opens
+// the connection. Thread 0 calls `at_start` in the first timed iteration, after every thread
+// has connected. A failed call ends the benchmark with its message.
+void RunUnaryCalls(benchmark::State& state, const std::function<grpc::Status(std::size_t)>& call,
+                   const std::function<void()>& at_start) {
+  std::size_t next = static_cast<std::size_t>(state.thread_index());
+  (void)call(next);
+  bool first = state.thread_index() == 0 && at_start;
+  for (auto _ : state) {
+    if (first) {
+      at_start();
+      first = false;
+    }
+    grpc::Status s = call(next++);
+    if (!s.ok()) {
+      state.SkipWithError(s.error_message().c_str());
+      break;
+    }
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
+// Plan over gRPC to the service at `target`, where `w` is session `session_id`.
 void RunPlanGrpc(benchmark::State& state, const Workload& w, const std::string& target,
                  const std::string& session_id, const std::function<void()>& at_start = {}) {
   auto stub = OwnConnectionStub(target);
@@ -355,30 +377,17 @@ void RunPlanGrpc(benchmark::State& state, const Workload& w, const std::string& 
   req.set_session_id(session_id);
   req.mutable_start()->mutable_cell()->set_col(w.start.col);
   req.mutable_start()->mutable_cell()->set_row(w.start.row);
-  {  // connect outside the timed loop
-    grpc::ClientContext ctx;
-    pb::PlanResponse resp;
-    req.set_formula(w.formulas[0]);
-    (void)stub->Plan(&ctx, req, &resp);
-  }
-  std::size_t next = static_cast<std::size_t>(state.thread_index());
-  bool first = state.thread_index() == 0 && at_start;
-  for (auto _ : state) {
-    if (first) {
-      at_start();
-      first = false;
-    }
-    req.set_formula(w.formulas[next++ % w.formulas.size()]);
-    grpc::ClientContext ctx;
-    pb::PlanResponse resp;
-    grpc::Status s = stub->Plan(&ctx, req, &resp);
-    if (!s.ok()) {
-      state.SkipWithError(s.error_message().c_str());
-      break;
-    }
-    benchmark::DoNotOptimize(resp.cost());
-  }
-  state.SetItemsProcessed(state.iterations());
+  RunUnaryCalls(
+      state,
+      [&](std::size_t i) {
+        req.set_formula(w.formulas[i % w.formulas.size()]);
+        grpc::ClientContext ctx;
+        pb::PlanResponse resp;
+        grpc::Status s = stub->Plan(&ctx, req, &resp);
+        benchmark::DoNotOptimize(resp.cost());
+        return s;
+      },
+      at_start);
 }
 
 void BM_PlanGrpc(benchmark::State& state) {
@@ -417,27 +426,15 @@ void BM_UnaryCallGrpcRemote(benchmark::State& state) {
   auto stub = OwnConnectionStub(remote->target());
   pb::GetSessionRequest req;
   req.set_session_id(workloads[0].remote_session_id);
-  {  // connect outside the timed loop
-    grpc::ClientContext ctx;
-    pb::Session session;
-    (void)stub->GetSession(&ctx, req, &session);
-  }
   std::int64_t before = 0;
-  bool first = state.thread_index() == 0;
-  for (auto _ : state) {
-    if (first) {
-      before = remote->CpuNanos();
-      first = false;
-    }
-    grpc::ClientContext ctx;
-    pb::Session session;
-    grpc::Status s = stub->GetSession(&ctx, req, &session);
-    if (!s.ok()) {
-      state.SkipWithError(s.error_message().c_str());
-      break;
-    }
-  }
-  state.SetItemsProcessed(state.iterations());
+  RunUnaryCalls(
+      state,
+      [&](std::size_t) {
+        grpc::ClientContext ctx;
+        pb::Session session;
+        return stub->GetSession(&ctx, req, &session);
+      },
+      [&] { before = remote->CpuNanos(); });
   SetServerUs(state, *remote, before);
 }
 
