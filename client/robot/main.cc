@@ -283,7 +283,6 @@ struct StreamEnd {
   Outcome outcome = Outcome::kRunning;
   std::string failure;  // the robot's own reason to stop, if any
   grpc::Status status;
-  long updates = 0;             // received on this stream
   bool server_missing = false;  // no server within `wait_for_server`: the stream was cancelled
 };
 
@@ -402,7 +401,6 @@ StreamEnd RunStream(pb::PlannerService::Stub& stub, const client::RpcClient& cli
     stream->WritesDone();
     // On our own failure, unblock the reader; a stream that ended keeps its status for Finish.
     if (outcome == Outcome::kRunning && !updates.reader_done()) ctx->TryCancel();
-    end.updates = updates.received();
   }  // joins the reader
   end.status = stream->Finish();
   return end;
@@ -535,8 +533,7 @@ int Main(int argc, char** argv) {
       return kFail;
     }
     const grpc::Status& st = end.status;
-    if (end.server_missing || (wait_for_server.count() > 0 && end.updates == 0 &&
-                               st.error_code() == grpc::StatusCode::DEADLINE_EXCEEDED)) {
+    if (end.server_missing) {
       std::cerr << "ltlcg-robot: " << options.target << " did not come back within " << reconnect_s
                 << " s\n";
       return kFail;
