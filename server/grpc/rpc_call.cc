@@ -137,9 +137,13 @@ grpc::Status RpcCall::Finish(grpc::Status status) {
   // the server shuts down, the cancel is almost always its own (the grace period ended: the watcher
   // cancelled the tokens, gRPC the calls), and the client gets UNAVAILABLE, which says "try again,
   // here once the server is back or elsewhere" (a client that cancelled itself no longer listens).
-  // Otherwise the client went away.
-  const bool cancelled = status.error_code() == grpc::StatusCode::CANCELLED || ctx_->IsCancelled();
-  if (!status.ok() && cancelled && status.error_code() != grpc::StatusCode::DEADLINE_EXCEEDED) {
+  // Otherwise the client went away. Only a failed call asks IsCancelled(): in the sync server it
+  // polls the call's completion queue (cancel_watcher.h), which cost every successful call
+  // 10 to 50 us of server CPU (GetSession, measured side by side).
+  const bool cancelled =
+      !status.ok() && status.error_code() != grpc::StatusCode::DEADLINE_EXCEEDED &&
+      (status.error_code() == grpc::StatusCode::CANCELLED || ctx_->IsCancelled());
+  if (cancelled) {
     if (watcher_ != nullptr && watcher_->shutting_down()) {
       status = grpc::Status(grpc::StatusCode::UNAVAILABLE,
                             "the server is shutting down and its grace period ended");
