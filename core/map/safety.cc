@@ -20,18 +20,16 @@ absl::Status ValidateSafetyMargin(double margin_m) {
 
 std::vector<std::uint8_t> ComputeSafeCells(const SemanticGrid& grid, double margin_m) {
   const std::size_t n = static_cast<std::size_t>(grid.num_cells());
+  if (!ValidateSafetyMargin(margin_m).ok()) return std::vector<std::uint8_t>(n, 0);
+  std::vector<std::uint8_t> traversable = grid.TraversableMask();
+  const double thr = RadiusThresholdCells2(margin_m, grid.resolution());
+  if (thr == 0) return traversable;
   std::vector<std::uint8_t> safe(n, 0);
-  if (!ValidateSafetyMargin(margin_m).ok()) return safe;
   std::vector<std::uint8_t> blocked(n);
   bool any_blocked = false;
   for (std::size_t i = 0; i < n; ++i) {
-    blocked[i] = grid.ClassById(grid.cells()[i]).traversable ? 0 : 1;
+    blocked[i] = traversable[i] ^ 1;
     any_blocked |= blocked[i] != 0;
-  }
-  const double thr = RadiusThresholdCells2(margin_m, grid.resolution());
-  if (thr == 0) {
-    for (std::size_t i = 0; i < n; ++i) safe[i] = !blocked[i];
-    return safe;
   }
   std::vector<std::int64_t> dist;
   if (any_blocked) dist = SquaredDistanceTransform(grid.width(), grid.height(), blocked);

@@ -162,6 +162,20 @@ const SemanticClass& SemanticGrid::ClassById(std::int32_t id) const {
       class_slot_[static_cast<std::size_t>(static_cast<std::int64_t>(id) - min_class_id_)])];
 }
 
+std::vector<std::uint8_t> SemanticGrid::TraversableMask() const {
+  std::vector<std::uint8_t> by_slot(class_slot_.size());
+  for (std::size_t i = 0; i < class_slot_.size(); ++i) {
+    const std::int32_t slot = class_slot_[i];  // -1: an id no class has (no cell holds it)
+    by_slot[i] = slot >= 0 && classes_[static_cast<std::size_t>(slot)].traversable ? 1 : 0;
+  }
+  std::vector<std::uint8_t> mask(cells_.size());
+  const std::int64_t base = min_class_id_;
+  for (std::size_t i = 0; i < cells_.size(); ++i) {
+    mask[i] = by_slot[static_cast<std::size_t>(cells_[i] - base)];
+  }
+  return mask;
+}
+
 std::vector<std::string> SemanticGrid::Propositions() const {
   std::vector<std::string> out;
   for (const SemanticClass& c : classes_) {

@@ -90,6 +90,9 @@ class SemanticGrid {
   // Class by id; every id in cells() has an entry (checked by Create).
   const SemanticClass& ClassById(std::int32_t id) const;
   bool Traversable(Cell c) const { return ClassById(ClassIdAt(c)).traversable; }
+  // Row-major, 1 = the cell's class is traversable: one pass over the cells through a per-id
+  // table, for whole-map passes (a ClassById call per cell costs more than the pass itself).
+  std::vector<std::uint8_t> TraversableMask() const;
   const std::vector<ObjectInstance>& objects() const { return objects_; }
 
   // Propositions in a fixed order: non-reserved classes in class-table order, then objects.

@@ -109,6 +109,61 @@ TEST(SafeComponents, MatchTheFloodUnderBothConnectivitiesOnRandomMaps) {
   }
 }
 
+TEST(SafeComponents, WideRowsOfLongRunsMatchAFloodCellByCellWithTheirLabels) {
+  // Rows of 9 to 60 cells with long free and wall runs (the labelling skips runs eight cells at
+  // a time), against a 4-connected flood per component: same partition, same label lists.
+  std::mt19937_64 rng(78);
+  for (int trial = 0; trial < 200; ++trial) {
+    const int w = 9 + static_cast<int>(rng() % 52), h = 1 + static_cast<int>(rng() % 12);
+    std::vector<std::string> rows;
+    for (int r = 0; r < h; ++r) {
+      std::string row;
+      while (static_cast<int>(row.size()) < w) {
+        const char kind = "..#a"[rng() % 4];
+        row.append(1 + rng() % 12, kind);
+      }
+      row.resize(static_cast<std::size_t>(w));
+      rows.push_back(row);
+    }
+    auto m = Prepare(rows);
+    const GridGraph& g = *m->graph;
+    const SafeComponents& sc = *m->components;
+    std::vector<std::int32_t> reference(g.padded_size(), -1);
+    std::vector<std::vector<std::uint32_t>> labels;
+    for (int r = 0; r < h; ++r) {
+      for (int c = 0; c < w; ++c) {
+        const PaddedIndex p0 = g.Pad({c, r});
+        if (!g.Safe(p0) || reference[p0] >= 0) continue;
+        const auto id = static_cast<std::int32_t>(labels.size());
+        labels.emplace_back();
+        std::vector<PaddedIndex> stack{p0};
+        reference[p0] = id;
+        while (!stack.empty()) {
+          const PaddedIndex p = stack.back();
+          stack.pop_back();
+          labels[id].push_back(LabelOf(*m, g.Unpad(p)));
+          for (int off : {1, -1, g.stride(), -g.stride()}) {
+            const PaddedIndex n = p + off;
+            if (g.Safe(n) && reference[n] < 0) {
+              reference[n] = id;
+              stack.push_back(n);
+            }
+          }
+        }
+        std::sort(labels[id].begin(), labels[id].end());
+        labels[id].erase(std::unique(labels[id].begin(), labels[id].end()), labels[id].end());
+      }
+    }
+    // Both number components in order of their first cell, row by row.
+    ASSERT_EQ(sc.component, reference) << "trial " << trial;
+    ASSERT_EQ(sc.num_components(), static_cast<std::int32_t>(labels.size()));
+    for (std::int32_t c = 0; c < sc.num_components(); ++c) {
+      EXPECT_EQ(std::vector<std::uint32_t>(sc.LabelsOf(c).begin(), sc.LabelsOf(c).end()), labels[c])
+          << "trial " << trial << " component " << c;
+    }
+  }
+}
+
 TEST(ReachabilityPreCheck, RejectsWithoutSearchingAndNamesWhatIsOutOfReach) {
   auto m = Prepare({"a..#b", "...#.", "...#c"});
   PlanRequest req;
