@@ -66,14 +66,6 @@ void CostToGoField::NewPage(std::unique_ptr<Page>& page) {
   ++pages_allocated_;
 }
 
-double CostToGoField::TargetDistance(PaddedIndex p) const {
-  if (!steered_) return 0;
-  const std::int32_t stride = graph_->stride();
-  const double dx = std::abs(static_cast<std::int32_t>(p % stride) - 1 - target_col_);
-  const double dy = std::abs(static_cast<std::int32_t>(p / stride) - 1 - target_row_);
-  return FreeGridDistance(dx, dy, connectivity_);
-}
-
 void CostToGoField::Resume(PaddedIndex query, std::int64_t budget, double need) {
   const double query_h = TargetDistance(query);
   const std::int64_t stop_at = budget < 0 ? -1 : expanded_ + budget;

@@ -38,11 +38,13 @@
 // Complexity: O(S + E) queue operations for S seeds and E cells expanded (at most the
 // reachable cells, one full Dijkstra flood), each O(1) amortised plus its moves between the
 // radix heap's buckets (radix_heap.h: at most 64 each), plus the refiner's cost, once per
-// seed expanded; memory: 9 bytes per cell in pages of 1024 cells allocated on first touch, so
-// proportional to what the questions explored.
+// seed expanded; memory: 9 bytes per cell in pages of 256 cells allocated on first touch, so
+// proportional to what the questions explored (smaller pages initialised less than the
+// searches visit; 1024-cell pages cost gen2000/P4/disj about 5 % more search).
 #pragma once
 
 #include <cstdint>
+#include <cstdlib>
 #include <functional>
 #include <limits>
 #include <memory>
@@ -134,15 +136,22 @@ class CostToGoField {
   bool Settled(PaddedIndex p) {
     return open_.empty() || open_.TopKey() >= F(p) + TargetDistance(p);
   }
-  // Octile (4-connected: Manhattan) distance from p to the target cell; 0 unsteered.
-  double TargetDistance(PaddedIndex p) const;
+  // Octile (4-connected: Manhattan) distance from p to the target cell; 0 unsteered. Inline:
+  // every queued cell pays it.
+  double TargetDistance(PaddedIndex p) const {
+    if (!steered_) return 0;
+    const std::int32_t stride = graph_->stride();
+    const double dx = std::abs(static_cast<std::int32_t>(p % stride) - 1 - target_col_);
+    const double dy = std::abs(static_cast<std::int32_t>(p / stride) - 1 - target_row_);
+    return FreeGridDistance(dx, dy, connectivity_);
+  }
   bool steered() const { return steered_; }
 
   std::int64_t expanded() const { return expanded_; }
   std::int64_t pages() const { return pages_allocated_; }
 
  private:
-  static constexpr int kPageBits = 10;
+  static constexpr int kPageBits = 8;
   static constexpr std::uint32_t kPageMask = (1u << kPageBits) - 1;
   // closed[]: kOpen, kClosed (expanded), or kRefined (a seed whose refinement is final: it is
   // expanded when it next comes up, without asking again).

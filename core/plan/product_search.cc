@@ -13,7 +13,11 @@ namespace ltlcg::plan {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr int kPageBits = 10;
+// Pages of 64 cells (1 KB of records): an A* corridor crosses rows, and every row it crosses
+// touches a page of each state it passes in, so small pages keep what a search initialises
+// close to what it visits (1024-cell pages cost gen2000/P4/seq2 about 5 % of its search). The
+// price, one page pointer per 64 cells and state, is 0.1 byte per cell.
+constexpr int kPageBits = 6;
 constexpr std::uint32_t kPageMask = (1u << kPageBits) - 1;
 
 struct NodeRecord {

@@ -7,7 +7,7 @@
 // Sink states are never generated (no goal is reachable from them); A* also prunes nodes with
 // h = +inf, which the heuristic proves hopeless.
 //
-// Memory is proportional to what the search touches: node records live in pages of 1024
+// Memory is proportional to what the search touches: node records live in pages of 64
 // consecutive padded cells per automaton state, allocated on first touch. The open list is a
 // binary heap with lazy deletion; ties on f prefer the larger g (the deeper node), which on
 // open maps walks straight to the goal instead of widening the front. (The reverse searches'
