@@ -117,8 +117,11 @@ class LtlHeuristic {
 
   // Reverse expansions a single question may trigger away from entry cells; the most reverse
   // searches (each steered at its own entry cell) per state, and how far (cells) an entry
-  // must be from every existing search's target to get a search of its own.
-  static constexpr std::int64_t kFieldBudget = 16;
+  // must be from every existing search's target to get a search of its own. The budget trades
+  // questions for bound quality: with 16 the forward search asked many more questions of
+  // loose bounds (gen2000/P4/disj search 133-149 ms; 256: 115-119 ms, the whole generated
+  // suite 14 % less search time; 128 and 1024 within 6 % of 256, 64 and 4 slower).
+  static constexpr std::int64_t kFieldBudget = 256;
   static constexpr std::size_t kMaxFieldsPerState = 8;
   static constexpr double kNewFieldDistance = 32;
   // Share of the map's cells a state's searches may expand before its refinement questions go
