@@ -39,8 +39,8 @@
 // reachable cells, one full Dijkstra flood), each O(1) amortised plus its moves between the
 // radix heap's buckets (radix_heap.h: at most 64 each), plus the refiner's cost, once per
 // seed expanded; memory: 9 bytes per cell in pages of 256 cells allocated on first touch, so
-// proportional to what the questions explored (smaller pages initialised less than the
-// searches visit; 1024-cell pages cost gen2000/P4/disj about 5 % more search).
+// proportional to what the questions explored (small pages set up little memory that the
+// searches never visit; 1024-cell pages cost gen2000/P4/disj about 5 % more search).
 #pragma once
 
 #include <cstdint>
