@@ -28,12 +28,14 @@ ltl::Formula Sequence(int from, int count) {
 // walls can close off pockets; a start inside one would make every task infeasible).
 map::Cell SafeStart(const map::SemanticGrid& g, std::mt19937_64& rng) {
   const std::int32_t w = g.width(), h = g.height();
+  const std::vector<std::uint8_t> traversable = g.TraversableMask();
   std::vector<std::int32_t> component(static_cast<std::size_t>(w) * h, -1);
   std::vector<std::int64_t> sizes;
   std::vector<map::Cell> stack;
   for (std::int32_t r = 0; r < h; ++r) {
     for (std::int32_t c = 0; c < w; ++c) {
-      if (component[static_cast<std::size_t>(r) * w + c] >= 0 || !g.Traversable({c, r})) continue;
+      const std::size_t i = static_cast<std::size_t>(r) * w + c;
+      if (component[i] >= 0 || !traversable[i]) continue;
       const auto id = static_cast<std::int32_t>(sizes.size());
       sizes.push_back(0);
       component[static_cast<std::size_t>(r) * w + c] = id;
@@ -45,7 +47,7 @@ map::Cell SafeStart(const map::SemanticGrid& g, std::mt19937_64& rng) {
         for (int dr = -1; dr <= 1; ++dr) {
           for (int dc = -1; dc <= 1; ++dc) {
             const map::Cell n{x.col + dc, x.row + dr};
-            if (!g.InBounds(n) || !g.Traversable(n)) continue;
+            if (!g.InBounds(n) || !traversable[g.Index(n)]) continue;
             std::int32_t& k = component[static_cast<std::size_t>(n.row) * w + n.col];
             if (k < 0) {
               k = id;
