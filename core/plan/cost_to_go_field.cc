@@ -71,7 +71,7 @@ void CostToGoField::Resume(PaddedIndex query, std::int64_t budget, double need) 
   const std::int64_t stop_at = budget < 0 ? -1 : expanded_ + budget;
   while (!open_.empty() && expanded_ != stop_at) {
     // F(query) can no longer improve, or its bound is as high as asked.
-    if (open_.TopKey() >= std::min(F(query), need) + query_h) return;
+    if (open_.TopKey() >= SearchKey(std::min(F(query), need) + query_h)) return;
     const QueueItem item = open_.Top();
     open_.Pop();
     Seed* const seed = item & kSeedTag ? &seeds_[item & ~kSeedTag] : nullptr;

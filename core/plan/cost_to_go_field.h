@@ -53,6 +53,7 @@
 
 #include "core/plan/grid_graph.h"
 #include "core/plan/radix_heap.h"
+#include "core/plan/search_key.h"
 
 namespace ltlcg::plan {
 
@@ -92,7 +93,7 @@ class CostToGoField {
   double Exact(PaddedIndex p) {
     if (!graph_->Safe(p)) return std::numeric_limits<double>::infinity();
     double& f = F(p);
-    if (!open_.empty() && open_.TopKey() < f + TargetDistance(p)) Resume(p, -1);
+    if (!open_.empty() && open_.TopKey() < SearchKey(f + TargetDistance(p))) Resume(p, -1);
     return f;
   }
 
@@ -108,7 +109,7 @@ class CostToGoField {
     if (!graph_->Safe(p)) return std::numeric_limits<double>::infinity();
     const double h = TargetDistance(p);
     double& f = F(p);
-    if (open_.empty() || open_.TopKey() >= f + h) return f;
+    if (open_.empty() || open_.TopKey() >= SearchKey(f + h)) return f;
     Resume(p, budget);
     return FrontierBound(p, h);
   }
@@ -119,7 +120,9 @@ class CostToGoField {
     if (!graph_->Safe(p)) return std::numeric_limits<double>::infinity();
     const double h = TargetDistance(p);
     double& f = F(p);
-    if (open_.empty() || open_.TopKey() >= std::min(f, need) + h) return FrontierBound(p, h);
+    if (open_.empty() || open_.TopKey() >= SearchKey(std::min(f, need) + h)) {
+      return FrontierBound(p, h);
+    }
     Resume(p, -1, need);
     return FrontierBound(p, h);
   }
@@ -134,7 +137,7 @@ class CostToGoField {
 
   // F(p) can no longer change (Exact(p) would return at once).
   bool Settled(PaddedIndex p) {
-    return open_.empty() || open_.TopKey() >= F(p) + TargetDistance(p);
+    return open_.empty() || open_.TopKey() >= SearchKey(F(p) + TargetDistance(p));
   }
   // Octile (4-connected: Manhattan) distance from p to the target cell; 0 unsteered. Inline:
   // every queued cell pays it.
@@ -178,9 +181,9 @@ class CostToGoField {
     return *page;
   }
   void NewPage(std::unique_ptr<Page>& page);
-  void PushCell(PaddedIndex p, double f) { open_.Push(f + TargetDistance(p), p); }
+  void PushCell(PaddedIndex p, double f) { open_.Push(SearchKey(f + TargetDistance(p)), p); }
   void PushSeed(std::uint32_t i) {
-    open_.Push(seeds_[i].value + TargetDistance(seeds_[i].cell), kSeedTag | i);
+    open_.Push(SearchKey(seeds_[i].value + TargetDistance(seeds_[i].cell)), kSeedTag | i);
   }
   // Expands until F(p) is settled, its frontier bound reaches `need`, or `budget` cells were
   // expanded (budget < 0: no limit).

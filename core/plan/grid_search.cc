@@ -5,16 +5,18 @@
 #include <cmath>
 #include <limits>
 
+#include "core/plan/search_key.h"
+
 namespace ltlcg::plan {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct Entry {
-  double f, g;
+  double f, g;  // f: SearchKey(g + h) (A*) or g (Dijkstra)
   PaddedIndex p;
 };
-// A* order: f, then larger g first (straight towards the target across a plateau of equal f).
+// A* order: f, then larger g first (along one path to the target across a plateau of equal f).
 struct EntryAfter {
   bool operator()(const Entry& a, const Entry& b) const {
     return a.f > b.f || (a.f == b.f && a.g < b.g);
@@ -108,7 +110,7 @@ absl::StatusOr<GridAStar::SetCost> GridAStar::Cost(std::span<const PaddedIndex> 
   for (PaddedIndex s : sources) {
     if (s >= graph.padded_size() || !graph.Safe(s) || g(s) == 0) continue;
     g(s) = 0;
-    open.push_back({h(s), 0, s});
+    open.push_back({SearchKey(h(s)), 0, s});
   }
   std::make_heap(open.begin(), open.end(), after);
   for (std::int64_t expanded = 0; !open.empty();) {
@@ -130,7 +132,7 @@ absl::StatusOr<GridAStar::SetCost> GridAStar::Cost(std::span<const PaddedIndex> 
       if (g2 >= gn) return;
       gn = g2;
       flags(n) &= ~kClosed;
-      open.push_back({g2 + h(n), g2, n});
+      open.push_back({SearchKey(g2 + h(n)), g2, n});
       std::push_heap(open.begin(), open.end(), after);
     });
   }

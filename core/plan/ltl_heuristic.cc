@@ -23,12 +23,6 @@ bool IsEvent(const LetterClasses& lc, StateId q, std::int32_t k) {
 
 }  // namespace
 
-float LtlHeuristic::RoundDown(double v) {
-  float f = static_cast<float>(v);
-  if (static_cast<double>(f) > v) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
-  return f;
-}
-
 absl::StatusOr<LtlHeuristic> LtlHeuristic::Build(const ProductProblem& problem,
                                                  const CancelToken& cancel) {
   if (absl::Status s = ValidateProblem(problem); !s.ok()) return s;

@@ -80,8 +80,8 @@
 //    since c is at most the octile distance of the closest cells of both regions, at most any
 //    grid path between them.
 // Consistency with h(goal) = 0 gives admissibility, so A* returns optimal paths. Values are
-// returned as float rounded DOWN (admissible); the rounding can break consistency by one float
-// ulp, which the search absorbs by reopening (product_search.h).
+// doubles: rounding in their last bits can break consistency by an ulp, which the search
+// absorbs by reopening (product_search.h).
 // h = +inf (no event cell with a finite potential reachable in q) proves that no accepting
 // path exists from the node, so the search prunes it.
 //
@@ -110,9 +110,9 @@ class LtlHeuristic {
                                             const CancelToken& cancel = {});
 
   // h(p, q) for a node whose cell p has class k; +inf if no accepting path can exist.
-  float Value(PaddedIndex p, StateId q, std::int32_t k) {
-    if (Zero(q, k)) return 0.0f;
-    return RoundDown(FieldValue(p, q, k));
+  double Value(PaddedIndex p, StateId q, std::int32_t k) {
+    if (Zero(q, k)) return 0.0;
+    return FieldValue(p, q, k);
   }
 
   // Reverse expansions a single question may trigger away from entry cells; the most reverse
@@ -139,9 +139,6 @@ class LtlHeuristic {
   // Per-state fields started so far, and the cells their reverse searches expanded.
   std::int32_t fields_computed() const { return fields_computed_; }
   std::int64_t field_expanded() const;
-
-  // Float copy rounded towards -inf, so the stored bound never exceeds the exact one.
-  static float RoundDown(double v);
 
  private:
   enum : std::uint8_t { kUnknown, kReady, kDead };

@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "absl/strings/str_cat.h"
+#include "core/plan/search_key.h"
 
 namespace ltlcg::plan {
 namespace {
@@ -66,13 +67,13 @@ class NodeTable {
 };
 
 struct OpenEntry {
-  double f;
+  double f;  // SearchKey(g + h)
   double g;
   PaddedIndex p;
   StateId q;
 };
 
-// Min-heap order on f, then larger g first (A* across a plateau of equal f).
+// Min-heap order on f, then larger g first (A* along one path across a plateau of equal f).
 struct OpenAfter {
   bool operator()(const OpenEntry& a, const OpenEntry& b) const {
     return a.f > b.f || (a.f == b.f && a.g < b.g);
@@ -84,7 +85,7 @@ struct CostAfter {
 };
 
 struct ZeroHeuristic {
-  float Value(PaddedIndex, StateId, std::int32_t) { return 0.0f; }
+  double Value(PaddedIndex, StateId, std::int32_t) { return 0.0; }
 };
 
 template <typename Heuristic>
@@ -106,11 +107,11 @@ absl::StatusOr<ProductPath> Search(const ProductProblem& problem, Heuristic& heu
   const StateId q0 = problem.start_state;
   if (graph.Safe(start) && !lc.IsSink(q0)) {
     out.reached[q0] = 1;
-    const float h0 = heuristic.Value(start, q0, cls[start]);
+    const double h0 = heuristic.Value(start, q0, cls[start]);
     out.stats.start_h = h0;
-    if (h0 != std::numeric_limits<float>::infinity()) {
+    if (h0 != kInf) {
       table.Get(q0, start).g = 0;
-      open.push_back({h0, 0.0, start, q0});
+      open.push_back({SearchKey(h0), 0.0, start, q0});
     }
   }
 
@@ -144,8 +145,8 @@ absl::StatusOr<ProductPath> Search(const ProductProblem& problem, Heuristic& heu
       NodeRecord& r2 = table.Get(q2, n);
       if (g2 >= r2.g) return;
       out.reached[q2] = 1;  // generated, even if the heuristic proves it hopeless
-      const float h2 = heuristic.Value(n, q2, k);
-      if (h2 == std::numeric_limits<float>::infinity()) return;
+      const double h2 = heuristic.Value(n, q2, k);
+      if (h2 == kInf) return;
       if (r2.closed) {
         r2.closed = 0;
         ++out.stats.reopened;
@@ -154,7 +155,7 @@ absl::StatusOr<ProductPath> Search(const ProductProblem& problem, Heuristic& heu
       r2.parent_state = e.q;
       r2.parent_dir = static_cast<std::uint8_t>(dir);
       ++out.stats.generated;
-      open.push_back({g2 + h2, g2, n, q2});
+      open.push_back({SearchKey(g2 + h2), g2, n, q2});
       std::push_heap(open.begin(), open.end(), after);
     });
   }

@@ -14,6 +14,7 @@ ltlcg_test(plan_test
     planning_dfa_cache_test.cc
     safe_components_test.cc
     radix_heap_test.cc
+    search_key_test.cc
   DEPS ltlcg_plan ltlcg_map ltlcg_automaton ltlcg_ltl
   LABELS unit
   TIMEOUT 120)

@@ -2,6 +2,7 @@
 #include <cmath>
 
 #include "core/ltl/parser.h"
+#include "core/plan/grid_search.h"
 #include "core/plan/path_check.h"
 #include "core/plan/task_planner.h"
 #include "gmock/gmock.h"
@@ -134,6 +135,28 @@ TEST(PlannerRules, OptimalNotMerelyValid) {
   ASSERT_TRUE(d.ok());
   EXPECT_EQ(d->cost, r.cost);
   EXPECT_GE(d->expanded, r.expanded);
+}
+
+// Every cell of the parallelogram between two cells lies on an optimal 8-connected path, with
+// the same exact f. Ties broken by rounding noise in f expanded much of it (the product search
+// 23,705 nodes here); with rounded keys (search_key.h) the searches walk along one path.
+TEST(PlannerRules, OnAnOpenMapTheSearchesFollowOneOptimalPath) {
+  std::vector<std::string> rows(200, std::string(200, '.'));
+  rows[60][190] = 'a';
+  rows[190][10] = 'b';
+  auto m = Prepare(rows);
+  PlanResult r = Plan(*m, "F(a & F b)", {5, 5});
+  ExpectValid(*m, "F(a & F b)", r);
+  const auto path_cells = static_cast<std::int64_t>(r.cells.size());
+  EXPECT_EQ(path_cells, 185 + 180 + 1);
+  EXPECT_LE(r.expanded, 2 * path_cells);
+
+  const GridGraph& graph = *m->graph;
+  auto chained = ChainedLowerBound(graph, Connectivity::k8, graph.Pad({5, 5}),
+                                   {graph.Pad({190, 60}), graph.Pad({10, 190})});
+  ASSERT_TRUE(chained.ok()) << chained.status();
+  EXPECT_NEAR(chained->cost_cells, r.cost, 1e-9);
+  EXPECT_LE(chained->expanded, 2 * path_cells);
 }
 
 TEST(PlannerRules, BadInputIsAnError) {

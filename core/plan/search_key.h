@@ -1,0 +1,37 @@
+// The order key of the planner's A* searches (product_search.h, cost_to_go_field.h,
+// grid_search.h): f = g + h rounded down to a multiple of 2^-30 cell units.
+//
+// Why round: on an 8-connected grid every cell of the parallelogram of optimal paths between
+// two cells has the same exact f, but the computed values differ in their last bits (g and h
+// add up steps of 1 and sqrt 2 in different orders). Ordered by the raw doubles, a search
+// breaks those ties by rounding noise, so it expands much of the parallelogram; once the noise
+// is rounded away the ties are real, and the searches' tie-breaks (larger g first, or the
+// radix heap's last in, first out) follow one optimal path. On the bench suite the product
+// search's expansions fell 10- to 60-fold (BENCHMARKS.md, session 16).
+//
+// Why the searches stay optimal: rounded keys order nodes whose f differ by less than a
+// quantum arbitrarily, so an A* stopping at the first goal it takes out can return a path up
+// to one quantum (about 9.3e-10) dearer than the best. Two paths of at most L moves that
+// differ in their counts of straight and diagonal moves differ in cost by |a + b sqrt 2| for
+// integers |a|, |b| <= L, not both 0; that is at least 1 / ((1 + sqrt 2) L), since
+// |a + b sqrt 2| * |a - b sqrt 2| = |a^2 - 2 b^2| >= 1. Below 4 * 10^8 moves that gap exceeds
+// a quantum, so the path returned has the optimal move counts, and the cost reported from
+// them (grid_graph.h) is exactly the optimum. A lower bound read off a rounded key (a
+// frontier bound) stays a lower bound, since the key rounds down.
+//
+// Keys of 2^22 cells and more are left as they are (there the double's own precision is
+// coarser than the quantum).
+#pragma once
+
+#include <cstdint>
+
+namespace ltlcg::plan {
+
+inline double SearchKey(double f) {
+  constexpr double kScale = 0x1p30;
+  if (!(f < 0x1p22)) return f;  // also +inf
+  // f >= 0: truncation is floor, and both conversions are exact below 2^52.
+  return static_cast<double>(static_cast<std::int64_t>(f * kScale)) / kScale;
+}
+
+}  // namespace ltlcg::plan
