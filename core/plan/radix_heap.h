@@ -14,8 +14,12 @@
 // out and it (the reverse search's re-queued seeds do).
 //
 // Keys below the last one taken out (a consistent heuristic's rounding, one unit in the last
-// place) are raised to it, so the order is exact up to such rounding. Equal keys come out in
-// no promised order (within one bucket, the last pushed first).
+// place) are raised to it, so the order is exact up to such rounding. Equal keys come out first
+// in, first out: entries with one key always share a bucket and move in order. For the reverse
+// searches, whose keys are rounded so that a plateau of optimal paths has one key
+// (search_key.h), this expands a plateau breadth-first: the cells settled form a band rather
+// than a line, so more of the product search's questions find exact values. Against last in,
+// first out, the bench suite's search time fell 10 % (BENCHMARKS.md, session 16).
 //
 // Complexity: Push and TopKey O(1); Top and Pop O(1) amortised over the entries' moves between
 // buckets; memory: the entries plus 65 vectors.
@@ -47,25 +51,31 @@ class RadixHeap {
   // The smallest key; the queue must not be empty.
   double TopKey() const {
     assert(size_ > 0);
-    if (!buckets_[0].empty()) return std::bit_cast<double>(last_);
+    if (head_ < buckets_[0].size()) return std::bit_cast<double>(last_);
     return std::bit_cast<double>(smallest_[LowestNonEmpty()]);
   }
   // An entry with the smallest key; the queue must not be empty.
   const Item& Top() {
     Refill();
-    return buckets_[0].back().item;
+    return buckets_[0][head_].item;
   }
   void Pop() {
     Refill();
-    buckets_[0].pop_back();
+    if (++head_ == buckets_[0].size()) {
+      buckets_[0].clear();
+      head_ = 0;
+    }
     --size_;
   }
 
   // Calls f(key, item) on every entry, in no particular order.
   template <typename F>
   void ForEach(F&& f) const {
-    for (const auto& bucket : buckets_) {
-      for (const Entry& e : bucket) f(std::bit_cast<double>(e.bits), e.item);
+    for (std::size_t i = head_; i < buckets_[0].size(); ++i) {
+      f(std::bit_cast<double>(buckets_[0][i].bits), buckets_[0][i].item);
+    }
+    for (std::size_t b = 1; b < buckets_.size(); ++b) {
+      for (const Entry& e : buckets_[b]) f(std::bit_cast<double>(e.bits), e.item);
     }
   }
 
@@ -97,7 +107,7 @@ class RadixHeap {
   // the buckets above i keep their entries, whose highest differing bit stays the same.
   void Refill() {
     assert(size_ > 0);
-    if (!buckets_[0].empty()) return;
+    if (head_ < buckets_[0].size()) return;
     const int i = LowestNonEmpty();
     std::vector<Entry>& from = buckets_[i];
     last_ = smallest_[i];
@@ -112,6 +122,7 @@ class RadixHeap {
   std::uint64_t non_empty_ = 0;  // bit b - 1: bucket b > 0 holds an entry
   std::uint64_t last_ = 0;
   std::size_t size_ = 0;
+  std::size_t head_ = 0;  // bucket 0's next entry: equal keys come out first in, first out
 
   static constexpr std::array<std::uint64_t, 65> FilledWithNone() {
     std::array<std::uint64_t, 65> a{};

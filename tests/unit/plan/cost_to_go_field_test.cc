@@ -342,10 +342,12 @@ TEST(CostToGoField, SeesWallsAndStaysLocal) {
   const std::vector<CostToGoField::Seed> seeds = {{goal, 5.0}};
   const std::vector<Kind> kind = {Kind::kPass, Kind::kTerminal};
   {
-    // Near and in the open: exact octile, and only a corridor is expanded.
+    // Near and in the open: exact octile, and only the cells of optimal paths are expanded
+    // (the 30 x 30 parallelogram between the two cells, breadth-first: radix_heap.h), not the
+    // 40,000 of the map.
     CostToGoField field(*graph, Connectivity::k8, cls, kind, seeds, graph->Pad({160, 130}));
     EXPECT_NEAR(field.Exact(graph->Pad({160, 130})), 5.0 + 30 + 30 * kSqrt2, 1e-9);
-    EXPECT_LT(field.expanded(), 400);
+    EXPECT_LT(field.expanded(), 31 * 31 + 60);
   }
   CostToGoField field(*graph, Connectivity::k8, cls, kind, seeds, graph->Pad({40, 10}));
   const double v = field.Exact(graph->Pad({40, 10}));

@@ -1,7 +1,7 @@
 // The radix heap of radix_heap.h against a sorted reference: the same keys come out in the
 // same order under monotone random pushes and pops, TopKey reads the next key without moving
-// the heap on, keys below the last one taken out are raised to it, and ForEach sees every
-// queued entry once.
+// the heap on, keys below the last one taken out are raised to it, equal keys come out first
+// in, first out, and ForEach sees every queued entry once.
 #include "core/plan/radix_heap.h"
 
 #include <algorithm>
@@ -37,11 +37,11 @@ TEST(RadixHeapTest, PopsInKeyOrderUnderMonotonePushes) {
         const double smallest = reference.begin()->first;
         ASSERT_EQ(heap.TopKey(), smallest);
         const int id = heap.Top();
-        // Any entry with the smallest key may come out; it must be one of them.
-        auto [lo, hi] = reference.equal_range(smallest);
-        auto it = std::find_if(lo, hi, [&](const auto& kv) { return kv.second == id; });
-        ASSERT_NE(it, hi) << "popped an entry whose key is not the smallest";
-        reference.erase(it);
+        // The first pushed of the entries with the smallest key (a multimap keeps equal keys
+        // in insertion order).
+        auto first = reference.begin();
+        ASSERT_EQ(id, first->second) << "not the first pushed entry with the smallest key";
+        reference.erase(first);
         heap.Pop();
         last = smallest;
       }
@@ -86,6 +86,41 @@ TEST(RadixHeapTest, AKeyBetweenTheLastTakenOutAndTheNextKeepsItsPlace) {
   EXPECT_EQ(heap.TopKey(), 40.0);
   heap.Pop();
   EXPECT_TRUE(heap.empty());
+}
+
+TEST(RadixHeapTest, EqualKeysComeOutFirstInFirstOut) {
+  RadixHeap<int> heap;
+  // Pushed before and after the heap moved on, and into a bucket above 0 and into bucket 0.
+  heap.Push(3.0, 0);
+  heap.Push(1.0, 1);
+  heap.Push(3.0, 2);
+  EXPECT_EQ(heap.Top(), 1);
+  heap.Pop();
+  heap.Push(3.0, 3);
+  std::vector<int> order;
+  for (int i = 0; i < 2; ++i) {
+    order.push_back(heap.Top());
+    heap.Pop();
+  }
+  heap.Push(3.0, 4);  // now in bucket 0, behind the one left there
+  while (!heap.empty()) {
+    EXPECT_EQ(heap.TopKey(), 3.0);
+    order.push_back(heap.Top());
+    heap.Pop();
+  }
+  EXPECT_EQ(order, (std::vector<int>{0, 2, 3, 4}));
+}
+
+TEST(RadixHeapTest, ForEachSkipsEntriesAlreadyTakenOut) {
+  RadixHeap<int> heap;
+  for (int i = 0; i < 5; ++i) heap.Push(2.0, i);
+  heap.Push(7.0, 5);
+  heap.Pop();
+  heap.Pop();
+  std::vector<int> seen;
+  heap.ForEach([&](double, int id) { seen.push_back(id); });
+  std::sort(seen.begin(), seen.end());
+  EXPECT_EQ(seen, (std::vector<int>{2, 3, 4, 5}));
 }
 
 TEST(RadixHeapTest, ForEachSeesEveryQueuedEntry) {
