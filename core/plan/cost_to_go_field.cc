@@ -22,9 +22,8 @@ CostToGoField::CostToGoField(const GridGraph& graph, Connectivity connectivity,
   if (target == kNoTarget) {
     steered_ = false;
   } else {
-    const map::Cell t = graph.Unpad(target);
-    target_col_ = t.col;
-    target_row_ = t.row;
+    target_col_ = static_cast<std::int32_t>(target % graph.stride());
+    target_row_ = static_cast<std::int32_t>(target / graph.stride());
   }
   seeds_.reserve(seeds.size());
   for (const Seed& s : seeds) {
@@ -68,6 +67,7 @@ void CostToGoField::NewPage(std::unique_ptr<Page>& page) {
 
 void CostToGoField::Resume(PaddedIndex query, std::int64_t budget, double need) {
   const double query_h = TargetDistance(query);
+  const auto stride = static_cast<PaddedIndex>(graph_->stride());
   const std::int64_t stop_at = budget < 0 ? -1 : expanded_ + budget;
   while (!open_.empty() && expanded_ != stop_at) {
     // F(query) can no longer improve, or its bound is as high as asked.
@@ -96,13 +96,17 @@ void CostToGoField::Resume(PaddedIndex query, std::int64_t budget, double need) 
     }
     page.closed[off] = kClosed;
     ++expanded_;
+    const std::int32_t col = static_cast<std::int32_t>(cell % stride);
+    const std::int32_t row = static_cast<std::int32_t>(cell / stride);
     // Moves are symmetric (grid_graph.h), so the predecessors of a cell are its neighbours.
     graph_->ForEachMove(cell, connectivity_, [&](PaddedIndex x, int dir) {
       const double fx = value + GridGraph::StepCost(dir);
       double& cur = F(x);
       if (fx >= cur) return;
       cur = fx;
-      if (class_kind_[cell_class_[x]] == Kind::kPass) PushCell(x, fx);
+      if (class_kind_[cell_class_[x]] != Kind::kPass) return;
+      const double h = TargetDistanceAt(col + GridGraph::kDx[dir], row + GridGraph::kDy[dir]);
+      open_.Push(SearchKey(fx + h), x);
     });
   }
 }

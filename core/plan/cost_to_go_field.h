@@ -142,11 +142,9 @@ class CostToGoField {
   // Octile (4-connected: Manhattan) distance from p to the target cell; 0 unsteered. Inline:
   // every queued cell pays it.
   double TargetDistance(PaddedIndex p) const {
-    if (!steered_) return 0;
-    const std::int32_t stride = graph_->stride();
-    const double dx = std::abs(static_cast<std::int32_t>(p % stride) - 1 - target_col_);
-    const double dy = std::abs(static_cast<std::int32_t>(p / stride) - 1 - target_row_);
-    return FreeGridDistance(dx, dy, connectivity_);
+    const auto stride = static_cast<PaddedIndex>(graph_->stride());
+    return TargetDistanceAt(static_cast<std::int32_t>(p % stride),
+                            static_cast<std::int32_t>(p / stride));
   }
   bool steered() const { return steered_; }
 
@@ -174,6 +172,14 @@ class CostToGoField {
   using QueueItem = std::uint32_t;
   static constexpr QueueItem kSeedTag = QueueItem{1} << 31;
 
+  // TargetDistance of the cell in padded column `col`, row `row`: Resume steps from a cell's
+  // coordinates to its neighbours' instead of dividing for each.
+  double TargetDistanceAt(std::int32_t col, std::int32_t row) const {
+    if (!steered_) return 0;
+    const double dx = std::abs(col - target_col_);
+    const double dy = std::abs(row - target_row_);
+    return FreeGridDistance(dx, dy, connectivity_);
+  }
   double& F(PaddedIndex p) { return PageOf(p).f[p & kPageMask]; }
   Page& PageOf(PaddedIndex p) {
     std::unique_ptr<Page>& page = pages_[p >> kPageBits];
@@ -200,7 +206,7 @@ class CostToGoField {
   std::span<const std::int32_t> cell_class_;
   std::vector<Kind> class_kind_;
   SeedRefiner refiner_;
-  std::int32_t target_col_ = 0, target_row_ = 0;
+  std::int32_t target_col_ = 0, target_row_ = 0;  // padded coordinates
   bool steered_ = true;
   std::vector<std::unique_ptr<Page>> pages_;
   std::vector<Seed> seeds_;  // as refined so far
