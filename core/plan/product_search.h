@@ -12,7 +12,8 @@
 // consecutive padded cells per automaton state, allocated on first touch. The open list is a
 // binary heap with lazy deletion; ties on the key prefer the larger g (the deeper node), which
 // on open maps walks along one optimal path to the goal instead of widening the front (with
-// unrounded keys, rounding noise decided the ties and the search expanded 10 to 60 times more).
+// unrounded keys, rounding noise decided the ties: 23,705 expansions for a 366-cell path on an
+// open map, 366 now; search_key.h).
 // (The reverse searches' radix heap was 5 to 15 % faster here, but it breaks ties by push
 // order and so returns other paths of the same cost, which the robot followed with replans:
 // BENCHMARKS.md, session 11.)

@@ -122,7 +122,9 @@ class RadixHeap {
   std::uint64_t non_empty_ = 0;  // bit b - 1: bucket b > 0 holds an entry
   std::uint64_t last_ = 0;
   std::size_t size_ = 0;
-  std::size_t head_ = 0;  // bucket 0's next entry: equal keys come out first in, first out
+  // Bucket 0's next entry (equal keys come out first in, first out). The entries before it
+  // are freed when bucket 0 runs empty, so it holds at most what went in since then.
+  std::size_t head_ = 0;
 
   static constexpr std::array<std::uint64_t, 65> FilledWithNone() {
     std::array<std::uint64_t, 65> a{};

@@ -6,8 +6,9 @@
 // add up steps of 1 and sqrt 2 in different orders). Ordered by the raw doubles, a search
 // breaks those ties by rounding noise, so it expands much of the parallelogram; once the noise
 // is rounded away the ties are real, and the searches' tie-breaks (larger g first, or the
-// radix heap's last in, first out) follow one optimal path. On the bench suite the product
-// search's expansions fell 10- to 60-fold (BENCHMARKS.md, session 16).
+// radix heap's order) follow one optimal path. On an open 200 x 200 map the product search
+// expanded 23,705 nodes for a 366-cell path before, 366 after; over the bench suite, a quarter
+// as many in all (BENCHMARKS.md, session 16).
 //
 // Why the searches stay optimal: rounded keys order nodes whose f differ by less than a
 // quantum arbitrarily, so an A* stopping at the first goal it takes out can return a path up
