@@ -38,7 +38,7 @@ map::Cell SafeStart(const map::SemanticGrid& g, std::mt19937_64& rng) {
       if (component[i] >= 0 || !traversable[i]) continue;
       const auto id = static_cast<std::int32_t>(sizes.size());
       sizes.push_back(0);
-      component[static_cast<std::size_t>(r) * w + c] = id;
+      component[i] = id;
       stack.assign(1, {c, r});
       while (!stack.empty()) {
         const map::Cell x = stack.back();
@@ -48,7 +48,7 @@ map::Cell SafeStart(const map::SemanticGrid& g, std::mt19937_64& rng) {
           for (int dc = -1; dc <= 1; ++dc) {
             const map::Cell n{x.col + dc, x.row + dr};
             if (!g.InBounds(n) || !traversable[g.Index(n)]) continue;
-            std::int32_t& k = component[static_cast<std::size_t>(n.row) * w + n.col];
+            std::int32_t& k = component[g.Index(n)];
             if (k < 0) {
               k = id;
               stack.push_back(n);
@@ -63,7 +63,7 @@ map::Cell SafeStart(const map::SemanticGrid& g, std::mt19937_64& rng) {
       static_cast<std::int32_t>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
   for (int tries = 0; tries < 1000000; ++tries) {
     const map::Cell c{static_cast<int>(rng() % w), static_cast<int>(rng() % h)};
-    if (component[static_cast<std::size_t>(c.row) * w + c.col] == largest) return c;
+    if (component[g.Index(c)] == largest) return c;
   }
   return {0, 0};
 }
