@@ -53,7 +53,7 @@ std::unique_ptr<CostToGoField> CostToGoField::SteeredAt(PaddedIndex target) cons
     }
     const Page& page = *pages_[item >> kPageBits];
     const std::uint32_t off = item & kPageMask;
-    if (page.closed[off] != kClosed) copy->PushCell(item, page.f[off]);
+    if (page.closed[off] != kClosed) copy->PushCell(item, page.f[off], copy->TargetDistance(item));
   });
   return copy;
 }
@@ -105,8 +105,7 @@ void CostToGoField::Resume(PaddedIndex query, std::int64_t budget, double need) 
       if (fx >= cur) return;
       cur = fx;
       if (class_kind_[cell_class_[x]] != Kind::kPass) return;
-      const double h = TargetDistanceAt(col + GridGraph::kDx[dir], row + GridGraph::kDy[dir]);
-      open_.Push(SearchKey(fx + h), x);
+      PushCell(x, fx, TargetDistanceAt(col + GridGraph::kDx[dir], row + GridGraph::kDy[dir]));
     });
   }
 }

@@ -187,7 +187,12 @@ class CostToGoField {
     return *page;
   }
   void NewPage(std::unique_ptr<Page>& page);
-  void PushCell(PaddedIndex p, double f) { open_.Push(SearchKey(f + TargetDistance(p)), p); }
+  // The one place a pass-through cell's key is formed; Resume passes the target distance it
+  // stepped to from the expanded cell's coordinates. Forced inline: left to -O2, the call
+  // from Resume's move loop stopped inlining the heap's Push, and search time rose 15 to 30 %.
+  [[gnu::always_inline]] void PushCell(PaddedIndex p, double f, double target_distance) {
+    open_.Push(SearchKey(f + target_distance), p);
+  }
   void PushSeed(std::uint32_t i) {
     open_.Push(SearchKey(seeds_[i].value + TargetDistance(seeds_[i].cell)), kSeedTag | i);
   }
