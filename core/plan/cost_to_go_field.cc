@@ -18,13 +18,9 @@ CostToGoField::CostToGoField(const GridGraph& graph, Connectivity connectivity,
       cell_class_(cell_class),
       class_kind_(std::move(class_kind)),
       refiner_(std::move(refiner)),
+      target_col_(static_cast<std::int32_t>(target % graph.stride())),
+      target_row_(static_cast<std::int32_t>(target / graph.stride())),
       pages_((graph.padded_size() >> kPageBits) + 1) {
-  if (target == kNoTarget) {
-    steered_ = false;
-  } else {
-    target_col_ = static_cast<std::int32_t>(target % graph.stride());
-    target_row_ = static_cast<std::int32_t>(target / graph.stride());
-  }
   seeds_.reserve(seeds.size());
   for (const Seed& s : seeds) {
     if (std::isfinite(s.value)) seeds_.push_back(s);

@@ -78,10 +78,6 @@ class CostToGoField {
   // stop once its bound reaches it.
   using SeedRefiner = std::function<Refined(PaddedIndex seed, double need)>;
 
-  // `target` for a search that no question steers: a plain Dijkstra from the seeds, whose
-  // settled ball serves questions anywhere alike.
-  static constexpr PaddedIndex kNoTarget = ~PaddedIndex{0};
-
   // class_kind[k] classifies the cells of class k; terminal cells not listed in `seeds` act as
   // blocked. `target` steers the search (the cell the first question will be about).
   CostToGoField(const GridGraph& graph, Connectivity connectivity,
@@ -139,14 +135,13 @@ class CostToGoField {
   bool Settled(PaddedIndex p) {
     return open_.empty() || open_.TopKey() >= SearchKey(F(p) + TargetDistance(p));
   }
-  // Octile (4-connected: Manhattan) distance from p to the target cell; 0 unsteered. Inline:
-  // every queued cell pays it.
+  // Octile (4-connected: Manhattan) distance from p to the target cell. Inline: every queued
+  // cell pays it.
   double TargetDistance(PaddedIndex p) const {
     const auto stride = static_cast<PaddedIndex>(graph_->stride());
     return TargetDistanceAt(static_cast<std::int32_t>(p % stride),
                             static_cast<std::int32_t>(p / stride));
   }
-  bool steered() const { return steered_; }
 
   std::int64_t expanded() const { return expanded_; }
   std::int64_t pages() const { return pages_allocated_; }
@@ -175,7 +170,6 @@ class CostToGoField {
   // TargetDistance of the cell in padded column `col`, row `row`: Resume steps from a cell's
   // coordinates to its neighbours' instead of dividing for each.
   double TargetDistanceAt(std::int32_t col, std::int32_t row) const {
-    if (!steered_) return 0;
     const double dx = std::abs(col - target_col_);
     const double dy = std::abs(row - target_row_);
     return FreeGridDistance(dx, dy, connectivity_);
@@ -211,8 +205,7 @@ class CostToGoField {
   std::span<const std::int32_t> cell_class_;
   std::vector<Kind> class_kind_;
   SeedRefiner refiner_;
-  std::int32_t target_col_ = 0, target_row_ = 0;  // padded coordinates
-  bool steered_ = true;
+  std::int32_t target_col_, target_row_;  // padded coordinates
   std::vector<std::unique_ptr<Page>> pages_;
   std::vector<Seed> seeds_;  // as refined so far
   RadixHeap<QueueItem> open_;

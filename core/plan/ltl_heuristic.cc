@@ -363,36 +363,16 @@ CostToGoField& LtlHeuristic::StartField(StateId q, PaddedIndex target) {
 }
 
 CostToGoField& LtlHeuristic::FieldAt(StateId q, PaddedIndex p, bool forward) {
-  // A search where p is settled; else for a refinement, once q's searches have expanded more
-  // than kUnsteeredAfter of the map, q's one unsteered search; else the search steered nearest
-  // to p, or if that is far, a new search steered at p (one steered elsewhere would flood the
-  // area between: entering another chair than the first one the search met).
+  // A search where p is settled; else the search steered nearest to p, or if that is far, a new
+  // search steered at p (one steered elsewhere would flood the area between: entering another
+  // chair than the first one the search met).
   std::vector<std::unique_ptr<CostToGoField>>& fields = fields_[q];
   std::size_t best = fields.size();
-  std::int64_t expanded = 0;
-  for (std::size_t i = 0; i < fields.size(); ++i) {
-    if (best == fields.size() && fields[i]->Settled(p)) best = i;
-    expanded += fields[i]->expanded();
-  }
-  if (best == fields.size() && !forward &&
-      static_cast<double>(expanded) >
-          kUnsteeredAfter * problem_->graph->width() * problem_->graph->height()) {
-    // Refinement questions all over a walled map (seeds whose true next hop is long) would
-    // each need a search of their own, sharing little; past this point one Dijkstra ball
-    // from q's seeds answers them all within a flood. It starts as a copy of q's largest
-    // search, so it does not expand again what that one settled.
-    std::size_t largest = 0;
-    for (std::size_t i = 0; i < fields.size(); ++i) {
-      if (!fields[i]->steered()) return *fields[i];
-      if (fields[i]->expanded() > fields[largest]->expanded()) largest = i;
-    }
-    fields.push_back(fields[largest]->SteeredAt(CostToGoField::kNoTarget));
-    ++fields_computed_;
-    return *fields.back();
+  for (std::size_t i = 0; i < fields.size() && best == fields.size(); ++i) {
+    if (fields[i]->Settled(p)) best = i;
   }
   if (best == fields.size()) {
     for (std::size_t i = 0; i < fields.size(); ++i) {
-      if (!fields[i]->steered()) continue;
       if (best == fields.size() || fields[i]->TargetDistance(p) < fields[best]->TargetDistance(p)) {
         best = i;
       }

@@ -48,15 +48,13 @@
 //                flood the area around it. So when a search is about to expand a seed y, it
 //                first asks q''s search at y for a bound of F_q'(y), only as high as needed to
 //                put y behind the next entry in line (CostToGoField::SeedRefiner); q''s search
-//                refines its own seeds the same way. Once q''s searches have expanded more
-//                than kUnsteeredAfter of the map, questions no search of q' has settled go to
-//                one unsteered search of q' (a Dijkstra ball from its seeds, started as a copy
-//                of its largest search): on a walled map whose seeds have long true next hops,
-//                a search steered at each seed shares little with the others, and the ball
-//                answers them all within one flood. This is LazySP's idea applied to the
-//                heuristic: distances are computed only for the hops that decide the order,
-//                and only as far as they decide it. A state whose searches are running further
-//                up (an automaton cycle) keeps g there, which is still a valid seed.
+//                refines its own seeds the same way. Questions go to q''s searches like the
+//                forward search's: one where y is settled, else the one steered nearest to y
+//                (a new one at y while it is far from all and there are fewer than
+//                kMaxFieldsPerState). This is LazySP's idea applied to the heuristic:
+//                distances are computed only for the hops that decide the order, and only as
+//                far as they decide it. A state whose searches are running further up (an
+//                automaton cycle) keeps g there, which is still a valid seed.
 // Restricting eq. 3 and eq. 5 to event cells is what keeps the bound informative: with every
 // label allowed, the ubiquitous empty label would be a free stepping stone between any two
 // regions and g would collapse to a few cells.
@@ -87,8 +85,8 @@
 //
 // Complexity: O(cells) for the regions and their boxes, O(R^2 * Q) for g over R regions (R is
 // capped: beyond kMaxRegions the regions are whole classes, as in the paper); h costs what its
-// reverse searches expand, refinements included (at most kMaxFieldsPerState steered searches
-// and one unsteered one per state touched, each at most a Dijkstra flood; in practice a
+// reverse searches expand, refinements included (at most kMaxFieldsPerState searches per state
+// touched, each at most a Dijkstra flood; in practice a
 // corridor per task segment and a short probe per candidate region), with memory proportional
 // to the cells they touched (a copied search copies its source's pages). Never 2^|AP|.
 #pragma once
@@ -124,9 +122,6 @@ class LtlHeuristic {
   static constexpr std::int64_t kFieldBudget = 256;
   static constexpr std::size_t kMaxFieldsPerState = 8;
   static constexpr double kNewFieldDistance = 32;
-  // Share of the map's cells a state's searches may expand before its refinement questions go
-  // to one unsteered search (FieldAt).
-  static constexpr double kUnsteeredAfter = 0.5;
 
   static constexpr std::int32_t kMaxRegions = 1024;
 

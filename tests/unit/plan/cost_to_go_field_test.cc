@@ -241,7 +241,7 @@ TEST(CostToGoField, RefinedSeedsGiveTheFieldOfTheirTrueValues) {
   EXPECT_GT(calls, 2000);
 }
 
-// A copy steered elsewhere (SteeredAt), or not steered at all, goes on from its source's
+// A copy steered elsewhere (SteeredAt) goes on from its source's
 // settled cells, frontier and refined seeds: exact against brute force, and it does not expand
 // again what its source expanded (the source's and the copy's work together is about one search's).
 TEST(CostToGoField, ASteeredCopyGoesOnFromWhereItsSourceIs) {
@@ -267,16 +267,12 @@ TEST(CostToGoField, ASteeredCopyGoesOnFromWhereItsSourceIs) {
     source.LowerBound(cells[1], static_cast<std::int64_t>(rng() % 20));
     source_expanded += source.expanded();
     std::unique_ptr<CostToGoField> copy = source.SteeredAt(cells.back());
-    // And an unsteered copy: a Dijkstra ball from the same point on.
-    std::unique_ptr<CostToGoField> ball = source.SteeredAt(CostToGoField::kNoTarget);
-    EXPECT_FALSE(ball->steered());
     CostToGoField fresh(grid, conn, cls, kind, seeds, cells.back(), refine);
     for (PaddedIndex p : cells) {
       const double got = copy->Exact(p);
       // Equal up to rounding: equal-cost paths found in another order sum their 1 and sqrt 2
       // steps in another order.
       EXPECT_DOUBLE_EQ(fresh.Exact(p), got) << "trial " << trial;
-      EXPECT_DOUBLE_EQ(ball->Exact(p), got) << "trial " << trial;
       if (std::isinf(want[p])) {
         EXPECT_TRUE(std::isinf(got)) << "trial " << trial;
       } else {
