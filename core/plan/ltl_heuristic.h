@@ -121,7 +121,13 @@ class LtlHeuristic {
   // suite 14 % less search time; 128 and 1024 within 6 % of 256, 64 and 4 slower).
   static constexpr std::int64_t kFieldBudget = 256;
   static constexpr std::size_t kMaxFieldsPerState = 8;
-  static constexpr double kNewFieldDistance = 32;
+  // A search steered 30 cells from a question's cell must raise its whole frontier by as much
+  // as the question asks there, an ellipse around both; a copy steered at the cell goes straight
+  // for it. At 32, gen100/P16/seq4 had two such questions (td 30.0 and 30.7) take 3,265 of its
+  // 6,388 reverse expansions; 16 and 24 halve them, and no other bench case changes except
+  // gen100/P4/disj at 8 (1,726 -> 1,109). At 4 the eight searches per state are used up on the
+  // first regions asked, and the suite's reverse expansions double (7.0 M -> 16.0 M).
+  static constexpr double kNewFieldDistance = 16;
 
   static constexpr std::int32_t kMaxRegions = 1024;
 
