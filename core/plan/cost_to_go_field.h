@@ -43,6 +43,7 @@
 // searches never visit; 1024-cell pages cost gen2000/P4/disj about 5 % more search).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <functional>
@@ -110,6 +111,19 @@ class CostToGoField {
     return FrontierBound(p, h);
   }
 
+  // LowerBound(p, 0) without touching memory: a cell this search never reached has no page,
+  // and reading its bound must not give it one (the heuristic reads every search of a state).
+  double CurrentBound(PaddedIndex p) const {
+    if (!graph_->Safe(p)) return std::numeric_limits<double>::infinity();
+    const Page* page = pages_[p >> kPageBits].get();
+    const double f =
+        page != nullptr ? page->f[p & kPageMask] : std::numeric_limits<double>::infinity();
+    if (open_.empty()) return f;
+    const double h = TargetDistance(p);
+    if (open_.TopKey() >= SearchKey(f + h)) return f;
+    return std::max(0.0, std::min(f, open_.TopKey() - h));
+  }
+
   // A lower bound of F(p) that is at least `need` unless it is exact: resumes until p is
   // settled or the frontier bound at p reaches `need`.
   double BoundAtLeast(PaddedIndex p, double need) {
@@ -131,16 +145,29 @@ class CostToGoField {
   // expanded() counts only its own expansions. O(pages + open entries).
   std::unique_ptr<CostToGoField> SteeredAt(PaddedIndex target) const;
 
-  // F(p) can no longer change (Exact(p) would return at once).
-  bool Settled(PaddedIndex p) {
-    return open_.empty() || open_.TopKey() >= SearchKey(F(p) + TargetDistance(p));
+  // F(p) can no longer change (Exact(p) would return at once). `target_distance` is
+  // TargetDistance(p). Reads without touching memory: a cell this search never reached has no
+  // page, and asking whether it is settled must not give it one.
+  bool Settled(PaddedIndex p, double target_distance) const {
+    if (open_.empty()) return true;
+    const Page* page = pages_[p >> kPageBits].get();
+    return page != nullptr && open_.TopKey() >= SearchKey(page->f[p & kPageMask] + target_distance);
   }
+  bool Settled(PaddedIndex p) const { return Settled(p, TargetDistance(p)); }
   // Octile (4-connected: Manhattan) distance from p to the target cell. Inline: every queued
   // cell pays it.
   double TargetDistance(PaddedIndex p) const {
     const auto stride = static_cast<PaddedIndex>(graph_->stride());
     return TargetDistanceAt(static_cast<std::int32_t>(p % stride),
                             static_cast<std::int32_t>(p / stride));
+  }
+  // TargetDistance of the cell in padded column `col`, row `row`, for callers that step from
+  // a cell's coordinates to its neighbours' (Resume) or ask several searches about one cell,
+  // instead of dividing for each.
+  double TargetDistanceAt(std::int32_t col, std::int32_t row) const {
+    const double dx = std::abs(col - target_col_);
+    const double dy = std::abs(row - target_row_);
+    return FreeGridDistance(dx, dy, connectivity_);
   }
 
   std::int64_t expanded() const { return expanded_; }
@@ -167,13 +194,6 @@ class CostToGoField {
   using QueueItem = std::uint32_t;
   static constexpr QueueItem kSeedTag = QueueItem{1} << 31;
 
-  // TargetDistance of the cell in padded column `col`, row `row`: Resume steps from a cell's
-  // coordinates to its neighbours' instead of dividing for each.
-  double TargetDistanceAt(std::int32_t col, std::int32_t row) const {
-    const double dx = std::abs(col - target_col_);
-    const double dy = std::abs(row - target_row_);
-    return FreeGridDistance(dx, dy, connectivity_);
-  }
   double& F(PaddedIndex p) { return PageOf(p).f[p & kPageMask]; }
   Page& PageOf(PaddedIndex p) {
     std::unique_ptr<Page>& page = pages_[p >> kPageBits];

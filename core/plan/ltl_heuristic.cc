@@ -347,7 +347,7 @@ double LtlHeuristic::FieldValue(PaddedIndex p, StateId q, std::int32_t k) {
   // bound, and so is their maximum. Their seeds may have been refined differently, so even
   // their exact values can differ; taking the maximum everywhere keeps h one function.
   for (std::size_t i = 0; i < fields.size() && std::isfinite(v); ++i) {
-    if (i != resumed) v = std::max(v, fields[i]->LowerBound(p, 0));
+    if (i != resumed) v = std::max(v, fields[i]->CurrentBound(p));
   }
   busy_[q] = 0;
   return v;
@@ -367,21 +367,28 @@ CostToGoField& LtlHeuristic::FieldAt(StateId q, PaddedIndex p, bool forward) {
   // search steered at p (one steered elsewhere would flood the area between: entering another
   // chair than the first one the search met).
   std::vector<std::unique_ptr<CostToGoField>>& fields = fields_[q];
-  std::size_t best = fields.size();
-  for (std::size_t i = 0; i < fields.size() && best == fields.size(); ++i) {
-    if (fields[i]->Settled(p)) best = i;
+  const std::int32_t stride = problem_->graph->stride();
+  const std::int32_t col = static_cast<std::int32_t>(p % stride);
+  const std::int32_t row = static_cast<std::int32_t>(p / stride);
+  std::size_t best = fields.size(), nearest = fields.size();
+  double nearest_distance = kInf;
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    const double d = fields[i]->TargetDistanceAt(col, row);
+    if (fields[i]->Settled(p, d)) {
+      best = i;
+      break;
+    }
+    if (d < nearest_distance) {
+      nearest = i;
+      nearest_distance = d;
+    }
   }
   if (best == fields.size()) {
-    for (std::size_t i = 0; i < fields.size(); ++i) {
-      if (best == fields.size() || fields[i]->TargetDistance(p) < fields[best]->TargetDistance(p)) {
-        best = i;
-      }
-    }
+    best = nearest;
     if (best == fields.size()) {
       StartField(q, p);
       best = fields.size() - 1;
-    } else if (fields[best]->TargetDistance(p) > kNewFieldDistance &&
-               fields.size() < kMaxFieldsPerState) {
+    } else if (nearest_distance > kNewFieldDistance && fields.size() < kMaxFieldsPerState) {
       // The new search starts as a copy of the nearest one, re-steered: what that search
       // settled is not flooded again.
       fields.push_back(fields[best]->SteeredAt(p));
