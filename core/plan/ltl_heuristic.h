@@ -116,10 +116,14 @@ class LtlHeuristic {
   // Reverse expansions a single question may trigger away from entry cells; the most reverse
   // searches (each steered at its own entry cell) per state, and how far (cells) an entry
   // must be from every existing search's target to get a search of its own. The budget trades
-  // questions for bound quality: with 16 the forward search asked many more questions of
-  // loose bounds (gen2000/P4/disj search 133-149 ms; 256: 115-119 ms, the whole generated
-  // suite 14 % less search time; 128 and 1024 within 6 % of 256, 64 and 4 slower).
-  static constexpr std::int64_t kFieldBudget = 256;
+  // questions for bound quality. Session 10 chose 256 (16 made the forward search ask many
+  // more questions of loose bounds). Since the rounded keys (search_key.h) and first-in,
+  // first-out plateaus, the exact values the larger budgets reach keep the forward search on
+  // the optimal path: over the bench suite, search 401 -> 376 ms at 512 and 360-370 ms at
+  // 4096 (reverse expansions 7.03 M -> 6.84 M, gen2000/P4/disj forward 3,944 -> 2,697), and
+  // 2^20 (in effect unbounded) 353 ms. 4096 keeps most of that and still bounds one
+  // question's work.
+  static constexpr std::int64_t kFieldBudget = 4096;
   static constexpr std::size_t kMaxFieldsPerState = 8;
   // A search steered 30 cells from a question's cell must raise its whole frontier by as much
   // as the question asks there, an ellipse around both; a copy steered at the cell goes straight
