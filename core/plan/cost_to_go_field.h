@@ -179,9 +179,12 @@ class CostToGoField {
   // closed[]: kOpen, kClosed (expanded), or kRefined (a seed whose refinement is final: it is
   // expanded when it next comes up, without asking again).
   enum : std::uint8_t { kOpen, kClosed, kRefined };
-  // How far past the next entry a refinement is asked to push a seed (one orthogonal move):
-  // smaller steps ask again more often, larger ones refine further than needed.
-  static constexpr double kRefineStep = 1;
+  // How far (cells) past the next entry a refinement is asked to push a seed: smaller steps
+  // ask again more often, larger ones refine further than needed. Over the bench suite, 4
+  // against 1 expands 0.7 % more reverse cells but asks fewer questions: search 358-374 ->
+  // 346-352 ms, gen1000/P64/seq8 total/flood 1.53-1.58 -> 1.41-1.44 (three interleaved
+  // pairs); 8 refines too far (gen2000/P4/disj 0.88-0.91 -> 1.00-1.01), 0.25 asks too often.
+  static constexpr double kRefineStep = 4;
   struct Page {
     double f[1u << kPageBits];
     std::uint8_t closed[1u << kPageBits];
