@@ -103,25 +103,19 @@ class CostToGoField {
   // stays below its exact value), so a value read earlier never exceeds one read later plus
   // the move between them.
   double LowerBound(PaddedIndex p, std::int64_t budget) {
-    if (!graph_->Safe(p)) return std::numeric_limits<double>::infinity();
-    const double h = TargetDistance(p);
-    double& f = F(p);
-    if (open_.empty() || open_.TopKey() >= SearchKey(f + h)) return f;
-    Resume(p, budget);
-    return FrontierBound(p, h);
+    if (budget > 0 && graph_->Safe(p) && !Settled(p)) Resume(p, budget);
+    return CurrentBound(p);
   }
 
-  // LowerBound(p, 0) without touching memory: a cell this search never reached has no page,
+  // LowerBound(p, 0), without touching memory: a cell this search never reached has no page,
   // and reading its bound must not give it one (the heuristic reads every search of a state).
   double CurrentBound(PaddedIndex p) const {
     if (!graph_->Safe(p)) return std::numeric_limits<double>::infinity();
-    const Page* page = pages_[p >> kPageBits].get();
-    const double f =
-        page != nullptr ? page->f[p & kPageMask] : std::numeric_limits<double>::infinity();
+    const double f = StoredF(p);
     if (open_.empty()) return f;
     const double h = TargetDistance(p);
     if (open_.TopKey() >= SearchKey(f + h)) return f;
-    return std::max(0.0, std::min(f, open_.TopKey() - h));
+    return FrontierBound(p, h);
   }
 
   // A lower bound of F(p) that is at least `need` unless it is exact: resumes until p is
@@ -149,9 +143,7 @@ class CostToGoField {
   // TargetDistance(p). Reads without touching memory: a cell this search never reached has no
   // page, and asking whether it is settled must not give it one.
   bool Settled(PaddedIndex p, double target_distance) const {
-    if (open_.empty()) return true;
-    const Page* page = pages_[p >> kPageBits].get();
-    return page != nullptr && open_.TopKey() >= SearchKey(page->f[p & kPageMask] + target_distance);
+    return open_.empty() || open_.TopKey() >= SearchKey(StoredF(p) + target_distance);
   }
   bool Settled(PaddedIndex p) const { return Settled(p, TargetDistance(p)); }
   // Octile (4-connected: Manhattan) distance from p to the target cell. Inline: every queued
@@ -198,6 +190,11 @@ class CostToGoField {
   static constexpr QueueItem kSeedTag = QueueItem{1} << 31;
 
   double& F(PaddedIndex p) { return PageOf(p).f[p & kPageMask]; }
+  // F(p) as stored, +inf for a cell without a page; allocates nothing.
+  double StoredF(PaddedIndex p) const {
+    const Page* page = pages_[p >> kPageBits].get();
+    return page != nullptr ? page->f[p & kPageMask] : std::numeric_limits<double>::infinity();
+  }
   Page& PageOf(PaddedIndex p) {
     std::unique_ptr<Page>& page = pages_[p >> kPageBits];
     if (!page) NewPage(page);
@@ -217,8 +214,8 @@ class CostToGoField {
   // expanded (budget < 0: no limit).
   void Resume(PaddedIndex p, std::int64_t budget,
               double need = std::numeric_limits<double>::infinity());
-  double FrontierBound(PaddedIndex p, double target_distance) {
-    const double f = F(p);
+  double FrontierBound(PaddedIndex p, double target_distance) const {
+    const double f = StoredF(p);
     if (open_.empty()) return f;
     return std::max(0.0, std::min(f, open_.TopKey() - target_distance));
   }

@@ -86,9 +86,9 @@
 // Complexity: O(cells) for the regions and their boxes, O(R^2 * Q) for g over R regions (R is
 // capped: beyond kMaxRegions the regions are whole classes, as in the paper); h costs what its
 // reverse searches expand, refinements included (at most kMaxFieldsPerState searches per state
-// touched, each at most a Dijkstra flood; in practice a
-// corridor per task segment and a short probe per candidate region), with memory proportional
-// to the cells they touched (a copied search copies its source's pages). Never 2^|AP|.
+// touched, each at most a Dijkstra flood; in practice a corridor per task segment and a short
+// probe per candidate region), with memory proportional to the cells they touched (a copied
+// search copies its source's pages). Never 2^|AP|.
 #pragma once
 
 #include <cstdint>

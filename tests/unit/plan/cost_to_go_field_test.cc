@@ -241,9 +241,9 @@ TEST(CostToGoField, RefinedSeedsGiveTheFieldOfTheirTrueValues) {
   EXPECT_GT(calls, 2000);
 }
 
-// A copy steered elsewhere (SteeredAt) goes on from its source's
-// settled cells, frontier and refined seeds: exact against brute force, and it does not expand
-// again what its source expanded (the source's and the copy's work together is about one search's).
+// A copy steered elsewhere (SteeredAt) goes on from its source's settled cells, frontier and
+// refined seeds: exact against brute force, and it does not expand again what its source
+// expanded (the source's and the copy's work together is about one search's).
 TEST(CostToGoField, ASteeredCopyGoesOnFromWhereItsSourceIs) {
   std::mt19937_64 rng(11);
   int finite = 0;
