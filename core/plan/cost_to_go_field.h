@@ -103,19 +103,17 @@ class CostToGoField {
   // stays below its exact value), so a value read earlier never exceeds one read later plus
   // the move between them.
   double LowerBound(PaddedIndex p, std::int64_t budget) {
-    if (budget > 0 && graph_->Safe(p) && !Settled(p)) Resume(p, budget);
-    return CurrentBound(p);
+    if (!graph_->Safe(p)) return std::numeric_limits<double>::infinity();
+    const double h = TargetDistance(p);
+    if (budget > 0 && !Settled(p, h)) Resume(p, budget);
+    return BoundAt(p, h);
   }
 
   // LowerBound(p, 0), without touching memory: a cell this search never reached has no page,
   // and reading its bound must not give it one (the heuristic reads every search of a state).
   double CurrentBound(PaddedIndex p) const {
     if (!graph_->Safe(p)) return std::numeric_limits<double>::infinity();
-    const double f = StoredF(p);
-    if (open_.empty()) return f;
-    const double h = TargetDistance(p);
-    if (open_.TopKey() >= SearchKey(f + h)) return f;
-    return FrontierBound(p, h);
+    return BoundAt(p, TargetDistance(p));
   }
 
   // A lower bound of F(p) that is at least `need` unless it is exact: resumes until p is
@@ -123,7 +121,7 @@ class CostToGoField {
   double BoundAtLeast(PaddedIndex p, double need) {
     if (!graph_->Safe(p)) return std::numeric_limits<double>::infinity();
     const double h = TargetDistance(p);
-    double& f = F(p);
+    const double f = StoredF(p);
     if (open_.empty() || open_.TopKey() >= SearchKey(std::min(f, need) + h)) {
       return FrontierBound(p, h);
     }
@@ -214,6 +212,10 @@ class CostToGoField {
   // expanded (budget < 0: no limit).
   void Resume(PaddedIndex p, std::int64_t budget,
               double need = std::numeric_limits<double>::infinity());
+  // The current lower bound of a safe cell p: F(p) once settled, else the frontier bound.
+  double BoundAt(PaddedIndex p, double target_distance) const {
+    return Settled(p, target_distance) ? StoredF(p) : FrontierBound(p, target_distance);
+  }
   double FrontierBound(PaddedIndex p, double target_distance) const {
     const double f = StoredF(p);
     if (open_.empty()) return f;

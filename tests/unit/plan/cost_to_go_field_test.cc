@@ -354,5 +354,32 @@ TEST(CostToGoField, SeesWallsAndStaysLocal) {
   EXPECT_LT(field.expanded(), static_cast<std::int64_t>(n) * n);
 }
 
+// Reading a search's state about a cell it never reached (Settled, CurrentBound, LowerBound
+// with no budget) allocates no page for it: the heuristic asks every search of a state about
+// every cell any of them is asked about.
+TEST(CostToGoField, ReadingACellItNeverReachedAllocatesNothing) {
+  const int n = 600;  // pages of 256 cells: the far corner is pages away from the target
+  auto graph = GridGraph::Create(n, n, std::vector<std::uint8_t>(n * n, 1));
+  ASSERT_TRUE(graph.ok());
+  std::vector<std::int32_t> cls(graph->padded_size(), 0);
+  const PaddedIndex seed = graph->Pad({10, 10});
+  cls[seed] = 1;
+  const std::vector<CostToGoField::Seed> seeds = {{seed, 0.0}};
+  const std::vector<Kind> kind = {Kind::kPass, Kind::kTerminal};
+  CostToGoField field(*graph, Connectivity::k8, cls, kind, seeds, graph->Pad({20, 10}));
+  EXPECT_NEAR(field.Exact(graph->Pad({20, 10})), 10.0, 1e-9);
+  const std::int64_t pages = field.pages();
+  const PaddedIndex far = graph->Pad({n - 1, n - 1});
+  EXPECT_FALSE(field.Settled(far));
+  const double bound = field.CurrentBound(far);
+  EXPECT_GE(bound, 0.0);
+  EXPECT_LE(bound, (n - 11) * kSqrt2);  // a lower bound of the true octile distance
+  EXPECT_EQ(field.LowerBound(far, 0), bound);
+  EXPECT_EQ(field.pages(), pages);
+  // Resuming for it does allocate, and then the bound can only have grown.
+  EXPECT_GE(field.LowerBound(far, 1000), bound);
+  EXPECT_GT(field.pages(), pages);
+}
+
 }  // namespace
 }  // namespace ltlcg::plan
