@@ -1,6 +1,8 @@
 #include "core/automaton/build_planning_dfa.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <string_view>
 
 #include "absl/container/flat_hash_map.h"
 #include "absl/strings/str_cat.h"
@@ -123,20 +125,52 @@ class ObligationSpace {
     return it->second;
   }
 
+  // Progression of atom v by letter c: progression.h's UnfoldAtom over BDDs, so an atom's
+  // progression is built from its operands' progressions, BDDs over smaller atoms, and each atom
+  // is progressed once per letter. (Progressing the atom as a formula would unfold every nested
+  // atom again: F(a & F(b & F c)) re-progresses F(b & F c) and F c, quadratic in the depth.)
   Bdd::Ref AtomProgress(int v, int c) {
     if (atom_progress_[v][c] == kUnset) {
-      // FromFormula may add atoms (and grow the tables), so copy the atom first.
-      Formula atom = atoms_[v];
-      Bdd::Ref r = FromFormula(automaton::Progress(atom, letters_[c]));
+      // The BDD and the atom tables grow below, so work on a copy of the atom.
+      const Formula atom = atoms_[v];
+      BddAlgebra alg{*this, v, c};
+      const Bdd::Ref r = UnfoldAtom(atom, alg);
       atom_progress_[v][c] = r;
     }
     return atom_progress_[v][c];
   }
 
+  // UnfoldAtom's algebra: BDDs over the atoms, for atom `v` and letter `c`.
+  struct BddAlgebra {
+    using Value = Bdd::Ref;
+    ObligationSpace& s;
+    int v, c;
+    Bdd::Ref Constant(bool b) const { return b ? Bdd::kTrue : Bdd::kFalse; }
+    Bdd::Ref Or(Bdd::Ref a, Bdd::Ref b) const { return s.bdd_.Or(a, b); }
+    Bdd::Ref And(Bdd::Ref a, Bdd::Ref b) const { return s.bdd_.And(a, b); }
+    bool Holds(const Formula& ap) const { return s.LetterHolds(c, ap); }
+    Bdd::Ref Progressed(const Formula& operand) const {
+      return s.Progress(s.FromFormula(operand), c);
+    }
+    Bdd::Ref Read(const Formula& operand) const { return s.FromFormula(operand); }
+    Bdd::Ref Self() const { return s.bdd_.Var(v); }
+  };
+
+  // HoldsOnConstantWord, lifted the same way.
   bool AtomConstant(int v, int c) {
-    if (atom_constant_[v][c] < 0)
-      atom_constant_[v][c] = HoldsOnConstantWord(atoms_[v], letters_[c]);
+    if (atom_constant_[v][c] < 0) {
+      const Formula atom = atoms_[v];
+      const bool holds = AtomHoldsOnConstantWord(
+          atom, [&](const Formula& ap) { return LetterHolds(c, ap); },
+          [&](const Formula& operand) { return HoldsOnConstant(FromFormula(operand), c); });
+      atom_constant_[v][c] = holds ? 1 : 0;
+    }
     return atom_constant_[v][c] != 0;
+  }
+
+  bool LetterHolds(int c, const Formula& ap) const {
+    const Letter& letter = letters_[c];
+    return std::find(letter.begin(), letter.end(), ap.ap_name()) != letter.end();
   }
 
   static constexpr Bdd::Ref kUnset = -1;
@@ -153,22 +187,26 @@ class ObligationSpace {
 };
 
 // Projects each letter onto the formula's propositions; returns the distinct projections (in
-// first-occurrence order) and each letter's projection index.
+// first-occurrence order) and each letter's projection index. A projection's key is its bit set
+// over the formula's propositions.
 void ProjectLetters(const std::vector<std::string>& props, const std::vector<Letter>& letters,
                     std::vector<Letter>* classes, std::vector<int>* class_of) {
-  absl::flat_hash_map<std::string, int> prop_index;
-  for (std::size_t i = 0; i < props.size(); ++i) prop_index.emplace(props[i], static_cast<int>(i));
-  absl::flat_hash_map<std::vector<bool>, int> ids;
+  absl::flat_hash_map<std::string_view, std::size_t> prop_index;
+  for (std::size_t i = 0; i < props.size(); ++i) prop_index.emplace(props[i], i);
+  absl::flat_hash_map<std::vector<std::uint64_t>, int> ids;
+  std::vector<std::uint64_t> key((props.size() + 63) / 64);
   for (const Letter& letter : letters) {
-    std::vector<bool> key(props.size(), false);
+    std::fill(key.begin(), key.end(), 0);
     for (const std::string& p : letter) {
-      if (auto it = prop_index.find(p); it != prop_index.end()) key[it->second] = true;
+      if (auto it = prop_index.find(p); it != prop_index.end()) {
+        key[it->second / 64] |= std::uint64_t{1} << (it->second % 64);
+      }
     }
     auto [it, inserted] = ids.try_emplace(key, static_cast<int>(classes->size()));
     if (inserted) {
       Letter projected;
       for (std::size_t i = 0; i < props.size(); ++i) {
-        if (key[i]) projected.push_back(props[i]);
+        if ((key[i / 64] >> (i % 64)) & 1) projected.push_back(props[i]);
       }
       classes->push_back(std::move(projected));
     }
@@ -255,7 +293,8 @@ absl::StatusOr<PlanningDfa> BuildPlanningDfa(const ltl::Formula& formula,
     }
   }
   out.obligations = std::move(min.obligations);
-  out.sink = ComputeSinkStates(out);
+  // Whether an accepting stop is reachable does not depend on which letters share a column.
+  out.sink = ComputeSinkStates(min);
   return out;
 }
 

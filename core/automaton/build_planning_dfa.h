@@ -13,8 +13,9 @@
 // marked (sink_states.h).
 //
 // Complexity: O(S * C * P) for S obligations, C distinct projected letters and P the cost of
-// one BDD composition (memoised per letter); S is at worst doubly exponential in |formula|,
-// hence the limits.
+// one BDD composition (memoised per letter), plus one unfolding per atom and letter (each atom's
+// progression is composed from its operands' BDDs, never re-derived from the formula); S is at
+// worst doubly exponential in |formula|, hence the limits.
 //
 // Thread-safe: every construction owns its BDD; Formula interning is thread-safe.
 #pragma once

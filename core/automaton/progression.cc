@@ -1,6 +1,7 @@
 #include "core/automaton/progression.h"
 
 #include <string_view>
+#include <utility>
 
 #include "absl/container/flat_hash_map.h"
 #include "absl/container/flat_hash_set.h"
@@ -24,13 +25,25 @@ class Progressor {
   }
 
  private:
+  // UnfoldAtom's algebra: formulas, with `self` the atom being unfolded.
+  struct Algebra {
+    using Value = Formula;
+    Progressor& p;
+    const Formula& self;
+    Formula Constant(bool b) const { return Formula::Constant(b); }
+    Formula Or(Formula a, Formula b) const { return Formula::Or(std::move(a), std::move(b)); }
+    Formula And(Formula a, Formula b) const { return Formula::And(std::move(a), std::move(b)); }
+    bool Holds(const Formula& ap) const { return p.letter_.contains(ap.ap_name()); }
+    Formula Progressed(const Formula& operand) const { return p.Run(operand); }
+    Formula Read(const Formula& operand) const { return operand; }
+    Formula Self() const { return self; }
+  };
+
   Formula Step(const Formula& f) {
     switch (f.op()) {
       case Op::kTrue:
       case Op::kFalse:
         return f;
-      case Op::kAp:
-        return Formula::Constant(letter_.contains(f.ap_name()));
       case Op::kNot:
         return Formula::Not(Run(f.child(0)));
       case Op::kAnd:
@@ -44,21 +57,11 @@ class Progressor {
         return Formula::Implies(Run(f.child(0)), Run(f.child(1)));
       case Op::kEquiv:
         return Formula::Equiv(Run(f.child(0)), Run(f.child(1)));
-      case Op::kNext:
-        return f.child(0);
-      case Op::kFinally:
-        return Formula::Or(Run(f.child(0)), f);
-      case Op::kGlobally:
-        return Formula::And(Run(f.child(0)), f);
-      case Op::kUntil:
-      case Op::kWeakUntil:
-        // f U g = g | (f & X(f U g)); W unfolds the same way, it only differs in acceptance.
-        return Formula::Or(Run(f.child(1)), Formula::And(Run(f.child(0)), f));
-      case Op::kRelease:
-        // f R g = g & (f | X(f R g))
-        return Formula::And(Run(f.child(1)), Formula::Or(Run(f.child(0)), f));
+      default: {
+        Algebra alg{*this, f};
+        return UnfoldAtom(f, alg);
+      }
     }
-    return f;
   }
 
   absl::flat_hash_set<std::string_view> letter_;
@@ -84,8 +87,6 @@ class ConstantWordEvaluator {
         return true;
       case Op::kFalse:
         return false;
-      case Op::kAp:
-        return letter_.contains(f.ap_name());
       case Op::kNot:
         return !Run(f.child(0));
       case Op::kAnd:
@@ -102,17 +103,11 @@ class ConstantWordEvaluator {
         return !Run(f.child(0)) || Run(f.child(1));
       case Op::kEquiv:
         return Run(f.child(0)) == Run(f.child(1));
-      case Op::kNext:
-      case Op::kFinally:
-      case Op::kGlobally:
-        return Run(f.child(0));
-      case Op::kUntil:
-      case Op::kRelease:
-        return Run(f.child(1));
-      case Op::kWeakUntil:
-        return Run(f.child(0)) || Run(f.child(1));
+      default:
+        return AtomHoldsOnConstantWord(
+            f, [&](const Formula& ap) { return letter_.contains(ap.ap_name()); },
+            [&](const Formula& operand) { return Run(operand); });
     }
-    return false;
   }
 
   absl::flat_hash_set<std::string_view> letter_;

@@ -204,25 +204,28 @@ TEST(PlanningDfaProperty, VerdictEqualsEvaluationOnStutteredWord) {
           << f.ToString() << " on " << FormatLetters(over_map);
       ++checked;
     }
-    // Sinks are exactly the states from which no stop is ever accepted (independent BFS).
-    for (StateId q = 0; q < full->num_states; ++q) {
-      std::vector<bool> seen(full->num_states, false);
-      std::vector<StateId> stack{q};
-      seen[q] = true;
-      bool live = false;
-      while (!stack.empty() && !live) {
-        StateId r = stack.back();
-        stack.pop_back();
-        for (LetterId a = 0; a < static_cast<LetterId>(full->num_letters()); ++a) {
-          StateId t = full->Next(r, a);
-          if (full->StopAccepts(t, a)) live = true;
-          if (!seen[t]) {
-            seen[t] = true;
-            stack.push_back(t);
+    // Sinks are exactly the states from which no stop is ever accepted (independent BFS),
+    // also where several letters share a projection (the lazy automaton's "noise").
+    for (const PlanningDfa* dfa : {&*full, &*lazy}) {
+      for (StateId q = 0; q < dfa->num_states; ++q) {
+        std::vector<bool> seen(dfa->num_states, false);
+        std::vector<StateId> stack{q};
+        seen[q] = true;
+        bool live = false;
+        while (!stack.empty() && !live) {
+          StateId r = stack.back();
+          stack.pop_back();
+          for (LetterId a = 0; a < static_cast<LetterId>(dfa->num_letters()); ++a) {
+            StateId t = dfa->Next(r, a);
+            if (dfa->StopAccepts(t, a)) live = true;
+            if (!seen[t]) {
+              seen[t] = true;
+              stack.push_back(t);
+            }
           }
         }
+        ASSERT_EQ(dfa->IsSink(q) != 0, !live) << f.ToString() << " state " << q;
       }
-      ASSERT_EQ(full->IsSink(q) != 0, !live) << f.ToString() << " state " << q;
     }
   }
   EXPECT_EQ(checked, 1500 * 8);
