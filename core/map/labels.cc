@@ -68,6 +68,13 @@ class PropositionStamper {
     }
     const Rect whole = Dilate(box, m);
     const std::int64_t t = std::max<std::int64_t>(64, 2 * m);
+    // Tiles cover at least one window of side t + 2m: when stamping beats that and the whole
+    // box, there is no need to find the tiles.
+    const double one_tile = static_cast<double>(t + 2 * m) * static_cast<double>(t + 2 * m);
+    if (stamp_cost <= kEdtCellCost * std::min(static_cast<double>(whole.area()), one_tile)) {
+      StampRuns(bit, boundary, thr, m);
+      return;
+    }
     const double tiled_area = TiledArea(boundary, m, t);
     const double edt_cost = kEdtCellCost * std::min(static_cast<double>(whole.area()), tiled_area);
     if (stamp_cost <= edt_cost) {
