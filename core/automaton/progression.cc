@@ -57,11 +57,18 @@ class Progressor {
         return Formula::Implies(Run(f.child(0)), Run(f.child(1)));
       case Op::kEquiv:
         return Formula::Equiv(Run(f.child(0)), Run(f.child(1)));
-      default: {
+      case Op::kAp:
+      case Op::kNext:
+      case Op::kFinally:
+      case Op::kGlobally:
+      case Op::kUntil:
+      case Op::kWeakUntil:
+      case Op::kRelease: {
         Algebra alg{*this, f};
         return UnfoldAtom(f, alg);
       }
     }
+    return f;
   }
 
   absl::flat_hash_set<std::string_view> letter_;
@@ -103,11 +110,18 @@ class ConstantWordEvaluator {
         return !Run(f.child(0)) || Run(f.child(1));
       case Op::kEquiv:
         return Run(f.child(0)) == Run(f.child(1));
-      default:
+      case Op::kAp:
+      case Op::kNext:
+      case Op::kFinally:
+      case Op::kGlobally:
+      case Op::kUntil:
+      case Op::kWeakUntil:
+      case Op::kRelease:
         return AtomHoldsOnConstantWord(
             f, [&](const Formula& ap) { return letter_.contains(ap.ap_name()); },
             [&](const Formula& operand) { return Run(operand); });
     }
+    return false;
   }
 
   absl::flat_hash_set<std::string_view> letter_;

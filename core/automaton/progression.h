@@ -52,9 +52,16 @@ typename Algebra::Value UnfoldAtom(const ltl::Formula& atom, Algebra& alg) {
       // f R g = g & (f | X(f R g))
       return alg.And(alg.Progressed(atom.child(1)),
                      alg.Or(alg.Progressed(atom.child(0)), alg.Self()));
-    default:  // not an atom
-      return alg.Constant(false);
+    case Op::kTrue:  // not atoms (listed, so that -Wswitch names a new operator here)
+    case Op::kFalse:
+    case Op::kNot:
+    case Op::kAnd:
+    case Op::kOr:
+    case Op::kImplies:
+    case Op::kEquiv:
+      break;
   }
+  return alg.Constant(false);
 }
 
 // HoldsOnConstantWord(atom, s): `holds(ap)` for a proposition, `holds_on(operand)` for the
@@ -74,9 +81,16 @@ bool AtomHoldsOnConstantWord(const ltl::Formula& atom, HoldsAp&& holds, HoldsOn&
       return holds_on(atom.child(1));
     case Op::kWeakUntil:
       return holds_on(atom.child(0)) || holds_on(atom.child(1));
-    default:  // not an atom
-      return false;
+    case Op::kTrue:  // not atoms
+    case Op::kFalse:
+    case Op::kNot:
+    case Op::kAnd:
+    case Op::kOr:
+    case Op::kImplies:
+    case Op::kEquiv:
+      break;
   }
+  return false;
 }
 
 }  // namespace ltlcg::automaton
