@@ -52,13 +52,7 @@ typename Algebra::Value UnfoldAtom(const ltl::Formula& atom, Algebra& alg) {
       // f R g = g & (f | X(f R g))
       return alg.And(alg.Progressed(atom.child(1)),
                      alg.Or(alg.Progressed(atom.child(0)), alg.Self()));
-    case Op::kTrue:  // not atoms (listed, so that -Wswitch names a new operator here)
-    case Op::kFalse:
-    case Op::kNot:
-    case Op::kAnd:
-    case Op::kOr:
-    case Op::kImplies:
-    case Op::kEquiv:
+    default:  // not an atom (progression.cc's switches list every operator, for -Wswitch)
       break;
   }
   return alg.Constant(false);
@@ -81,13 +75,7 @@ bool AtomHoldsOnConstantWord(const ltl::Formula& atom, HoldsAp&& holds, HoldsOn&
       return holds_on(atom.child(1));
     case Op::kWeakUntil:
       return holds_on(atom.child(0)) || holds_on(atom.child(1));
-    case Op::kTrue:  // not atoms
-    case Op::kFalse:
-    case Op::kNot:
-    case Op::kAnd:
-    case Op::kOr:
-    case Op::kImplies:
-    case Op::kEquiv:
+    default:  // not an atom
       break;
   }
   return false;
