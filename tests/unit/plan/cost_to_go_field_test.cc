@@ -324,6 +324,17 @@ TEST(CostToGoField, ASeedThatOnlyLooksCheapIsNotExpanded) {
   }
 }
 
+// A field's inputs with one terminal cell of the given value; every other cell passes.
+struct OneTerminal {
+  OneTerminal(const GridGraph& graph, PaddedIndex cell, double value)
+      : cls(graph.padded_size(), 0), seeds{{cell, value}} {
+    cls[cell] = 1;
+  }
+  std::vector<std::int32_t> cls;
+  std::vector<CostToGoField::Seed> seeds;
+  std::vector<Kind> kind = {Kind::kPass, Kind::kTerminal};
+};
+
 TEST(CostToGoField, SeesWallsAndStaysLocal) {
   // 200 x 200 open grid, one terminal cell at (100, 100) with value 5; a wall from (50, 0)
   // to (50, 150) separates the question at (40, 10) from it.
@@ -332,20 +343,18 @@ TEST(CostToGoField, SeesWallsAndStaysLocal) {
   for (int r = 0; r <= 150; ++r) safe[r * n + 50] = 0;
   auto graph = GridGraph::Create(n, n, safe);
   ASSERT_TRUE(graph.ok());
-  std::vector<std::int32_t> cls(graph->padded_size(), 0);
-  const PaddedIndex goal = graph->Pad({100, 100});
-  cls[goal] = 1;
-  const std::vector<CostToGoField::Seed> seeds = {{goal, 5.0}};
-  const std::vector<Kind> kind = {Kind::kPass, Kind::kTerminal};
+  const OneTerminal goal(*graph, graph->Pad({100, 100}), 5.0);
   {
     // Near and in the open: exact octile, and only the cells of optimal paths are expanded
     // (the 30 x 30 parallelogram between the two cells, breadth-first: radix_heap.h), not the
     // 40,000 of the map.
-    CostToGoField field(*graph, Connectivity::k8, cls, kind, seeds, graph->Pad({160, 130}));
+    CostToGoField field(*graph, Connectivity::k8, goal.cls, goal.kind, goal.seeds,
+                        graph->Pad({160, 130}));
     EXPECT_NEAR(field.Exact(graph->Pad({160, 130})), 5.0 + 30 + 30 * kSqrt2, 1e-9);
     EXPECT_LT(field.expanded(), 31 * 31 + 60);
   }
-  CostToGoField field(*graph, Connectivity::k8, cls, kind, seeds, graph->Pad({40, 10}));
+  CostToGoField field(*graph, Connectivity::k8, goal.cls, goal.kind, goal.seeds,
+                      graph->Pad({40, 10}));
   const double v = field.Exact(graph->Pad({40, 10}));
   // Around the wall's end at row 150 (about 5 + 145 + 72): the octile bound 5 + 30 + 60 sqrt 2
   // would be far off.
@@ -361,12 +370,9 @@ TEST(CostToGoField, ReadingACellItNeverReachedAllocatesNothing) {
   const int n = 600;  // pages of 256 cells: the far corner is pages away from the target
   auto graph = GridGraph::Create(n, n, std::vector<std::uint8_t>(n * n, 1));
   ASSERT_TRUE(graph.ok());
-  std::vector<std::int32_t> cls(graph->padded_size(), 0);
-  const PaddedIndex seed = graph->Pad({10, 10});
-  cls[seed] = 1;
-  const std::vector<CostToGoField::Seed> seeds = {{seed, 0.0}};
-  const std::vector<Kind> kind = {Kind::kPass, Kind::kTerminal};
-  CostToGoField field(*graph, Connectivity::k8, cls, kind, seeds, graph->Pad({20, 10}));
+  const OneTerminal seed(*graph, graph->Pad({10, 10}), 0.0);
+  CostToGoField field(*graph, Connectivity::k8, seed.cls, seed.kind, seed.seeds,
+                      graph->Pad({20, 10}));
   EXPECT_NEAR(field.Exact(graph->Pad({20, 10})), 10.0, 1e-9);
   const std::int64_t pages = field.pages();
   const PaddedIndex far = graph->Pad({n - 1, n - 1});
