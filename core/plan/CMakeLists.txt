@@ -7,6 +7,7 @@ ltlcg_library(ltlcg_plan
     grid_graph.cc
     safe_components.cc
     letter_classes.cc
+    cell_letters.cc
     product_problem.cc
     cost_to_go_field.cc
     ltl_heuristic.cc

@@ -1,6 +1,7 @@
 #include "core/plan/ltl_heuristic.h"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -65,7 +66,7 @@ absl::StatusOr<LtlHeuristic> LtlHeuristic::Build(const ProductProblem& problem,
       if (!lc.Stop(lc.Next(q, k), k)) finished[lc.Next(q, k)] = 0;
     }
   }
-  if (!lc.Stop(problem.start_state, problem.cell_class[problem.start])) {
+  if (!lc.Stop(problem.start_state, problem.ClassAt(problem.start))) {
     finished[problem.start_state] = 0;
   }
   // h is 0 on every node of a finished state, and on every goal. (A finished state's nodes
@@ -94,84 +95,96 @@ absl::StatusOr<LtlHeuristic> LtlHeuristic::Build(const ProductProblem& problem,
       }
     }
   }
-  std::vector<std::int32_t> class_region(lc.num_classes, -1);
   const std::int32_t w = graph.stride();
   const std::int32_t offsets[8] = {1, -1, w, -w, w + 1, w - 1, -w + 1, -w - 1};
   // Cells the robot can stand on and reach: safe, and in the start's component when known.
   const std::int32_t start_component =
       problem.component.empty() ? -1 : problem.component[problem.start];
-  auto usable = [&](PaddedIndex n) {
-    return graph.Safe(n) && (start_component < 0 || problem.component[n] == start_component);
-  };
-  auto in_class = [&](PaddedIndex n, std::int32_t k) {
-    return usable(n) && problem.cell_class[n] == k;
-  };
-  h.region_of_.assign(graph.padded_size(), -1);
-  // Each region's cells (the seeds of the per-state fields, region r's at
+  // The usable event cells in row-major order, the order regions are numbered and listed in.
+  // They come from the event letters' cell lists (a formula about a few objects costs their
+  // cells, not a pass over the map), through one bit per cell, which also marks the cells no
+  // region holds yet.
+  std::vector<std::uint64_t> unclaimed((graph.padded_size() + 63) / 64, 0);
+  const CellLetters& letters = *problem.letters;
+  for (std::size_t a = 0; a < letters.num_letters(); ++a) {
+    if (!h.is_event_[lc.class_of_letter[a]]) continue;
+    letters.ForEachSafeCell(graph, a, [&](PaddedIndex p) {
+      if (start_component < 0 || problem.component[p] == start_component) {
+        unclaimed[p >> 6] |= std::uint64_t{1} << (p & 63);
+      }
+    });
+  }
+  std::vector<PaddedIndex> event_cells;
+  for (std::size_t i = 0; i < unclaimed.size(); ++i) {
+    for (std::uint64_t bits = unclaimed[i]; bits != 0; bits &= bits - 1) {
+      event_cells.push_back(static_cast<PaddedIndex>(i * 64 + std::countr_zero(bits)));
+    }
+  }
+  auto is_unclaimed = [&](PaddedIndex p) { return (unclaimed[p >> 6] >> (p & 63) & 1) != 0; };
+  auto claim = [&](PaddedIndex p) { unclaimed[p >> 6] &= ~(std::uint64_t{1} << (p & 63)); };
+  h.class_region_.assign(lc.num_classes, -1);
+  // Each split region's cells (the seeds of the per-state fields, region r's at
   // region_cells_[region_start_[r], region_start_[r + 1])) and bounding box come from its flood
-  // fill; stop-only regions and the whole-class fallback are listed by ListRegionCells.
+  // fill; whole-class regions are listed by ListRegionCells.
   h.region_start_.assign(1, 0);
   std::vector<PaddedIndex> stack;
   bool whole_classes = false, stop_only_regions = false;
-  for (std::int32_t r = 0; r < graph.height() && !whole_classes; ++r) {
-    if (r % 256 == 0) {
+  for (std::size_t i = 0; i < event_cells.size() && !whole_classes; ++i) {
+    if ((i & 0xffff) == 0) {
       if (absl::Status s = cancel.Check(); !s.ok()) return s;
     }
-    for (PaddedIndex p = graph.Pad({0, r}), end = p + graph.width(); p < end; ++p) {
-      // Event cells are few (objects, doorways): the class test first skips the rest after
-      // one sequential read.
-      const std::int32_t k = problem.cell_class[p];
-      if (!h.is_event_[k] || !usable(p) || h.region_of_[p] >= 0) continue;
-      if (!progress[k]) {
-        if (class_region[k] < 0) {
-          class_region[k] = static_cast<std::int32_t>(h.region_class_.size());
-          h.region_class_.push_back(k);
-        }
-        h.region_of_[p] = class_region[k];
-        stop_only_regions = true;
-        continue;
+    const PaddedIndex p = event_cells[i];
+    const std::int32_t k = problem.ClassAt(p);
+    if (!progress[k]) {
+      if (h.class_region_[k] < 0) {
+        h.class_region_[k] = static_cast<std::int32_t>(h.region_class_.size());
+        h.region_class_.push_back(k);
+        h.region_start_.push_back(h.region_start_.back());  // listed by ListRegionCells
+        h.boxes_.emplace_back();
       }
-      if (static_cast<std::int32_t>(h.region_class_.size()) == kMaxRegions) {
-        whole_classes = true;  // too fragmented: fall back to one region per class
-        break;
-      }
-      const std::int32_t id = static_cast<std::int32_t>(h.region_class_.size());
-      h.region_class_.push_back(k);
-      h.region_of_[p] = id;
-      CellBox box;
-      stack.assign(1, p);
-      while (!stack.empty()) {
-        const PaddedIndex x = stack.back();
-        stack.pop_back();
-        h.region_cells_.push_back(x);
-        box.Add(graph.Unpad(x));
-        for (std::int32_t off : offsets) {
-          const PaddedIndex n = x + off;
-          if (in_class(n, k) && h.region_of_[n] < 0) {
-            h.region_of_[n] = id;
-            stack.push_back(n);
-          }
-        }
-      }
-      h.region_start_.push_back(static_cast<std::uint32_t>(h.region_cells_.size()));
-      h.boxes_.push_back(box);
+      stop_only_regions = true;
+      continue;
     }
+    if (!is_unclaimed(p)) continue;  // in a region flooded from an earlier cell
+    if (static_cast<std::int32_t>(h.region_class_.size()) == kMaxRegions) {
+      whole_classes = true;  // too fragmented: fall back to one region per class
+      break;
+    }
+    h.region_class_.push_back(k);
+    claim(p);
+    CellBox box;
+    stack.assign(1, p);
+    while (!stack.empty()) {
+      const PaddedIndex x = stack.back();
+      stack.pop_back();
+      h.region_cells_.push_back(x);
+      box.Add(graph.Unpad(x));
+      for (std::int32_t off : offsets) {
+        const PaddedIndex n = x + off;
+        if (is_unclaimed(n) && problem.ClassAt(n) == k) {
+          claim(n);
+          stack.push_back(n);
+        }
+      }
+    }
+    h.region_start_.push_back(static_cast<std::uint32_t>(h.region_cells_.size()));
+    h.boxes_.push_back(box);
   }
   if (whole_classes) {
-    class_region.assign(lc.num_classes, -1);
+    h.class_region_.assign(lc.num_classes, -1);
     h.region_class_.clear();
-    for (PaddedIndex p = 0; p < graph.padded_size(); ++p) {
-      h.region_of_[p] = -1;
-      if (!usable(p) || !h.is_event_[problem.cell_class[p]]) continue;
-      const std::int32_t k = problem.cell_class[p];
-      if (class_region[k] < 0) {
-        class_region[k] = static_cast<std::int32_t>(h.region_class_.size());
+    for (PaddedIndex p : event_cells) {
+      const std::int32_t k = problem.ClassAt(p);
+      if (h.class_region_[k] < 0) {
+        h.class_region_[k] = static_cast<std::int32_t>(h.region_class_.size());
         h.region_class_.push_back(k);
       }
-      h.region_of_[p] = class_region[k];
     }
+    h.region_start_.assign(h.region_class_.size() + 1, 0);
+    h.region_cells_.clear();
+    h.boxes_.assign(h.region_class_.size(), CellBox{});
   }
-  if (whole_classes || stop_only_regions) h.ListRegionCells(graph);
+  if (whole_classes || stop_only_regions) h.ListRegionCells(graph, event_cells);
   if (absl::Status s = cancel.Check(); !s.ok()) return s;
   h.ComputePotentials();
   h.state_.assign(lc.num_states, kUnknown);
@@ -184,40 +197,54 @@ absl::StatusOr<LtlHeuristic> LtlHeuristic::Build(const ProductProblem& problem,
   return h;
 }
 
-void LtlHeuristic::ListRegionCells(const GridGraph& graph) {
-  // Visited as runs of one region along a row (two scans, so a hostile map of one-cell runs
-  // costs no memory beyond the cells): a stop-only region can be most of the map, and per-cell
+void LtlHeuristic::ListRegionCells(const GridGraph& graph,
+                                   const std::vector<PaddedIndex>& event_cells) {
+  // The old layout's split regions keep their cells, sorted into row-major order like the
+  // whole-class regions' (the order their seeds are queued in). Event cells are visited as runs
+  // of one whole-class region along a row (two passes, so a hostile map of one-cell runs costs
+  // no memory beyond the cells): a stop-only region can be most of the map, and per-cell
   // counter and box updates would be chains of dependent loads and stores.
   auto for_each_run = [&](auto&& visit) {
-    for (std::int32_t row = 0; row < graph.height(); ++row) {
-      const PaddedIndex first = graph.Pad({0, row});
-      const std::int32_t* region = region_of_.data() + first;
-      for (std::int32_t col = 0; col < graph.width();) {
-        const std::int32_t r = region[col];
-        const std::int32_t begin = col;
-        while (col < graph.width() && region[col] == r) ++col;
-        if (r >= 0) visit(r, row, begin, col, first);
+    for (std::size_t i = 0; i < event_cells.size();) {
+      const PaddedIndex first = event_cells[i];
+      const std::int32_t r = class_region_[problem_->ClassAt(first)];
+      std::size_t j = i + 1;
+      while (j < event_cells.size() && event_cells[j] == first + (j - i) &&
+             class_region_[problem_->ClassAt(event_cells[j])] == r) {
+        ++j;
       }
+      if (r >= 0) visit(r, first, static_cast<std::int32_t>(j - i));
+      i = j;
     }
   };
   const std::size_t num_regions = region_class_.size();
-  region_start_.assign(num_regions + 1, 0);
-  for_each_run(
-      [&](std::int32_t r, std::int32_t, std::int32_t begin, std::int32_t end, PaddedIndex) {
-        region_start_[r + 1] += static_cast<std::uint32_t>(end - begin);
-      });
-  for (std::size_t r = 0; r < num_regions; ++r) region_start_[r + 1] += region_start_[r];
-  region_cells_.resize(region_start_[num_regions]);
-  boxes_.assign(num_regions, CellBox{});
-  std::vector<std::uint32_t> fill(region_start_.begin(), region_start_.end() - 1);
-  for_each_run([&](std::int32_t r, std::int32_t row, std::int32_t begin, std::int32_t end,
-                   PaddedIndex first) {
-    PaddedIndex* out = region_cells_.data() + fill[r];
-    for (std::int32_t col = begin; col < end; ++col) *out++ = first + col;
-    fill[r] += static_cast<std::uint32_t>(end - begin);
-    boxes_[r].Add({begin, row});
-    boxes_[r].Add({end - 1, row});
+  std::vector<std::uint32_t> start(num_regions + 1, 0);
+  for (std::size_t r = 0; r < num_regions; ++r) {
+    if (class_region_[region_class_[r]] < 0) start[r + 1] = region_start_[r + 1] - region_start_[r];
+  }
+  for_each_run([&](std::int32_t r, PaddedIndex, std::int32_t n) {
+    start[r + 1] += static_cast<std::uint32_t>(n);
   });
+  for (std::size_t r = 0; r < num_regions; ++r) start[r + 1] += start[r];
+  std::vector<PaddedIndex> cells(start[num_regions]);
+  for (std::size_t r = 0; r < num_regions; ++r) {
+    if (class_region_[region_class_[r]] >= 0) continue;
+    PaddedIndex* out = cells.data() + start[r];
+    std::copy(region_cells_.begin() + region_start_[r],
+              region_cells_.begin() + region_start_[r + 1], out);
+    std::sort(out, out + (start[r + 1] - start[r]));
+  }
+  std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+  for_each_run([&](std::int32_t r, PaddedIndex first, std::int32_t n) {
+    PaddedIndex* out = cells.data() + fill[r];
+    for (std::int32_t c = 0; c < n; ++c) *out++ = first + c;
+    fill[r] += static_cast<std::uint32_t>(n);
+    const map::Cell a = graph.Unpad(first);
+    boxes_[r].Add(a);
+    boxes_[r].Add({a.col + n - 1, a.row});
+  });
+  region_start_ = std::move(start);
+  region_cells_ = std::move(cells);
 }
 
 double LtlHeuristic::LabelCost(std::size_t a, std::size_t b) const {
@@ -274,7 +301,19 @@ void LtlHeuristic::ComputePotentials() {
 }
 
 double LtlHeuristic::Potential(PaddedIndex p, StateId q) const {
-  const std::int32_t r = region_of_[p];
+  const std::int32_t k = problem_->ClassAt(p);
+  std::int32_t r = class_region_[k];
+  if (r < 0) {
+    for (std::size_t i = 0; i < region_class_.size() && r < 0; ++i) {
+      if (region_class_[i] != k) continue;
+      const auto first = region_cells_.begin() + region_start_[i];
+      const auto last = region_cells_.begin() + region_start_[i + 1];
+      if (std::find(first, last, p) != last) r = static_cast<std::int32_t>(i);
+    }
+  } else if (!std::binary_search(region_cells_.begin() + region_start_[r],
+                                 region_cells_.begin() + region_start_[r + 1], p)) {
+    r = -1;  // unsafe, or outside the start's component
+  }
   if (r < 0) return kInf;
   return potential_[static_cast<std::size_t>(r) * classes_->num_states + q];
 }
@@ -284,15 +323,19 @@ void LtlHeuristic::StartState(StateId q) {
   state_[q] = kDead;
   if (lc.IsSink(q)) return;
   // Classes of q: into a sink (blocked), events (terminal, seeded with g after the change, 0
-  // where the task ends), the rest keep the state (pass-through).
-  std::vector<CostToGoField::Kind>& kind = kinds_[q];
-  kind.assign(lc.num_classes, CostToGoField::Kind::kPass);
+  // where the task ends), the rest keep the state (pass-through). The fields read cells by
+  // letter (the problem's array), so they get the kinds per letter.
+  std::vector<CostToGoField::Kind> kind(lc.num_classes, CostToGoField::Kind::kPass);
   for (std::int32_t k = 0; k < lc.num_classes; ++k) {
     if (lc.IsSink(lc.Next(q, k))) {
       kind[k] = CostToGoField::Kind::kBlocked;
     } else if (IsEvent(lc, q, k)) {
       kind[k] = CostToGoField::Kind::kTerminal;
     }
+  }
+  kinds_[q].resize(lc.class_of_letter.size());
+  for (std::size_t a = 0; a < lc.class_of_letter.size(); ++a) {
+    kinds_[q][a] = kind[lc.class_of_letter[a]];
   }
   std::vector<CostToGoField::Seed>& seeds = seeds_[q];
   for (std::size_t r = 0; r < region_class_.size(); ++r) {
@@ -313,7 +356,7 @@ CostToGoField::Refined LtlHeuristic::RefinedSeed(StateId q, PaddedIndex y, doubl
   // `need`, so a seed that merely looked cheap costs a few expansions of the next segment,
   // and one that stays cheap is asked again when it next comes up. A state whose fields are
   // running further up the stack (a cycle in the automaton) keeps g.
-  const std::int32_t k = problem_->cell_class[y];
+  const std::int32_t k = problem_->ClassAt(y);
   const StateId q2 = classes_->Next(q, k);
   if (Zero(q2, k) || busy_[q2]) return {-kInf, true};
   if (!Live(q2)) return {kInf, true};
@@ -356,8 +399,8 @@ double LtlHeuristic::FieldValue(PaddedIndex p, StateId q, std::int32_t k) {
 CostToGoField& LtlHeuristic::StartField(StateId q, PaddedIndex target) {
   if (fields_[q].empty()) latest_[q] = 0;
   fields_[q].push_back(std::make_unique<CostToGoField>(
-      *problem_->graph, problem_->connectivity, problem_->cell_class, kinds_[q], seeds_[q], target,
-      [this, q](PaddedIndex y, double need) { return RefinedSeed(q, y, need); }));
+      *problem_->graph, problem_->connectivity, problem_->letters->of_cell, kinds_[q], seeds_[q],
+      target, [this, q](PaddedIndex y, double need) { return RefinedSeed(q, y, need); }));
   ++fields_computed_;
   return *fields_[q].back();
 }

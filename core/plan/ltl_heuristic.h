@@ -83,7 +83,8 @@
 // h = +inf (no event cell with a finite potential reachable in q) proves that no accepting
 // path exists from the node, so the search prunes it.
 //
-// Complexity: O(cells) for the regions and their boxes, O(R^2 * Q) for g over R regions (R is
+// Complexity: O(letters + cells / 64 + event cells) for the regions and their boxes (the map's
+// cells per letter give the event cells), O(R^2 * Q) for g over R regions (R is
 // capped: beyond kMaxRegions the regions are whole classes, as in the paper); h costs what its
 // reverse searches expand, refinements included (at most kMaxFieldsPerState searches per state
 // touched, each at most a Dijkstra flood; in practice a corridor per task segment and a short
@@ -137,7 +138,8 @@ class LtlHeuristic {
 
   bool IsEventClass(std::int32_t k) const { return is_event_[k] != 0; }
   std::int32_t num_regions() const { return static_cast<std::int32_t>(region_class_.size()); }
-  // g(r, q) of eq. 5 for the region containing safe event cell p; +inf for other cells.
+  // g(r, q) of eq. 5 for the region containing safe event cell p; +inf for other cells. For
+  // tests: O(cells of p's class).
   double Potential(PaddedIndex p, StateId q) const;
 
   double build_ms() const { return build_ms_; }
@@ -150,8 +152,9 @@ class LtlHeuristic {
   LtlHeuristic() = default;
   double LabelCost(std::size_t a, std::size_t b) const;  // c(a, b)
   void ComputePotentials();
-  // Fills region_start_, region_cells_ and boxes_ from region_of_ and region_class_.
-  void ListRegionCells(const GridGraph& graph);
+  // Lists the cells and boxes of the whole-class regions (class_region_) from the usable event
+  // cells (row-major), and sorts the split regions' cells into row-major order.
+  void ListRegionCells(const GridGraph& graph, const std::vector<PaddedIndex>& event_cells);
   double FieldValue(PaddedIndex p, StateId q, std::int32_t k);
   // q's search to ask about cell p (state q started); `forward`: asked by the product search
   // (not to refine a seed), so a new search becomes the one its lower bounds resume.
@@ -180,7 +183,9 @@ class LtlHeuristic {
   // [q * classes + k]: some reachable state other than q moves to q on class k, so a node
   // (x, q) of class k can be entered by a state change and needs the exact value.
   std::vector<std::uint8_t> entered_by_change_;
-  std::vector<std::int32_t> region_of_;     // padded cell -> region, -1 if none
+  // Per class: the one region holding all its usable cells (a stop-only class, or every event
+  // class once kMaxRegions is reached), -1 for classes split into regions or not events.
+  std::vector<std::int32_t> class_region_;
   std::vector<std::int32_t> region_class_;  // region -> class
   std::vector<std::uint32_t>
       region_start_;  // region r's cells: region_cells_[start[r], start[r+1])
@@ -190,7 +195,8 @@ class LtlHeuristic {
   std::vector<std::uint8_t> state_;  // per state: kUnknown / kReady / kDead
   std::vector<std::uint8_t> busy_;   // per state: its fields are running (see FieldValue)
   std::vector<std::size_t> latest_;  // per state: its field steered at the latest entry
-  // Per state: the cell kinds and seeds of its fields, and the fields started so far.
+  // Per state: the cell kinds (per letter) and seeds of its fields, and the fields started so
+  // far.
   std::vector<std::vector<CostToGoField::Kind>> kinds_;
   std::vector<std::vector<CostToGoField::Seed>> seeds_;
   std::vector<std::vector<std::unique_ptr<CostToGoField>>> fields_;

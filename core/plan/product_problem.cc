@@ -7,8 +7,9 @@ namespace ltlcg::plan {
 absl::Status ValidateProblem(const ProductProblem& p) {
   if (p.graph == nullptr) return absl::InvalidArgumentError("problem has no grid graph");
   if (p.classes == nullptr) return absl::InvalidArgumentError("problem has no automaton");
-  if (p.cell_class.size() != p.graph->padded_size()) {
-    return absl::InvalidArgumentError(absl::StrCat("cell classes have ", p.cell_class.size(),
+  if (p.letters == nullptr) return absl::InvalidArgumentError("problem has no cell letters");
+  if (p.letters->of_cell.size() != p.graph->padded_size()) {
+    return absl::InvalidArgumentError(absl::StrCat("cell letters have ", p.letters->of_cell.size(),
                                                    " entries, expected ", p.graph->padded_size()));
   }
   const LetterClasses& lc = *p.classes;
@@ -23,9 +24,14 @@ absl::Status ValidateProblem(const ProductProblem& p) {
       return absl::InvalidArgumentError(absl::StrCat("automaton transition to unknown state ", q));
     }
   }
-  for (std::int32_t k : p.cell_class) {
+  if (lc.class_of_letter.size() != p.letters->num_letters()) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("the automaton reads ", lc.class_of_letter.size(), " letters, the map has ",
+                     p.letters->num_letters()));
+  }
+  for (std::int32_t k : lc.class_of_letter) {
     if (k < 0 || k >= lc.num_classes) {
-      return absl::InvalidArgumentError(absl::StrCat("cell class ", k, " out of range"));
+      return absl::InvalidArgumentError(absl::StrCat("letter class ", k, " out of range"));
     }
   }
   if (p.start >= p.graph->padded_size() || !p.graph->InBounds(p.graph->Unpad(p.start))) {
@@ -40,18 +46,6 @@ absl::Status ValidateProblem(const ProductProblem& p) {
         absl::StrCat("start state ", p.start_state, " out of range [0, ", lc.num_states, ")"));
   }
   return absl::OkStatus();
-}
-
-std::vector<std::int32_t> PaddedCellClasses(const GridGraph& graph,
-                                            std::span<const std::uint32_t> cell_letter,
-                                            const LetterClasses& classes) {
-  std::vector<std::int32_t> out(graph.padded_size(), 0);
-  for (std::int32_t r = 0; r < graph.height(); ++r) {
-    const std::uint32_t* src = cell_letter.data() + static_cast<std::size_t>(r) * graph.width();
-    std::int32_t* dst = out.data() + graph.Pad({0, r});
-    for (std::int32_t c = 0; c < graph.width(); ++c) dst[c] = classes.class_of_letter[src[c]];
-  }
-  return out;
 }
 
 }  // namespace ltlcg::plan

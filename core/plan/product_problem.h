@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "absl/status/status.h"
+#include "core/plan/cell_letters.h"
 #include "core/plan/grid_graph.h"
 #include "core/plan/letter_classes.h"
 
@@ -20,8 +21,10 @@ namespace ltlcg::plan {
 struct ProductProblem {
   const GridGraph* graph = nullptr;
   Connectivity connectivity = Connectivity::k8;
-  // Padded index -> letter class (LetterClasses). Border cells may hold any valid class.
-  std::span<const std::int32_t> cell_class;
+  // The map's letters per padded cell and its cells per letter (cell_letters.h); a cell's
+  // class is classes->class_of_letter[its letter]. Letters rather than classes, so a plan
+  // reads the map's arrays instead of writing a class per cell for each formula.
+  const CellLetters* letters = nullptr;
   const LetterClasses* classes = nullptr;
   PaddedIndex start = 0;
   StateId start_state = 0;
@@ -30,15 +33,17 @@ struct ProductProblem {
   // builds its regions there alone instead of seeding reverse searches that can never meet
   // the start.
   std::span<const std::int32_t> component;
+
+  std::int32_t ClassAt(PaddedIndex p) const {
+    return classes->class_of_letter[letters->of_cell[p]];
+  }
 };
 
 // INVALID_ARGUMENT naming the first inconsistency (missing pieces, sizes, class or state ids
 // out of range, start outside the grid). A valid problem may still have an unsafe start.
+// O(states x classes + letters): the cells' letters are not checked one by one (a pass over
+// the map per plan); IndexCellLetters of the map's labels keeps them below the number of
+// letters, which must be the automaton's.
 absl::Status ValidateProblem(const ProductProblem& problem);
-
-// cell_letter[cell] (row-major, e.g. LabelMap::cell_label) mapped to classes, padded.
-std::vector<std::int32_t> PaddedCellClasses(const GridGraph& graph,
-                                            std::span<const std::uint32_t> cell_letter,
-                                            const LetterClasses& classes);
 
 }  // namespace ltlcg::plan

@@ -95,7 +95,9 @@ absl::StatusOr<ProductPath> Search(const ProductProblem& problem, Heuristic& heu
   const auto t0 = std::chrono::steady_clock::now();
   const GridGraph& graph = *problem.graph;
   const LetterClasses& lc = *problem.classes;
-  const std::int32_t* cls = problem.cell_class.data();
+  const std::int32_t* letter = problem.letters->of_cell.data();
+  const std::int32_t* class_of_letter = lc.class_of_letter.data();
+  auto cls = [&](PaddedIndex p) { return class_of_letter[letter[p]]; };
 
   ProductPath out;
   out.reached.assign(lc.num_states, 0);
@@ -107,7 +109,7 @@ absl::StatusOr<ProductPath> Search(const ProductProblem& problem, Heuristic& heu
   const StateId q0 = problem.start_state;
   if (graph.Safe(start) && !lc.IsSink(q0)) {
     out.reached[q0] = 1;
-    const double h0 = heuristic.Value(start, q0, cls[start]);
+    const double h0 = heuristic.Value(start, q0, cls(start));
     out.stats.start_h = h0;
     if (h0 != kInf) {
       table.Get(q0, start).g = 0;
@@ -131,14 +133,14 @@ absl::StatusOr<ProductPath> Search(const ProductProblem& problem, Heuristic& heu
             absl::StrCat("search expanded more than ", options.max_expanded, " nodes"));
       }
     }
-    if (lc.Stop(e.q, cls[e.p])) {
+    if (lc.Stop(e.q, cls(e.p))) {
       goal_p = e.p;
       goal_q = e.q;
       break;
     }
     const StateId* next_row = lc.next.data() + static_cast<std::size_t>(e.q) * lc.num_classes;
     graph.ForEachMove(e.p, problem.connectivity, [&](PaddedIndex n, int dir) {
-      const std::int32_t k = cls[n];
+      const std::int32_t k = cls(n);
       const StateId q2 = next_row[k];
       if (lc.IsSink(q2)) return;
       const double g2 = e.g + GridGraph::StepCost(dir);

@@ -43,6 +43,8 @@ absl::StatusOr<std::shared_ptr<const PreparedMap>> PrepareMap(
   out->graph = std::make_shared<const GridGraph>(*std::move(graph));
   out->components = std::make_shared<const SafeComponents>(
       ComputeSafeComponents(*out->graph, out->labels.cell_label));
+  out->letters = std::make_shared<const CellLetters>(
+      IndexCellLetters(*out->graph, out->labels.cell_label, out->labels.label_sets.size()));
   out->grid = std::move(grid);
   out->safety_margin = safety_margin_m;
   out->prepare_ms = MsSince(t0);
@@ -69,6 +71,11 @@ absl::StatusOr<PlanResult> PlanTask(const PreparedMap& map, const PlanRequest& r
   if (components == nullptr) {
     components = std::make_shared<const SafeComponents>(
         ComputeSafeComponents(*graph, map.labels.cell_label));
+  }
+  std::shared_ptr<const CellLetters> letters = map.letters;
+  if (letters == nullptr) {
+    letters = std::make_shared<const CellLetters>(
+        IndexCellLetters(*graph, map.labels.cell_label, map.labels.label_sets.size()));
   }
 
   std::shared_ptr<const automaton::PlanningDfa> shared_dfa = request.dfa;
@@ -132,12 +139,10 @@ absl::StatusOr<PlanResult> PlanTask(const PreparedMap& map, const PlanRequest& r
   }
 
   const LetterClasses classes = GroupLetters(A);
-  const std::vector<std::int32_t> cell_class =
-      PaddedCellClasses(*graph, map.labels.cell_label, classes);
   ProductProblem problem;
   problem.graph = graph.get();
   problem.connectivity = request.connectivity;
-  problem.cell_class = cell_class;
+  problem.letters = letters.get();
   problem.classes = &classes;
   problem.start = start_padded;
   problem.start_state = q0;
@@ -172,10 +177,9 @@ absl::StatusOr<PlanResult> PlanTask(const PreparedMap& map, const PlanRequest& r
   out.cells.reserve(path->cells.size());
   for (PaddedIndex p : path->cells) out.cells.push_back(graph->Unpad(p));
   out.states = path->states;
-  const std::vector<map::Cell> vertices =
-      request.shortcut_waypoints
-          ? ShortcutVertices(*graph, cell_class, classes, out.cells, out.states)
-          : CollinearVertices(out.cells);
+  const std::vector<map::Cell> vertices = request.shortcut_waypoints
+                                              ? ShortcutVertices(problem, out.cells, out.states)
+                                              : CollinearVertices(out.cells);
   out.waypoints = CellCentres(vertices, grid.resolution(), grid.origin_x(), grid.origin_y());
   return out;
 }

@@ -2,11 +2,11 @@
 // the CLI, the gRPC server and the translation pipeline.
 //
 //   PrepareMap (once per map): labels (paper Definition 3), the safety margin, the motion
-//   graph and its connected components. PlanTask (per request): the planning automaton over the
-//   map's label sets (DFA letter id == map label id; given by the caller, e.g. from a
-//   PlanningDfaCache, or built), a reachability pre-check (can the automaton accept over the
-//   label sets of the start's component at all?), letter classes, the LTL heuristic, product
-//   A*, waypoints, and on failure a diagnosis a person can act on (diagnosis.h).
+//   graph, its connected components and its cells indexed by letter. PlanTask (per request):
+//   the planning automaton over the map's label sets (DFA letter id == map label id; given by the
+//   caller, e.g. from a PlanningDfaCache, or built), a reachability pre-check (can the automaton
+//   accept over the label sets of the start's component at all?), letter classes, the LTL
+//   heuristic, product A*, waypoints, and on failure a diagnosis a person can act on (diagnosis.h).
 //
 // Thread safety: a PreparedMap is immutable and may be shared by concurrent PlanTask calls.
 #pragma once
@@ -23,6 +23,7 @@
 #include "core/ltl/formula.h"
 #include "core/map/label_map.h"
 #include "core/map/semantic_grid.h"
+#include "core/plan/cell_letters.h"
 #include "core/plan/grid_graph.h"
 #include "core/plan/safe_components.h"
 #include "core/util/cancel.h"
@@ -39,6 +40,10 @@ struct PreparedMap {
   // components), part of a plan's prepare_ms.
   std::shared_ptr<const GridGraph> graph;
   std::shared_ptr<const SafeComponents> components;
+  // labels.cell_label in the graph's layout and the safe cells per letter (cell_letters.h):
+  // what a plan reads cells' letters and finds its formula's cells from. Built by PlanTask
+  // when null.
+  std::shared_ptr<const CellLetters> letters;
   double prepare_ms = 0;
 };
 

@@ -50,19 +50,19 @@ std::vector<map::Cell> SupercoverLine(map::Cell a, map::Cell b) {
   return out;
 }
 
-std::vector<map::Cell> ShortcutVertices(const GridGraph& graph,
-                                        std::span<const std::int32_t> cell_class,
-                                        const LetterClasses& classes,
+std::vector<map::Cell> ShortcutVertices(const ProductProblem& problem,
                                         const std::vector<map::Cell>& cells,
                                         const std::vector<StateId>& states,
                                         std::int32_t max_segment_cells) {
   if (cells.size() <= 2) return cells;
+  const GridGraph& graph = *problem.graph;
+  const LetterClasses& classes = *problem.classes;
   auto segment_ok = [&](std::size_t i, std::size_t j) {
     StateId q = states[i];
     const std::vector<map::Cell> line = SupercoverLine(cells[i], cells[j]);
     for (std::size_t t = 1; t < line.size(); ++t) {
       if (!graph.Safe(line[t])) return false;
-      q = classes.Next(q, cell_class[graph.Pad(line[t])]);
+      q = classes.Next(q, problem.ClassAt(graph.Pad(line[t])));
       if (classes.IsSink(q)) return false;
     }
     return q == states[j];

@@ -13,12 +13,11 @@
 
 #include <array>
 #include <cstdint>
-#include <span>
 #include <vector>
 
 #include "core/map/semantic_grid.h"
 #include "core/plan/grid_graph.h"
-#include "core/plan/letter_classes.h"
+#include "core/plan/product_problem.h"
 
 namespace ltlcg::plan {
 
@@ -26,11 +25,9 @@ std::vector<map::Cell> CollinearVertices(const std::vector<map::Cell>& cells);
 
 std::vector<map::Cell> SupercoverLine(map::Cell a, map::Cell b);
 
-// cells/states: a path and the automaton state after each cell; cell_class is padded.
+// cells/states: a path of `problem` and the automaton state after each cell.
 // Returns polyline vertices (a subsequence of cells, first and last included).
-std::vector<map::Cell> ShortcutVertices(const GridGraph& graph,
-                                        std::span<const std::int32_t> cell_class,
-                                        const LetterClasses& classes,
+std::vector<map::Cell> ShortcutVertices(const ProductProblem& problem,
                                         const std::vector<map::Cell>& cells,
                                         const std::vector<StateId>& states,
                                         std::int32_t max_segment_cells = 256);

@@ -4,6 +4,7 @@ ltlcg_test(plan_test
   SOURCES
     plan_test_util.cc
     grid_graph_test.cc
+    cell_letters_test.cc
     cost_to_go_field_test.cc
     waypoints_test.cc
     planner_rules_test.cc

@@ -15,6 +15,15 @@
 namespace ltlcg::plan {
 namespace {
 
+// Every padded cell's class, for reading the heuristic's values (keyed by class) in the checks.
+std::vector<std::int32_t> CellClasses(const ProductProblem& problem) {
+  std::vector<std::int32_t> out(problem.letters->of_cell.size());
+  for (std::size_t p = 0; p < out.size(); ++p) {
+    out[p] = problem.ClassAt(static_cast<PaddedIndex>(p));
+  }
+  return out;
+}
+
 TEST(LtlHeuristic, ConsistentAndAdmissibleOnRandomProblems) {
   std::mt19937_64 rng(11);
   const std::vector<std::string> aps = {"a", "b", "c"};
@@ -27,9 +36,10 @@ TEST(LtlHeuristic, ConsistentAndAdmissibleOnRandomProblems) {
     auto dfa = automaton::BuildPlanningDfa(f, map->labels.LetterNames());
     ASSERT_TRUE(dfa.ok()) << dfa.status();
     const LetterClasses lc = GroupLetters(*dfa);
-    const auto cls = PaddedCellClasses(*map->graph, map->labels.cell_label, lc);
     const Connectivity conn = trial % 2 ? Connectivity::k4 : Connectivity::k8;
-    ProductProblem problem{map->graph.get(), conn, cls, &lc, map->graph->Pad({0, 0}), 0, {}};
+    ProductProblem problem{
+        map->graph.get(), conn, map->letters.get(), &lc, map->graph->Pad({0, 0}), 0, {}};
+    const std::vector<std::int32_t> cls = CellClasses(problem);
     // Every third trial knows the components, as PlanTask's problems do: the bound must then
     // hold on the start's component, the only cells the search can reach.
     const std::vector<std::int32_t>& comp = map->components->component;
@@ -99,7 +109,6 @@ TEST(LtlHeuristic, ConsistentWithSeveralSearchesPerStateAndRefinedSeeds) {
     auto dfa = automaton::BuildPlanningDfa(f, map->labels.LetterNames());
     ASSERT_TRUE(dfa.ok()) << dfa.status();
     const LetterClasses lc = GroupLetters(*dfa);
-    const auto cls = PaddedCellClasses(*map->graph, map->labels.cell_label, lc);
     const GridGraph& g = *map->graph;
     const Connectivity conn = trial % 3 ? Connectivity::k8 : Connectivity::k4;
     std::vector<PaddedIndex> cells;
@@ -110,7 +119,9 @@ TEST(LtlHeuristic, ConsistentWithSeveralSearchesPerStateAndRefinedSeeds) {
     }
     if (cells.empty()) continue;
     const PaddedIndex start = cells[rng() % cells.size()];
-    ProductProblem problem{&g, conn, cls, &lc, start, lc.Next(dfa->initial, cls[start]), {}};
+    ProductProblem problem{&g, conn, map->letters.get(), &lc, start, 0, {}};
+    const std::vector<std::int32_t> cls = CellClasses(problem);
+    problem.start_state = lc.Next(dfa->initial, cls[start]);
     // The nodes the search can reach: states reachable from the start state (the bound is
     // built for those only).
     std::vector<std::uint8_t> reachable(lc.num_states, 0);
@@ -164,15 +175,11 @@ std::unique_ptr<AsciiProblem> MakeAsciiProblem(const std::vector<std::string>& r
   auto dfa = automaton::BuildPlanningDfa(f, out->map->labels.LetterNames());
   if (!dfa.ok()) return nullptr;
   out->lc = GroupLetters(*dfa);
-  out->cls = PaddedCellClasses(*out->map->graph, out->map->labels.cell_label, out->lc);
   const PaddedIndex s = out->map->graph->Pad(start);
-  out->problem = {out->map->graph.get(),
-                  Connectivity::k8,
-                  out->cls,
-                  &out->lc,
-                  s,
-                  out->lc.Next(dfa->initial, out->cls[s]),
-                  {}};
+  out->problem = {
+      out->map->graph.get(), Connectivity::k8, out->map->letters.get(), &out->lc, s, 0, {}};
+  out->cls = CellClasses(out->problem);
+  out->problem.start_state = out->lc.Next(dfa->initial, out->cls[s]);
   return out;
 }
 
@@ -291,19 +298,26 @@ TEST(LtlHeuristic, TooManyRegionsFallBackToWholeClasses) {
   ExpectOptimal(problem, *heur);
 }
 
-TEST(LtlHeuristic, RejectsCellClassesOutOfRange) {
+TEST(LtlHeuristic, RejectsLetterClassesOutOfRangeAndLettersOfAnotherGrid) {
   auto f = ltl::Formula::Finally(ltl::Formula::Ap("a"));
   auto made = MakeAsciiProblem({"..a.."}, f, {0, 0});
   ASSERT_NE(made, nullptr);
   for (std::int32_t bad : {-1, made->lc.num_classes}) {
-    std::vector<std::int32_t> cls = made->cls;
-    cls[made->map->graph->Pad({3, 0})] = bad;
+    LetterClasses lc = made->lc;
+    lc.class_of_letter.back() = bad;
     ProductProblem problem = made->problem;
-    problem.cell_class = cls;
+    problem.classes = &lc;
     auto heur = LtlHeuristic::Build(problem);
     EXPECT_EQ(heur.status().code(), absl::StatusCode::kInvalidArgument) << bad;
     EXPECT_NE(heur.status().message().find("out of range"), std::string::npos);
   }
+  CellLetters short_letters = *made->map->letters;
+  short_letters.of_cell.pop_back();
+  ProductProblem problem = made->problem;
+  problem.letters = &short_letters;
+  auto heur = LtlHeuristic::Build(problem);
+  EXPECT_EQ(heur.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_NE(heur.status().message().find("cell letters"), std::string::npos);
   EXPECT_TRUE(LtlHeuristic::Build(made->problem).ok());
 }
 

@@ -212,9 +212,8 @@ TEST(ReachabilityPreCheck, NeverRejectsAFeasibleTask) {
     }
     ++rejected;
     const LetterClasses classes = GroupLetters(*dfa);
-    const std::vector<std::int32_t> cls = PaddedCellClasses(g, m->labels.cell_label, classes);
     for (Connectivity conn : {Connectivity::k4, Connectivity::k8}) {
-      ProductProblem problem{&g, conn, cls, &classes, g.Pad(start), q0, {}};
+      ProductProblem problem{&g, conn, m->letters.get(), &classes, g.Pad(start), q0, {}};
       auto path = SearchProductDijkstra(problem);
       ASSERT_TRUE(path.ok()) << path.status();
       EXPECT_FALSE(path->found) << "trial " << trial << " " << f.ToString();
