@@ -199,7 +199,7 @@ absl::StatusOr<LtlHeuristic> LtlHeuristic::Build(const ProductProblem& problem,
 
 void LtlHeuristic::ListRegionCells(const GridGraph& graph,
                                    const std::vector<PaddedIndex>& event_cells) {
-  // The old layout's split regions keep their cells, sorted into row-major order like the
+  // Regions split by Build's flood fills keep their cells, sorted into row-major order like the
   // whole-class regions' (the order their seeds are queued in). Event cells are visited as runs
   // of one whole-class region along a row (two passes, so a hostile map of one-cell runs costs
   // no memory beyond the cells): a stop-only region can be most of the map, and per-cell
