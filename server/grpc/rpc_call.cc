@@ -140,14 +140,15 @@ grpc::Status RpcCall::Finish(grpc::Status status) {
   // Otherwise the client went away. Only a failed call asks IsCancelled(): in the sync server it
   // polls the call's completion queue (cancel_watcher.h), which cost every successful call
   // 10 to 50 us of server CPU (GetSession, measured side by side).
-  const bool cancelled =
-      !status.ok() && status.error_code() != grpc::StatusCode::DEADLINE_EXCEEDED &&
-      (status.error_code() == grpc::StatusCode::CANCELLED || ctx_->IsCancelled());
-  if (cancelled) {
+  // Asked once: each IsCancelled() is a poll.
+  const bool client_cancelled = !status.ok() &&
+                                status.error_code() != grpc::StatusCode::DEADLINE_EXCEEDED &&
+                                ctx_->IsCancelled();
+  if (client_cancelled || status.error_code() == grpc::StatusCode::CANCELLED) {
     if (watcher_ != nullptr && watcher_->shutting_down()) {
       status = grpc::Status(grpc::StatusCode::UNAVAILABLE,
                             "the server is shutting down and its grace period ended");
-    } else if (ctx_->IsCancelled()) {
+    } else if (client_cancelled) {
       status = grpc::Status(grpc::StatusCode::CANCELLED, "cancelled by the client");
     }
   }
