@@ -35,14 +35,13 @@ struct PreparedMap {
   map::LabelMap labels;
   std::vector<std::uint8_t> safe;  // row-major, 1 = the robot may occupy the cell
   double safety_margin = 0;
-  // Additions to the contract: the padded motion graph and its connected components (each
-  // built by PlanTask when null), and the time PrepareMap took (labels + margin + graph +
-  // components), part of a plan's prepare_ms.
+  // Additions to the contract: the padded motion graph, its connected components and its
+  // cells by letter (each built by PlanTask when null), and the time PrepareMap took (labels +
+  // margin + graph + components + letters), part of a plan's prepare_ms.
   std::shared_ptr<const GridGraph> graph;
   std::shared_ptr<const SafeComponents> components;
   // labels.cell_label in the graph's layout and the safe cells per letter (cell_letters.h):
-  // what a plan reads cells' letters and finds its formula's cells from. Built by PlanTask
-  // when null.
+  // what a plan reads cells' letters and finds its formula's cells from.
   std::shared_ptr<const CellLetters> letters;
   double prepare_ms = 0;
 };
