@@ -87,7 +87,14 @@ void CancelWatcher::Loop() {
     }
     if (stop_) break;
     if (wake_at_ == Clock::time_point::max()) {
-      wake_.wait(lock, [&] { return stop_ || !calls_.empty(); });
+      wake_.wait(lock, [&] {
+        if (stop_ || !calls_.empty()) return true;
+        // Woken by a call that finished before this thread ran: back to sleep with no wake-up
+        // time. Register notifies only when its first poll is earlier than wake_at_, so a time
+        // left here by that call would swallow the next call's notify and leave it unpolled.
+        wake_at_ = Clock::time_point::max();
+        return false;
+      });
     } else {
       wake_.wait_until(lock, wake_at_);
     }

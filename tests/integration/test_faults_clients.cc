@@ -8,6 +8,8 @@
 // also runs LeakSanitizer, so anything these aborted calls leaked fails the test.
 #include <thread>
 
+#include "absl/strings/match.h"
+#include "nlohmann/json.hpp"
 #include "tests/integration/support/server_fixture.h"
 
 namespace ltlcg::server_test {
@@ -161,6 +163,7 @@ TEST_F(ClientFaults, DisconnectMidExecuteLeavesTheSessionUsable) {
 TEST_F(ClientFaults, CancelMidTranslationFreesTheSlot) {
   const std::int64_t version = GetSession(session_).map().version();
   const double cost = PlanGoal().cost();
+  const std::size_t log_before = server_->process().ReadStderr().size();
   grpc::ClientContext ctx;
   ctx.set_deadline(std::chrono::system_clock::now() + 20s);
   pb::TranslateRequest req;
@@ -175,6 +178,24 @@ TEST_F(ClientFaults, CancelMidTranslationFreesTheSlot) {
   EXPECT_EQ(stub().Translate(&ctx, req, &resp).error_code(), grpc::StatusCode::CANCELLED);
   canceller.join();
   EXPECT_LT(std::chrono::steady_clock::now() - t0, 2500ms);
+  // The server noticed: it ended the call as cancelled, before the LLM's reply (3 s) would
+  // have ended it, so the slot was free at once, not when the reply came.
+  std::string line, translations;
+  for (int i = 0; i < 50 && line.empty(); ++i) {
+    if (i > 0) std::this_thread::sleep_for(100ms);
+    translations.clear();
+    const std::string log = server_->process().ReadStderr().substr(log_before);
+    for (absl::string_view l : absl::StrSplit(log, '\n')) {
+      if (!absl::StrContains(l, "\"method\":\"Translate\"")) continue;
+      absl::StrAppend(&translations, l, "\n");
+      if (absl::StrContains(l, "\"code\":\"CANCELLED\"")) line = std::string(l);
+    }
+  }
+  ASSERT_FALSE(line.empty()) << "the server never logged the translation as cancelled:\n"
+                             << translations;
+  const auto latency = nlohmann::json::parse(line).at("latency_ms").get<double>();
+  EXPECT_LT(latency, 2500) << line;
+  EXPECT_NE(line.find("cancelled by the client"), std::string::npos) << line;
   ExpectSessionUnchanged(version, cost);
   // With --max_concurrent_translations 1 the slot is free again: a translation runs.
   pb::TranslateRequest ok;

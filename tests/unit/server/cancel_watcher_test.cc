@@ -43,6 +43,31 @@ TEST(CancelWatcher, BacksOffOnALongCall) {
   EXPECT_EQ(watcher.polls(), idle);
 }
 
+// A call that registers and finishes before the idle watcher runs leaves it nothing to poll;
+// the next call's registration must still wake it. (It did not: the first registration had
+// moved the watcher's wake-up time, the second one saw that time, earlier than its own first
+// poll, and did not notify, so the watcher slept on and a translation waiting on the LLM was
+// never polled: its client's cancel went unnoticed until the LLM replied.)
+TEST(CancelWatcher, ACallRightAfterOneThatFinishedAtOnceIsPolled) {
+  CancelWatcher watcher;
+  for (int i = 0; i < 20; ++i) {
+    {
+      grpc::ServerContext brief;
+      watcher.Register(&brief);
+      watcher.Unregister(&brief);
+    }
+    // The watcher wakes to the first registration now and finds nothing to poll.
+    std::this_thread::sleep_for(2ms);
+    grpc::ServerContext ctx;
+    const std::int64_t before = watcher.polls();
+    watcher.Register(&ctx);
+    ASSERT_TRUE(WaitForPolls(watcher, before + 1)) << "round " << i << ": never polled";
+    watcher.Unregister(&ctx);
+    // Let the watcher find the call gone and go idle again.
+    std::this_thread::sleep_for(50ms);
+  }
+}
+
 TEST(CancelWatcher, CancelAllReachesEveryRegisteredToken) {
   CancelWatcher watcher;
   grpc::ServerContext a, b;
