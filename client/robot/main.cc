@@ -17,7 +17,8 @@
 // forbidden cell). Without --sim it reads odometry lines
 // "t x y yaw" on stdin (the first one is the start of the plan) and writes one velocity command
 // "v w" per line on stdout.
-// A robot may start before its server: the first call waits up to --reconnect seconds for it.
+// A robot may start before its server: the first call waits up to --reconnect seconds for it,
+// trying to connect at least once a second.
 // When the stream is lost (UNAVAILABLE: the server crashed, restarted or is shutting down and
 // handed the task back; or CANCELLED: the server reset it), it backs off briefly, waits up to
 // --reconnect seconds (default 30; 0: give up at once) for the server and opens a new Execute
@@ -478,6 +479,7 @@ int Main(int argc, char** argv) {
   options.target = args->GetOr("target", options.target);
   options.token_file = args->GetOr("token_file", "");
   options.tls_ca = args->GetOr("tls_ca", "");
+  options.max_reconnect_backoff = std::chrono::seconds(1);
   auto client = client::RpcClient::Create(options);
   if (!client.ok()) return BadInput(std::string(client.status().message()));
   auto stub = pb::PlannerService::NewStub(client->channel());

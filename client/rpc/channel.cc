@@ -1,5 +1,7 @@
 #include "client/rpc/channel.h"
 
+#include <algorithm>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 
@@ -45,6 +47,12 @@ absl::StatusOr<RpcClient> RpcClient::Create(const ChannelOptions& options) {
   // Plans of large maps and whole sessions lists can exceed the 4 MiB default.
   args.SetMaxReceiveMessageSize(64 << 20);
   if (options.private_connection) args.SetInt(GRPC_ARG_USE_LOCAL_SUBCHANNEL_POOL, 1);
+  if (const auto backoff = options.max_reconnect_backoff.count(); backoff > 0) {
+    const int ms = static_cast<int>(std::min<std::int64_t>(backoff, 1 << 30));
+    args.SetInt(GRPC_ARG_MAX_RECONNECT_BACKOFF_MS, ms);
+    // The first wait (gRPC: 1 s) must not be longer than the longest.
+    args.SetInt(GRPC_ARG_INITIAL_RECONNECT_BACKOFF_MS, std::min(ms, 1000));
+  }
   client.channel_ = grpc::CreateCustomChannel(options.target, creds, args);
   return client;
 }

@@ -21,6 +21,10 @@ struct ChannelOptions {
   // Its own TCP connection instead of the one gRPC shares between channels to the same target
   // (load generators open several to spread the load like several clients).
   bool private_connection = false;
+  // Longest wait between attempts to reach a server that is down (0: gRPC's default, which
+  // grows to 120 s). A robot waiting for its server to come back wants it found within a
+  // second, not after a back-off that has grown while the server was restarting.
+  std::chrono::milliseconds max_reconnect_backoff{0};
 };
 
 class RpcClient {
