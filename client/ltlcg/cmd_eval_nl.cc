@@ -97,9 +97,7 @@ int RunEng2Ltl(const std::vector<std::string>& argv) {
   opts.concurrency = *conc;
   auto flags = TranslatorFromArgs(*args);
   if (!flags.ok()) return Fail("eng2ltl", flags.status());
-  opts.mode = flags->mode;
-  opts.variant = flags->variant;
-  opts.samples = flags->samples;
+  opts.translation = {flags->mode, flags->variant, flags->samples};
   opts.progress = ProgressBar();
   auto report = eval::RunEng2Ltl(*flags->translator, opts);
   if (!report.ok()) return Fail("eng2ltl", report.status());
@@ -144,9 +142,7 @@ int RunTiersCmd(const std::vector<std::string>& argv) {
   }
   auto flags = TranslatorFromArgs(*args);
   if (!flags.ok()) return Fail("tiers", flags.status());
-  opts.mode = flags->mode;
-  opts.variant = flags->variant;
-  opts.samples = flags->samples;
+  opts.translation = {flags->mode, flags->variant, flags->samples};
   opts.progress = ProgressBar();
   auto report = eval::RunTiers(*flags->translator, opts);
   if (!report.ok()) return Fail("tiers", report.status());

@@ -123,17 +123,8 @@ absl::StatusOr<Eng2LtlReport> RunEng2Ltl(translate::Translator& translator,
       total, options.concurrency,
       [&](int i) {
         Eng2LtlCase& c = report.cases[i];
-        translate::TranslateRequest req;
-        req.instruction = c.natural;
-        req.objects = report.objects;
-        req.mode = options.mode;
-        req.variant = options.variant;
-        req.samples = options.samples;
-        req.domain = options.domain;
-        const auto start = std::chrono::steady_clock::now();
-        auto result = translator.Translate(req, cancel);
-        c.scored = ScoreTranslation(result, chosen_refs[i]);
-        c.scored.wall_ms = MsSince(start);
+        c.scored = TranslateAndScore(translator, options.translation, c.natural, report.objects,
+                                     options.domain, chosen_refs[i], cancel);
       },
       [&](int done) {
         if (options.progress) options.progress(done, total);
@@ -153,9 +144,6 @@ nlohmann::json Eng2LtlReport::ToJson() const {
   nlohmann::json j = {
       {"evaluation", "eng2ltl"},
       {"domain", options.domain},
-      {"mode", translate::ModeName(options.mode)},
-      {"variant", translate::VariantName(options.variant)},
-      {"samples", options.samples},
       {"model", model},
       {"prompt_version", prompt_version},
       {"limit", options.limit},
@@ -165,6 +153,7 @@ nlohmann::json Eng2LtlReport::ToJson() const {
       {"llm_time_s", {{"mean", llm.mean}, {"std", llm.std}, {"total", llm.mean * llm_s.size()}}},
       {"wall_s", wall_s},
   };
+  j.update(options.translation.ToJson());
   auto& arr = j["cases"] = nlohmann::json::array();
   for (const auto& c : cases) {
     nlohmann::json cj = ScoredCaseJson(c.scored);

@@ -26,9 +26,7 @@ struct Eng2LtlOptions {
   std::string data_dir;    // folder holding <domain>/golden.jsonl
   int limit = 0;           // 0 = every line; else a random sample of `limit` lines ...
   std::uint64_t seed = 1;  // ... drawn with this seed (kept in file order)
-  translate::TranslateMode mode = translate::TranslateMode::kCodegen;
-  translate::PromptVariant variant = translate::PromptVariant::kFull;
-  int samples = 1;
+  TranslationSettings translation;
   int concurrency = 1;
   std::function<void(int done, int total)> progress;
 };

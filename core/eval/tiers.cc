@@ -1,7 +1,6 @@
 #include "core/eval/tiers.h"
 
 #include <algorithm>
-#include <chrono>
 #include <fstream>
 #include <map>
 
@@ -74,20 +73,9 @@ absl::StatusOr<TiersReport> RunTiers(translate::Translator& translator, const Ti
       total, options.concurrency,
       [&](int i) {
         TierCase& c = report.cases[i];
-        translate::TranslateRequest req;
-        req.instruction = c.instruction;
-        req.objects = c.objects;
-        req.mode = options.mode;
-        req.variant = options.variant;
-        req.samples = options.samples;
-        req.domain = c.domain;
-        const auto start = std::chrono::steady_clock::now();
-        auto result = translator.Translate(req, cancel);
         const ltl::Formula reference = *ltl::ParseFormula(c.reference);  // checked on load
-        c.scored = ScoreTranslation(result, reference);
-        c.scored.wall_ms =
-            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-                .count();
+        c.scored = TranslateAndScore(translator, options.translation, c.instruction, c.objects,
+                                     c.domain, reference, cancel);
       },
       [&](int done) {
         if (options.progress) options.progress(done, total);
@@ -112,11 +100,9 @@ nlohmann::json TiersReport::ToJson() const {
   };
   nlohmann::json j = {{"evaluation", "tiers"},
                       {"cases_file", options.cases_path},
-                      {"mode", translate::ModeName(options.mode)},
-                      {"variant", translate::VariantName(options.variant)},
-                      {"samples", options.samples},
                       {"model", model},
                       {"prompt_version", prompt_version}};
+  j.update(options.translation.ToJson());
   auto& tiers = j["tiers"] = nlohmann::json::array();
   for (const auto& [tier, group] : by_tier) {
     nlohmann::json s = summarize(group);

@@ -32,9 +32,7 @@ struct TierCase {
 
 struct TiersOptions {
   std::string cases_path;
-  translate::TranslateMode mode = translate::TranslateMode::kCodegen;
-  translate::PromptVariant variant = translate::PromptVariant::kFull;
-  int samples = 1;
+  TranslationSettings translation;
   int concurrency = 1;
   std::function<void(int done, int total)> progress;
 };

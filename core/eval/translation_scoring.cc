@@ -77,6 +77,32 @@ ScoredCase ScoreTranslation(const absl::StatusOr<translate::TranslationResult>& 
   return c;
 }
 
+nlohmann::json TranslationSettings::ToJson() const {
+  return {{"mode", translate::ModeName(mode)},
+          {"variant", translate::VariantName(variant)},
+          {"samples", samples}};
+}
+
+ScoredCase TranslateAndScore(translate::Translator& translator, const TranslationSettings& settings,
+                             std::string instruction, std::vector<std::string> objects,
+                             std::string domain, const ltl::Formula& reference,
+                             const CancelToken& cancel) {
+  translate::TranslateRequest request;
+  request.instruction = std::move(instruction);
+  request.objects = std::move(objects);
+  request.mode = settings.mode;
+  request.variant = settings.variant;
+  request.samples = settings.samples;
+  request.domain = std::move(domain);
+  const auto start = std::chrono::steady_clock::now();
+  auto result = translator.Translate(request, cancel);
+  const double wall_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  ScoredCase scored = ScoreTranslation(result, reference);
+  scored.wall_ms = wall_ms;
+  return scored;
+}
+
 nlohmann::json ScoredCaseJson(const ScoredCase& c) {
   nlohmann::json j = {{"verdict", VerdictName(c.verdict)},
                       {"status", c.status},

@@ -11,6 +11,7 @@
 #include "core/automaton/equivalence.h"
 #include "core/ltl/formula.h"
 #include "core/translate/translator.h"
+#include "core/util/cancel.h"
 #include "nlohmann/json.hpp"
 
 namespace ltlcg::eval {
@@ -41,6 +42,23 @@ struct ScoredCase {
 ScoredCase ScoreTranslation(const absl::StatusOr<translate::TranslationResult>& translated,
                             const ltl::Formula& reference,
                             const automaton::BuchiLimits& limits = {});
+
+// How an evaluation translates every one of its cases (the translator flags of `ltlcg eval`).
+struct TranslationSettings {
+  translate::TranslateMode mode = translate::TranslateMode::kCodegen;
+  translate::PromptVariant variant = translate::PromptVariant::kFull;
+  int samples = 1;
+  // {"mode", "variant", "samples"}, for a report.
+  nlohmann::json ToJson() const;
+};
+
+// One evaluation case: translates `instruction` over `objects` (with the prompt examples of
+// `domain`, empty for the default), scores the result against `reference`, and times the
+// whole Translate() call (wall_ms).
+ScoredCase TranslateAndScore(translate::Translator& translator, const TranslationSettings& settings,
+                             std::string instruction, std::vector<std::string> objects,
+                             std::string domain, const ltl::Formula& reference,
+                             const CancelToken& cancel);
 
 nlohmann::json ScoredCaseJson(const ScoredCase& c);
 

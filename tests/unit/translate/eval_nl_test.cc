@@ -114,6 +114,10 @@ TEST(Tiers, ReportPerTier) {
   EXPECT_EQ(j["total"]["cases"], 3);
   EXPECT_TRUE(j["total"]["runtime_s"].contains("std"));
   EXPECT_EQ(j["cases"][1]["attempts"], 3);
+  // The report says how the cases were translated.
+  EXPECT_EQ(j["mode"], "codegen");
+  EXPECT_EQ(j["variant"], "full");
+  EXPECT_EQ(j["samples"], 1);
 }
 
 TEST(Eng2Ltl, DatasetPropositionsMapToThePromptObjects) {
@@ -164,6 +168,8 @@ TEST(Eng2Ltl, ScoresAgainstRawLtlWithMappedPropositions) {
   EXPECT_EQ(j["summary"]["semantic_failure"], 1);
   EXPECT_EQ(j["cases"][1]["reference"], "F blue_room_with_chair");
   EXPECT_EQ(j["cases"][2]["verdict"], "semantic");
+  EXPECT_EQ(j["mode"], "codegen");
+  EXPECT_EQ(j["samples"], 1);
 
   opts.limit = 2;
   opts.seed = 5;
