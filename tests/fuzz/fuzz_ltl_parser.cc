@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <string_view>
 
+#include "absl/container/flat_hash_map.h"
 #include "absl/strings/match.h"
 #include "core/ltl/lasso_eval.h"
 #include "core/ltl/parser.h"
@@ -26,6 +27,18 @@ using namespace ltlcg::ltl;
   std::abort();
 }
 
+// How deep the operators of ToLbt(f) nest: its printer writes an n-ary & or | as a balanced
+// tree of binary ones, ceil(log2 n) levels deep, where the formula itself counts one level.
+std::size_t LbtDepth(const Formula& f, absl::flat_hash_map<std::uint64_t, std::size_t>* memo) {
+  if (auto it = memo->find(f.id()); it != memo->end()) return it->second;
+  std::size_t below = 0;
+  for (const Formula& c : f.children()) below = std::max(below, LbtDepth(c, memo));
+  std::size_t levels = f.num_children() > 0 ? 1 : 0;
+  while ((std::size_t{1} << levels) < f.num_children()) ++levels;
+  memo->emplace(f.id(), below + levels);
+  return below + levels;
+}
+
 void CheckRoundTrip(const Formula& f, std::string_view input) {
   const std::string spot = ToSpot(f), lbt = ToLbt(f);
   ParseOptions big;  // the printed text may be longer and deeper than the input
@@ -35,6 +48,8 @@ void CheckRoundTrip(const Formula& f, std::string_view input) {
   big.syntax = Syntax::kSpot;
   absl::StatusOr<Formula> s = ParseFormula(spot, big);
   if (!s.ok() || *s != f) Fail("ToSpot does not round-trip", input, spot);
+  absl::flat_hash_map<std::uint64_t, std::size_t> memo;
+  big.limits.max_depth = LbtDepth(f, &memo) + 16;
   big.syntax = Syntax::kLbt;
   absl::StatusOr<Formula> l = ParseFormula(lbt, big);
   if (!l.ok() || *l != f) Fail("ToLbt does not round-trip", input, lbt);
