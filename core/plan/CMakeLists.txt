@@ -10,6 +10,7 @@ ltlcg_library(ltlcg_plan
     cell_letters.cc
     product_problem.cc
     cost_to_go_field.cc
+    region_potentials.cc
     ltl_heuristic.cc
     product_search.cc
     grid_search.cc

@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cmath>
 #include <functional>
-#include <queue>
 
 namespace ltlcg::plan {
 namespace {
@@ -14,12 +13,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 double MsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
-bool IsEvent(const LetterClasses& lc, StateId q, std::int32_t k) {
-  if (lc.IsSink(q)) return false;
-  const StateId q2 = lc.Next(q, k);
-  return !lc.IsSink(q2) && (q2 != q || lc.Stop(q2, k));
 }
 
 }  // namespace
@@ -186,7 +179,7 @@ absl::StatusOr<LtlHeuristic> LtlHeuristic::Build(const ProductProblem& problem,
   }
   if (whole_classes || stop_only_regions) h.ListRegionCells(graph, event_cells);
   if (absl::Status s = cancel.Check(); !s.ok()) return s;
-  h.ComputePotentials();
+  h.potential_ = RegionPotentials(lc, h.reachable_, h.region_class_, h.boxes_);
   h.state_.assign(lc.num_states, kUnknown);
   h.busy_.assign(lc.num_states, 0);
   h.latest_.assign(lc.num_states, 0);
@@ -245,59 +238,6 @@ void LtlHeuristic::ListRegionCells(const GridGraph& graph,
   });
   region_start_ = std::move(start);
   region_cells_ = std::move(cells);
-}
-
-double LtlHeuristic::LabelCost(std::size_t a, std::size_t b) const {
-  // Any lower bound of the regions' distance keeps the heuristic consistent (see the header);
-  // the octile gap of their bounding boxes is exact for the compact regions objects and
-  // doorways make, and seed refinement makes up for it wherever the order of the task depends
-  // on more than that.
-  return a == b ? 0.0 : BoxGap(boxes_[a], boxes_[b], Connectivity::k8);
-}
-
-void LtlHeuristic::ComputePotentials() {
-  const LetterClasses& lc = *classes_;
-  const std::int32_t num_q = lc.num_states;
-  const std::int32_t n = static_cast<std::int32_t>(region_class_.size());
-  potential_.assign(static_cast<std::size_t>(n) * num_q, kInf);
-  // Reverse edges of the (region, state) graph: (r, q) -> (r2, T(q, k(r2))) costs c(r, r2)
-  // for every r, so per target node we only store the source states q.
-  std::vector<std::vector<StateId>> preds(static_cast<std::size_t>(n) * num_q);
-  for (StateId q = 0; q < num_q; ++q) {
-    if (!reachable_[q]) continue;
-    for (std::int32_t r2 = 0; r2 < n; ++r2) {
-      const std::int32_t k2 = region_class_[r2];
-      if (IsEvent(lc, q, k2)) preds[r2 * num_q + lc.Next(q, k2)].push_back(q);
-    }
-  }
-  using Item = std::pair<double, std::int32_t>;  // (g, r * Q + q)
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-  for (std::int32_t r = 0; r < n; ++r) {
-    for (StateId q = 0; q < num_q; ++q) {
-      if (!lc.IsSink(q) && lc.Stop(q, region_class_[r])) {
-        potential_[r * num_q + q] = 0;
-        queue.push({0.0, r * num_q + q});
-      }
-    }
-  }
-  while (!queue.empty()) {
-    const auto [d, node] = queue.top();
-    queue.pop();
-    if (d > potential_[node]) continue;
-    const std::int32_t r2 = node / num_q;
-    for (StateId q : preds[node]) {
-      for (std::int32_t r = 0; r < n; ++r) {
-        if (lc.Stop(q, region_class_[r])) continue;  // potential 0 already
-        double& cur = potential_[r * num_q + q];
-        if (d >= cur) continue;  // c >= 0 cannot improve it
-        const double nd = d + LabelCost(r, r2);
-        if (nd < cur) {
-          cur = nd;
-          queue.push({nd, r * num_q + q});
-        }
-      }
-    }
-  }
 }
 
 double LtlHeuristic::Potential(PaddedIndex p, StateId q) const {

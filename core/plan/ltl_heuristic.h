@@ -21,7 +21,8 @@
 //                it is loose (walls, long regions) the seed refinement below makes up for it.
 //   g(r, q)    = 0 if Stop(q, k(r)), else min over regions r' with event(q, k(r')) of
 //                c(r, r') + g(r', T(q, k(r')))                                 (eq. 5)
-//                one backward Dijkstra over regions x Q.
+//                region_potentials.h: one sweep over the states in reverse topological
+//                order, or a backward Dijkstra over regions x Q if the automaton has cycles.
 //   finished   = a reachable state all of whose nodes the search can create are goals: Stop
 //                holds for every class it is entered with (from a reachable state, or at the
 //                start). Its events are left out (once F(...) & G !e has done its F part, every
@@ -84,8 +85,9 @@
 // path exists from the node, so the search prunes it.
 //
 // Complexity: O(letters + cells / 64 + event cells) for the regions and their boxes (the map's
-// cells per letter give the event cells), O(R^2 * Q) for g over R regions (R is
-// capped: beyond kMaxRegions the regions are whole classes, as in the paper); h costs what its
+// cells per letter give the event cells), O(R) per (event region, state) pair for g over R
+// regions, at most O(R^2 * Q) (R is capped: beyond kMaxRegions the regions are whole classes,
+// as in the paper); h costs what its
 // reverse searches expand, refinements included (at most kMaxFieldsPerState searches per state
 // touched, each at most a Dijkstra flood; in practice a corridor per task segment and a short
 // probe per candidate region), with memory proportional to the cells they touched (a copied
@@ -99,6 +101,7 @@
 #include "absl/status/statusor.h"
 #include "core/plan/cost_to_go_field.h"
 #include "core/plan/product_problem.h"
+#include "core/plan/region_potentials.h"
 #include "core/util/cancel.h"
 
 namespace ltlcg::plan {
@@ -150,8 +153,6 @@ class LtlHeuristic {
  private:
   enum : std::uint8_t { kUnknown, kReady, kDead };
   LtlHeuristic() = default;
-  double LabelCost(std::size_t a, std::size_t b) const;  // c(a, b)
-  void ComputePotentials();
   // Lists the cells and boxes of the whole-class regions (class_region_) from the usable event
   // cells (row-major), and sorts the split regions' cells into row-major order.
   void ListRegionCells(const GridGraph& graph, const std::vector<PaddedIndex>& event_cells);

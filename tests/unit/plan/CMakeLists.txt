@@ -10,6 +10,7 @@ ltlcg_test(plan_test
     planner_rules_test.cc
     diagnosis_test.cc
     heuristic_test.cc
+    region_potentials_test.cc
     random_plan_test.cc
     memory_policy_test.cc
     planning_dfa_cache_test.cc
