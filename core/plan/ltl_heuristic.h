@@ -85,13 +85,13 @@
 // path exists from the node, so the search prunes it.
 //
 // Complexity: O(letters + cells / 64 + event cells) for the regions and their boxes (the map's
-// cells per letter give the event cells), O(R) per (event region, state) pair for g over R
+// cells per letter give the event cells); O(R) per (event region, state) pair for g over R
 // regions, at most O(R^2 * Q) (R is capped: beyond kMaxRegions the regions are whole classes,
-// as in the paper); h costs what its
-// reverse searches expand, refinements included (at most kMaxFieldsPerState searches per state
-// touched, each at most a Dijkstra flood; in practice a corridor per task segment and a short
-// probe per candidate region), with memory proportional to the cells they touched (a copied
-// search copies its source's pages). Never 2^|AP|.
+// as in the paper); h costs what its reverse searches expand, refinements included (at most
+// kMaxFieldsPerState searches per state touched, each at most a Dijkstra flood; in practice a
+// corridor per task segment and a short probe per candidate region), with memory
+// proportional to the cells they touched (a copied search copies its source's pages). Never
+// 2^|AP|.
 #pragma once
 
 #include <cstdint>

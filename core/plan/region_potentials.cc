@@ -80,7 +80,9 @@ std::vector<double> RegionPotentials(const LetterClasses& lc,
   // indices, exact in doubles), so that the loop over them is a branch-free reduction.
   std::vector<double> weight, min_col, max_col, min_row, max_row;
   for (StateId q : *order) {
-    weight.clear(), min_col.clear(), max_col.clear(), min_row.clear(), max_row.clear();
+    for (std::vector<double>* column : {&weight, &min_col, &max_col, &min_row, &max_row}) {
+      column->clear();
+    }
     for (std::size_t r2 = 0; r2 < n; ++r2) {
       const std::int32_t k2 = region_class[r2];
       if (!IsEvent(lc, q, k2)) continue;

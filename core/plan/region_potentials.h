@@ -10,11 +10,11 @@
 //
 // Two algorithms compute the same table, float for float (each entry is the same sum
 // c + g, taken at its minimum):
-//  - RegionPotentials sweeps the states in reverse topological order when the automaton's
-//    event transitions between distinct reachable states form no cycle (sequences,
-//    avoidance, until: the planning automata of co-safe tasks mostly do), each state once:
-//    O(Q * K) for the order (K classes), then O(R) per (event region, state) pair, in a
-//    branch-free loop over the regions' boxes. Otherwise it runs the Dijkstra below.
+//  - RegionPotentials sweeps the states, each once, in reverse topological order when the
+//    automaton's event transitions between distinct reachable states form no cycle
+//    (sequences, avoidance, until: every formula of the eng2ltl data sets and of the bench
+//    suite). O(Q * K) for the order (K classes), then O(R) per (event region, state) pair, in
+//    a branch-free loop over the regions' boxes. Otherwise it runs the Dijkstra below.
 //  - RegionPotentialsByDijkstra is the general one: a backward Dijkstra over regions x states,
 //    which pays a heap operation for each improvement on top of the same O(R) per (event
 //    region, state) pair. Exported so that tests can compare the two.
