@@ -9,6 +9,7 @@
 // Input layout (FuzzedDataProvider): options first, then scans until the bytes run out.
 #include <fuzzer/FuzzedDataProvider.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -73,6 +74,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   options.classes = Classes(in);
   options.max_range = in.ConsumeIntegralInRange<int>(-1, 8);  // -1, 0 = unlimited (OctoMap)
   options.max_points_per_scan = in.ConsumeIntegralInRange<int>(1, 64);
+  // The product's default budget (2 x 10^8 voxel steps a scan) is seconds of ray casting by
+  // design, and under ASan a voxel step costs microseconds: two rays of a kilometre at 5 cm
+  // voxels took 0.8 s, and a run of such scans 13 s on a loaded host (a libFuzzer timeout,
+  // session 21). 2^14 a scan, and about 2^15 in all (below), keep a run in milliseconds and
+  // still let long rays hit the budget. Fixed values, so the seeds' bytes keep their meaning.
+  options.max_ray_voxels_per_scan = std::int64_t{1} << 14;
+  constexpr std::int64_t kMaxRunVoxels = std::int64_t{1} << 15;
   ProjectionOptions projection;
   if (in.ConsumeBool()) {
     projection.z_ground = Coordinate(in);
@@ -85,10 +93,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   auto octree = SemanticOctree::Create(options);
   if (!octree.ok()) return 0;
 
-  // Each scan: origin, point count, points. Ray casting is O(points x range / voxel), so the
-  // total is bounded to keep one run in milliseconds.
+  // Each scan: origin, point count, points. Ray casting is O(points x range / voxel): the
+  // points in all, the voxel steps per scan and those in all are bounded to keep one run in
+  // milliseconds.
   int total_points = 0;
-  while (in.remaining_bytes() > 0 && total_points < 256) {
+  std::int64_t total_voxels = 0;
+  while (in.remaining_bytes() > 0 && total_points < 256 && total_voxels < kMaxRunVoxels) {
     const std::array<double, 3> origin{Coordinate(in), Coordinate(in), Coordinate(in)};
     const int n = in.ConsumeIntegralInRange<int>(0, 70);
     std::vector<LabelledPoint> points;
@@ -101,6 +111,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       points.push_back(p);
     }
     total_points += static_cast<int>(points.size());
+    total_voxels += std::min(RayCastVoxels(points, origin, options.resolution, options.max_range),
+                             options.max_ray_voxels_per_scan);
     const std::size_t nodes_before = octree->octree().size();
     const auto grid_before = octree->Project(projection, limits);
     const absl::Status s = octree->InsertScan(points, origin);
