@@ -16,6 +16,8 @@
 //                     loop): the service's own cost, which bounds its throughput.
 //   BM_UnaryCallGrpcRemote GetSession to the child: the server's fixed cost of a unary call
 //                     (server_us), which every Plan pays on top of planning.
+//   BM_BareCallGrpcRemote grpc.health.v1 Check to the child: a unary call with no service
+//                     work at all (no auth, metrics or log line), the floor gRPC itself sets.
 //
 // for three maps (the loadtest's 48 x 32 sample apartment, a generated 100 x 100 map and the
 // 211 x 117 office of ../shared/bench) and 1 and 4 concurrent callers (threads in both cases,
@@ -52,6 +54,7 @@
 #include "core/plan/planning_dfa_cache.h"
 #include "grpcpp/grpcpp.h"
 #include "server/grpc/convert.h"
+#include "server/grpc/health_service.h"
 #include "server/grpc/server_setup.h"
 #include "server/grpc/service.h"
 #include "server/grpc/tasks.h"
@@ -85,7 +88,7 @@ class ServiceHost {
     env_.cancels = &watcher_;
     env_.llm_unavailable = "bench_grpc has no LLM";
     env_.config.listen = "127.0.0.1:0";
-    grpc::Service* const services[] = {&planner_};
+    grpc::Service* const services[] = {&planner_, &health_};
     auto started = ltlcg::server::StartServer(env_.config, services);
     if (!started.ok()) {
       std::fprintf(stderr, "bench_grpc: %s\n", std::string(started.status().message()).c_str());
@@ -103,6 +106,7 @@ class ServiceHost {
   ltlcg::server::SessionStore store_;
   ltlcg::server::CancelWatcher watcher_;
   ltlcg::server::PlannerServiceImpl planner_;
+  ltlcg::server::HealthService health_;
   std::unique_ptr<grpc::Server> server_;
   int port_ = 0;
 };
@@ -438,6 +442,32 @@ void BM_UnaryCallGrpcRemote(benchmark::State& state) {
   SetServerUs(state, *remote, before);
 }
 
+// gRPC's own floor: a health check, whose handler sets one enum and which skips the RPC
+// envelope (auth, metrics, log line). What GetSession costs beyond this is the envelope and the
+// session lookup.
+void BM_BareCallGrpcRemote(benchmark::State& state) {
+  RemoteService* remote = RemoteService::Get();
+  if (remote == nullptr) {
+    state.SkipWithError("no child server");
+    return;
+  }
+  grpc::ChannelArguments args;
+  args.SetInt(GRPC_ARG_USE_LOCAL_SUBCHANNEL_POOL, 1);
+  auto stub = grpc::health::v1::Health::NewStub(
+      grpc::CreateCustomChannel(remote->target(), grpc::InsecureChannelCredentials(), args));
+  grpc::health::v1::HealthCheckRequest req;
+  std::int64_t before = 0;
+  RunUnaryCalls(
+      state,
+      [&](std::size_t) {
+        grpc::ClientContext ctx;
+        grpc::health::v1::HealthCheckResponse resp;
+        return stub->Check(&ctx, req, &resp);
+      },
+      [&] { before = remote->CpuNanos(); });
+  SetServerUs(state, *remote, before);
+}
+
 // Arg: the workload (0 apartment, 1 generated, 2 office; a missing one is skipped).
 // Wall time gives plans/s; the CPU column is the whole process's CPU time (client, server and
 // gRPC threads), which other tenants of a shared machine do not inflate.
@@ -462,6 +492,7 @@ BENCHMARK(BM_PlanGrpcRemote)
     ->MeasureProcessCPUTime();
 
 BENCHMARK(BM_UnaryCallGrpcRemote)->Threads(1)->Threads(4)->UseRealTime()->MeasureProcessCPUTime();
+BENCHMARK(BM_BareCallGrpcRemote)->Threads(1)->Threads(4)->UseRealTime()->MeasureProcessCPUTime();
 
 // Console output plus the ratio table at the end.
 class RatioReporter : public benchmark::ConsoleReporter {
@@ -479,9 +510,12 @@ class RatioReporter : public benchmark::ConsoleReporter {
       const std::string name = r.benchmark_name();
       auto it = r.counters.find("items_per_second");
       if (it == r.counters.end()) continue;
-      if (name.rfind("BM_UnaryCallGrpcRemote", 0) == 0) {
+      const bool unary = name.rfind("BM_UnaryCallGrpcRemote", 0) == 0;
+      if (unary || name.rfind("BM_BareCallGrpcRemote", 0) == 0) {
         auto server = r.counters.find("server_us");
-        if (server != r.counters.end()) unary_server_us_[r.threads] = server->second.value;
+        if (server != r.counters.end()) {
+          (unary ? unary_server_us_ : bare_server_us_)[r.threads] = server->second.value;
+        }
         continue;
       }
       Entry& e = entries_[r.report_label + " threads:" + std::to_string(r.threads)];
@@ -532,12 +566,16 @@ class RatioReporter : public benchmark::ConsoleReporter {
         "target >= 0.70\n"
         "server us / client us = CPU per plan of the server process / of the calling process "
         "when the service runs in a child process; srv ratio = cpu us in / server us\n");
-    for (const auto& [threads, us] : unary_server_us_) {
-      std::printf(
-          "unary call (GetSession), %d caller(s): %.1f us of server CPU per call, so a plan "
-          "needs >= %.0f us in process for srv ratio >= 0.70\n",
-          threads, us, us * 0.7 / 0.3);
-    }
+    const auto print_floor = [](const char* what, const std::map<int, double>& by_callers) {
+      for (const auto& [threads, us] : by_callers) {
+        std::printf(
+            "%s, %d caller(s): %.1f us of server CPU per call, so a plan needs >= %.0f us in "
+            "process for srv ratio >= 0.70\n",
+            what, threads, us, us * 0.7 / 0.3);
+      }
+    };
+    print_floor("unary call (GetSession)", unary_server_us_);
+    print_floor("bare unary call (health Check, no service work)", bare_server_us_);
   }
 
  private:
@@ -546,7 +584,7 @@ class RatioReporter : public benchmark::ConsoleReporter {
            grpc_cpu_ns = 0, remote_server_us = 0, remote_client_us = 0;
   };
   std::map<std::string, Entry> entries_;
-  std::map<int, double> unary_server_us_;  // by callers
+  std::map<int, double> unary_server_us_, bare_server_us_;  // by callers
 };
 
 }  // namespace
