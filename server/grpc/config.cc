@@ -54,6 +54,10 @@ ABSL_FLAG(int, max_instruction_bytes, 4096, "maximum instruction length in bytes
 ABSL_FLAG(int, max_formula_bytes, 16384, "maximum formula text length in bytes");
 ABSL_FLAG(int, max_formula_nodes, 2000, "maximum formula size in nodes");
 ABSL_FLAG(int, max_threads, 1024, "maximum gRPC server threads");
+ABSL_FLAG(int, max_polling_threads, 64,
+          "server threads kept waiting for calls between calls (gRPC's MAX_POLLERS); a thread "
+          "that finishes a call while this many wait exits, so below the number of concurrent "
+          "calls the server creates and ends threads all the time");
 ABSL_FLAG(std::string, auth_token_file, "",
           "file with the bearer token; every call but health then needs "
           "'authorization: Bearer <token>'");
@@ -95,6 +99,7 @@ constexpr const char* kFlagNames[] = {
     "max_formula_bytes",
     "max_formula_nodes",
     "max_threads",
+    "max_polling_threads",
     "auth_token_file",
     "tls_cert",
     "tls_key",
@@ -172,12 +177,14 @@ absl::StatusOr<ServerConfig> LoadConfig(int argc, char** argv) {
   c.max_formula_bytes = absl::GetFlag(FLAGS_max_formula_bytes);
   c.max_formula_nodes = absl::GetFlag(FLAGS_max_formula_nodes);
   c.max_threads = absl::GetFlag(FLAGS_max_threads);
+  c.max_polling_threads = absl::GetFlag(FLAGS_max_polling_threads);
   c.shutdown_grace = absl::GetFlag(FLAGS_shutdown_grace);
 
   if (c.llm.retry.max_attempts < 1) return absl::InvalidArgumentError("--llm_max_attempts < 1");
   if (c.max_sessions < 1 || c.max_map_cells < 1 || c.max_total_cells < 1 || c.max_ray_voxels < 1 ||
       c.max_message_bytes < 1024 || c.max_instruction_bytes < 1 || c.max_formula_nodes < 1 ||
-      c.max_threads < 4 || c.max_concurrent_translations < 1 || c.translate_retries < 0) {
+      c.max_threads < 4 || c.max_polling_threads < 1 || c.max_polling_threads > c.max_threads ||
+      c.max_concurrent_translations < 1 || c.translate_retries < 0) {
     return absl::InvalidArgumentError("a limit flag is out of range (see --help)");
   }
   if (c.session_ttl <= absl::ZeroDuration()) {

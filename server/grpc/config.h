@@ -39,6 +39,7 @@ struct ServerConfig {
   int max_formula_bytes = 16384;
   int max_formula_nodes = 2000;
   int max_threads = 1024;
+  int max_polling_threads = 64;
 
   std::string auth_token;  // read from --auth_token_file; empty: no auth
   std::string tls_cert_pem, tls_key_pem;

@@ -1,12 +1,13 @@
 // ltlcg-server as a process: durable sessions across a graceful restart and across kill -9
 // during uploads, a point-cloud fusion across a restart, SIGTERM while calls are in flight, the
-// Prometheus text on /metrics and the structured JSON logs on stderr.
+// Prometheus text on /metrics, the structured JSON logs on stderr, and the thread pool.
 #include <signal.h>
 
 #include <atomic>
 #include <filesystem>
 #include <map>
 #include <mutex>
+#include <set>
 #include <thread>
 
 #include "absl/strings/numbers.h"
@@ -297,6 +298,79 @@ TEST(ServerLifecycle, SigtermCancelsCallsPastTheGracePeriod) {
   EXPECT_NE(log.find("the server is shutting down and its grace period ended"), std::string::npos)
       << log;
   EXPECT_EQ(log.find("cancelled by the client"), std::string::npos) << log;
+}
+
+// The server's thread ids (/proc/PID/task).
+std::set<std::string> ThreadIds(pid_t pid) {
+  std::set<std::string> ids;
+  std::error_code ec;  // a thread may end while the directory is read
+  for (std::filesystem::directory_iterator it(absl::StrCat("/proc/", pid, "/task"), ec), end;
+       !ec && it != end; it.increment(ec)) {
+    ids.insert(it->path().filename().string());
+  }
+  return ids;
+}
+
+// Four callers, each on its own connection, making Plan calls side by side: once the pool has
+// grown to them, more calls run on the same threads. With gRPC's default of at most 2 threads
+// waiting for calls (--max_polling_threads 2), a thread that finished a call mostly ended and
+// another started: about 200 over these 1,000 plans, of which this test's sampling saw 116-152
+// (a thread started and ended between two samples leaves no trace).
+TEST(ServerThreads, ConcurrentCallsReuseThePoolsThreads) {
+  TempDir dir;
+  Server server(dir, {.with_llm = false});
+  ASSERT_TRUE(server.ok());
+  const std::string id = NewRoomSession(server.stub(), Strip(100));
+  const auto burst = [&](int calls_each) {
+    std::vector<std::thread> callers;
+    std::atomic<int> failed{0};
+    for (int t = 0; t < 4; ++t) {
+      callers.emplace_back([&] {
+        grpc::ChannelArguments own_connection;
+        own_connection.SetInt(GRPC_ARG_USE_LOCAL_SUBCHANNEL_POOL, 1);
+        auto stub = pb::PlannerService::NewStub(grpc::CreateCustomChannel(
+            server.target(), grpc::InsecureChannelCredentials(), own_connection));
+        pb::PlanRequest p;
+        p.set_session_id(id);
+        p.set_formula("F goal");
+        p.mutable_start()->mutable_cell()->set_col(0);
+        p.mutable_start()->mutable_cell()->set_row(1);
+        for (int i = 0; i < calls_each; ++i) {
+          pb::PlanResponse pr;
+          if (!stub->Plan(Ctx().get(), p, &pr).ok()) ++failed;
+        }
+      });
+    }
+    for (auto& c : callers) c.join();
+    EXPECT_EQ(failed.load(), 0);
+  };
+  const pid_t pid = server.process().pid();
+  burst(25);  // the pool grows to the callers
+  const std::set<std::string> before = ThreadIds(pid);
+  std::set<std::string> seen;
+  std::atomic<bool> done{false};
+  std::thread sampler([&] {
+    while (!done) {
+      seen.merge(ThreadIds(pid));
+      std::this_thread::sleep_for(1ms);
+    }
+  });
+  burst(250);
+  done = true;
+  sampler.join();
+  int started = 0;
+  for (const std::string& tid : seen) started += !before.count(tid);
+  // A few for gRPC's own timer and executor threads, which start on demand.
+  EXPECT_LE(started, 4) << "server threads seen starting during 1,000 plans by 4 callers";
+}
+
+TEST(ServerThreads, APollingPoolOutsideOneToMaxThreadsIsRefused) {
+  for (const char* bad : {"0", "2000"}) {  // --max_threads is 1024
+    ToolRun r = RunTool(
+        {Bin("ltlcg-server"), "--listen", "127.0.0.1:0", "--max_polling_threads", bad}, 20s);
+    EXPECT_EQ(r.status.exit_code, 2) << bad << ": " << r.err;
+    EXPECT_NE(r.err.find("out of range"), std::string::npos) << r.err;
+  }
 }
 
 TEST(ServerMetrics, PrometheusTextHasTheServiceMetrics) {
