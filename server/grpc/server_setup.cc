@@ -39,7 +39,7 @@ absl::StatusOr<StartedServer> StartServer(const ServerConfig& config,
   // that finishes a call beyond that, spawning a new one when the waiting ones are taken. With
   // 4 Plan callers that was 1,100 to 1,300 thread starts a second. A pool kept alive across
   // calls cut Plan's p99 by 12-63 % in `ltlcg loadtest --mix plan:1` at 4, 16 and 64 clients,
-  // and at 64 clients gave 18-23 % more plans a second for 20 % less server CPU per plan
+  // and at 64 clients gave 21-23 % more plans a second for 20 % less server CPU per plan
   // (three interleaved runs; BENCHMARKS.md, session 22).
   builder.SetSyncServerOption(grpc::ServerBuilder::SyncServerOption::MAX_POLLERS,
                               config.max_polling_threads);

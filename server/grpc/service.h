@@ -4,11 +4,10 @@
 // RPC recompiles one file.
 //
 // Threading: the server uses the synchronous API with a thread pool bounded by --max_threads
-// (a ResourceQuota), of which up to --max_polling_threads stay alive between calls. A translation
-// blocks its own thread while it waits on the LLM, so a hundred of them leave the remaining threads
-// to Plan calls; translations beyond
-// --max_concurrent_translations are refused (RESOURCE_EXHAUSTED) so they can never take every
-// thread.
+// (a ResourceQuota), of which up to --max_polling_threads stay alive between calls. A
+// translation blocks its own thread while it waits on the LLM, so a hundred of them leave the
+// remaining threads to Plan calls; translations beyond --max_concurrent_translations are
+// refused (RESOURCE_EXHAUSTED) so they can never take every thread.
 #pragma once
 
 #include <atomic>
