@@ -47,6 +47,7 @@
 #include <vector>
 
 #include "client/ltlcg/loadtest.h"
+#include "client/rpc/channel.h"
 #include "core/ltl/printer.h"
 #include "core/map/map_json.h"
 #include "core/plan/benchmark_suite.h"
@@ -332,13 +333,18 @@ void BM_PlanInProcess(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 
-// A stub on a connection of its own: one per calling thread, like separate robots.
-std::unique_ptr<pb::PlannerService::Stub> OwnConnectionStub(const std::string& target) {
-  grpc::ChannelArguments args;
-  args.SetInt(GRPC_ARG_USE_LOCAL_SUBCHANNEL_POOL, 1);
-  args.SetMaxReceiveMessageSize(64 << 20);
-  return pb::PlannerService::NewStub(
-      grpc::CreateCustomChannel(target, grpc::InsecureChannelCredentials(), args));
+// A channel on a connection of its own (the client's private_connection): one per calling
+// thread, like separate robots.
+std::shared_ptr<grpc::Channel> OwnConnection(const std::string& target) {
+  ltlcg::client::ChannelOptions options;
+  options.target = target;
+  options.private_connection = true;
+  auto client = ltlcg::client::RpcClient::Create(options);
+  if (!client.ok()) {
+    std::fprintf(stderr, "bench_grpc: %s\n", std::string(client.status().message()).c_str());
+    std::abort();
+  }
+  return client->channel();
 }
 
 // Thread 0's share of the child's CPU per call since `before` (Google Benchmark sums a
@@ -376,7 +382,7 @@ void RunUnaryCalls(benchmark::State& state, const std::function<grpc::Status(std
 // Plan over gRPC to the service at `target`, where `w` is session `session_id`.
 void RunPlanGrpc(benchmark::State& state, const Workload& w, const std::string& target,
                  const std::string& session_id, const std::function<void()>& at_start = {}) {
-  auto stub = OwnConnectionStub(target);
+  auto stub = pb::PlannerService::NewStub(OwnConnection(target));
   pb::PlanRequest req;
   req.set_session_id(session_id);
   req.mutable_start()->mutable_cell()->set_col(w.start.col);
@@ -427,7 +433,7 @@ void BM_UnaryCallGrpcRemote(benchmark::State& state) {
     state.SkipWithError("no child server");
     return;
   }
-  auto stub = OwnConnectionStub(remote->target());
+  auto stub = pb::PlannerService::NewStub(OwnConnection(remote->target()));
   pb::GetSessionRequest req;
   req.set_session_id(workloads[0].remote_session_id);
   std::int64_t before = 0;
@@ -451,10 +457,7 @@ void BM_BareCallGrpcRemote(benchmark::State& state) {
     state.SkipWithError("no child server");
     return;
   }
-  grpc::ChannelArguments args;
-  args.SetInt(GRPC_ARG_USE_LOCAL_SUBCHANNEL_POOL, 1);
-  auto stub = grpc::health::v1::Health::NewStub(
-      grpc::CreateCustomChannel(remote->target(), grpc::InsecureChannelCredentials(), args));
+  auto stub = grpc::health::v1::Health::NewStub(OwnConnection(remote->target()));
   grpc::health::v1::HealthCheckRequest req;
   std::int64_t before = 0;
   RunUnaryCalls(

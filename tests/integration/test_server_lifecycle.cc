@@ -12,6 +12,7 @@
 
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_split.h"
+#include "client/rpc/channel.h"
 #include "nlohmann/json.hpp"
 #include "tests/integration/support/server_fixture.h"
 
@@ -314,7 +315,7 @@ std::set<std::string> ThreadIds(pid_t pid) {
 // Four callers, each on its own connection, making Plan calls side by side: once the pool has
 // grown to them, more calls run on the same threads. With gRPC's default of at most 2 threads
 // waiting for calls (--max_polling_threads 2), a thread that finished a call mostly ended and
-// another started: about 200 over these 1,000 plans, of which this test's sampling saw 116-152
+// another started: about 200 over these 1,000 plans, of which this test's sampling saw 97-152
 // (a thread started and ended between two samples leaves no trace).
 TEST(ServerThreads, ConcurrentCallsReuseThePoolsThreads) {
   TempDir dir;
@@ -326,10 +327,10 @@ TEST(ServerThreads, ConcurrentCallsReuseThePoolsThreads) {
     std::atomic<int> failed{0};
     for (int t = 0; t < 4; ++t) {
       callers.emplace_back([&] {
-        grpc::ChannelArguments own_connection;
-        own_connection.SetInt(GRPC_ARG_USE_LOCAL_SUBCHANNEL_POOL, 1);
-        auto stub = pb::PlannerService::NewStub(grpc::CreateCustomChannel(
-            server.target(), grpc::InsecureChannelCredentials(), own_connection));
+        auto client =
+            client::RpcClient::Create({.target = server.target(), .private_connection = true});
+        ASSERT_TRUE(client.ok()) << client.status();
+        auto stub = pb::PlannerService::NewStub(client->channel());
         pb::PlanRequest p;
         p.set_session_id(id);
         p.set_formula("F goal");
