@@ -315,8 +315,8 @@ std::set<std::string> ThreadIds(pid_t pid) {
 // Four callers, each on its own connection, making Plan calls side by side: once the pool has
 // grown to them, more calls run on the same threads. With gRPC's default of at most 2 threads
 // waiting for calls (--max_polling_threads 2), a thread that finished a call mostly ended and
-// another started: about 200 over these 1,000 plans, of which this test's sampling saw 97-152
-// (a thread started and ended between two samples leaves no trace).
+// another started: about 200 over these 1,000 plans, of which this test's sampling saw 120-151
+// end (a thread started and ended between two samples leaves no trace).
 TEST(ServerThreads, ConcurrentCallsReuseThePoolsThreads) {
   TempDir dir;
   Server server(dir, {.with_llm = false});
@@ -347,8 +347,7 @@ TEST(ServerThreads, ConcurrentCallsReuseThePoolsThreads) {
   };
   const pid_t pid = server.process().pid();
   burst(25);  // the pool grows to the callers
-  const std::set<std::string> before = ThreadIds(pid);
-  std::set<std::string> seen;
+  std::set<std::string> seen = ThreadIds(pid);
   std::atomic<bool> done{false};
   std::thread sampler([&] {
     while (!done) {
@@ -359,10 +358,12 @@ TEST(ServerThreads, ConcurrentCallsReuseThePoolsThreads) {
   burst(250);
   done = true;
   sampler.join();
-  int started = 0;
-  for (const std::string& tid : seen) started += !before.count(tid);
-  // A few for gRPC's own timer and executor threads, which start on demand.
-  EXPECT_LE(started, 4) << "server threads seen starting during 1,000 plans by 4 callers";
+  // A thread the pool keeps never ends. (It may still grow: on a loaded machine a thread that
+  // has answered can be descheduled before it waits again, and the next call then starts a 5th.)
+  const std::set<std::string> after = ThreadIds(pid);
+  int ended = 0;
+  for (const std::string& tid : seen) ended += !after.count(tid);
+  EXPECT_EQ(ended, 0) << "server threads seen ending during 1,000 plans by 4 callers";
 }
 
 TEST(ServerThreads, APollingPoolOutsideOneToMaxThreadsIsRefused) {
