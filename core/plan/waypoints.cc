@@ -22,31 +22,11 @@ std::vector<map::Cell> CollinearVertices(const std::vector<map::Cell>& cells) {
 }
 
 std::vector<map::Cell> SupercoverLine(map::Cell a, map::Cell b) {
-  const std::int64_t nx = std::abs(b.col - a.col), ny = std::abs(b.row - a.row);
-  const int sx = b.col > a.col ? 1 : -1, sy = b.row > a.row ? 1 : -1;
-  std::vector<map::Cell> out{a};
-  map::Cell c = a;
-  std::int64_t ix = 0, iy = 0;
-  while (ix < nx || iy < ny) {
-    // Which cell boundary the segment crosses next: x at t = (ix + 0.5) / nx, y at
-    // (iy + 0.5) / ny; compared exactly in integers.
-    const std::int64_t decision = (1 + 2 * ix) * ny - (1 + 2 * iy) * nx;
-    if (decision == 0) {  // exactly through a corner: both side cells are touched
-      out.push_back({c.col + sx, c.row});
-      out.push_back({c.col, c.row + sy});
-      c.col += sx;
-      c.row += sy;
-      ++ix;
-      ++iy;
-    } else if (decision < 0) {
-      c.col += sx;
-      ++ix;
-    } else {
-      c.row += sy;
-      ++iy;
-    }
+  std::vector<map::Cell> out;
+  ForEachSupercoverCell(a, b, [&](map::Cell c) {
     out.push_back(c);
-  }
+    return true;
+  });
   return out;
 }
 
@@ -59,13 +39,17 @@ std::vector<map::Cell> ShortcutVertices(const ProductProblem& problem,
   const LetterClasses& classes = *problem.classes;
   auto segment_ok = [&](std::size_t i, std::size_t j) {
     StateId q = states[i];
-    const std::vector<map::Cell> line = SupercoverLine(cells[i], cells[j]);
-    for (std::size_t t = 1; t < line.size(); ++t) {
-      if (!graph.Safe(line[t])) return false;
-      q = classes.Next(q, problem.ClassAt(graph.Pad(line[t])));
-      if (classes.IsSink(q)) return false;
-    }
-    return q == states[j];
+    bool first = true;  // the segment's start cell was read when the path entered it
+    const bool legal = ForEachSupercoverCell(cells[i], cells[j], [&](map::Cell c) {
+      if (first) {
+        first = false;
+        return true;
+      }
+      if (!graph.Safe(c)) return false;
+      q = classes.Next(q, problem.ClassAt(graph.Pad(c)));
+      return !classes.IsSink(q);
+    });
+    return legal && q == states[j];
   };
   std::vector<map::Cell> out{cells.front()};
   std::size_t i = 0;

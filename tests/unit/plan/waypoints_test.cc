@@ -39,6 +39,23 @@ TEST(Waypoints, SupercoverCoversTheSegment) {
   }
 }
 
+// The visitor stops at the first cell it refuses and reports it; up to there it sees the
+// supercover's cells in order (shortcutting relies on both).
+TEST(Waypoints, SupercoverVisitorStopsAtTheFirstRefusedCell) {
+  const map::Cell a{0, 0}, b{7, 3};
+  const std::vector<map::Cell> line = SupercoverLine(a, b);
+  for (std::size_t refuse = 0; refuse < line.size(); ++refuse) {
+    std::vector<map::Cell> seen;
+    const bool all = ForEachSupercoverCell(a, b, [&](map::Cell c) {
+      seen.push_back(c);
+      return seen.size() <= refuse;
+    });
+    EXPECT_FALSE(all);
+    EXPECT_EQ(seen, std::vector<map::Cell>(line.begin(), line.begin() + refuse + 1));
+  }
+  EXPECT_TRUE(ForEachSupercoverCell(a, b, [](map::Cell) { return true; }));
+}
+
 TEST(Waypoints, CentresUseOriginAndResolution) {
   const auto w = CellCentres({{0, 0}, {2, 1}}, 0.5, 10, -1);
   ASSERT_EQ(w.size(), 2u);
