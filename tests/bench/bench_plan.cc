@@ -1,9 +1,10 @@
 // Google Benchmark suite of the planner (issue 3 section 4): the ../shared/bench maps with
-// their formulas and starts, and generated maps, each as product A* (PrepareMap + PlanTask),
-// product Dijkstra, and the plain Dijkstra flood yardstick on the same map. Counters: expanded
-// nodes and automaton states. `ltlcg bench plan` prints the same cases as one report.
-// BM_RegionPotentials{Sweep,Dijkstra}/R: the heuristic's eq. 5 table (region_potentials.h) for
-// a sequence of 8 objects over R regions, by both algorithms side by side.
+// their formulas and starts, and generated maps, each as product A* (PrepareMap + PlanTask,
+// and PlanTask alone on a prepared map), product Dijkstra, and the plain Dijkstra flood yardstick
+// on the same map. Counters: expanded nodes and automaton states. `ltlcg bench plan` prints the
+// same cases as one report. BM_RegionPotentials{Sweep,Dijkstra}/R: the heuristic's eq. 5 table
+// (region_potentials.h) for a sequence of 8 objects over R regions, by both algorithms side by
+// side.
 #include <benchmark/benchmark.h>
 
 #include <memory>
@@ -34,15 +35,21 @@ const std::vector<BenchCase>& Cases() {
   return cases;
 }
 
-void BM_ProductAStar(benchmark::State& state) {
+// Product A* on case state.range(0). With `prepare_map_each_time`, every iteration prepares
+// the map too (labels, margins, components), as a one-off `ltlcg plan` does; without, the map
+// is prepared once and only PlanTask is timed, as the service plans on a session's map: the
+// planner's own work (automaton, heuristic, search, waypoints), which `ltlcg bench plan`
+// compares with the chained 2D searches.
+void RunProductAStar(benchmark::State& state, bool prepare_map_each_time) {
   const BenchCase& c = Cases()[state.range(0)];
   state.SetLabel(c.name);
+  ltlcg::plan::PlanRequest req;
+  req.formula = c.formula;
+  req.start = c.start;
+  auto prepared = ltlcg::plan::PrepareMap(c.grid, 0.0);
   std::int64_t expanded = 0;
   for (auto _ : state) {
-    auto prepared = ltlcg::plan::PrepareMap(c.grid, 0.0);
-    ltlcg::plan::PlanRequest req;
-    req.formula = c.formula;
-    req.start = c.start;
+    if (prepare_map_each_time) prepared = ltlcg::plan::PrepareMap(c.grid, 0.0);
     auto r = ltlcg::plan::PlanTask(**prepared, req);
     if (!r.ok()) state.SkipWithError(std::string(r.status().message()).c_str());
     expanded = r->expanded;
@@ -50,6 +57,8 @@ void BM_ProductAStar(benchmark::State& state) {
   }
   state.counters["expanded"] = static_cast<double>(expanded);
 }
+void BM_ProductAStar(benchmark::State& state) { RunProductAStar(state, true); }
+void BM_PlanOnPreparedMap(benchmark::State& state) { RunProductAStar(state, false); }
 
 void BM_ProductDijkstra(benchmark::State& state) {
   const BenchCase& c = Cases()[state.range(0)];
@@ -142,6 +151,7 @@ void AllCases(benchmark::internal::Benchmark* b) {
 }
 
 BENCHMARK(BM_ProductAStar)->Apply(AllCases);
+BENCHMARK(BM_PlanOnPreparedMap)->Apply(AllCases);
 BENCHMARK(BM_ProductDijkstra)->Apply(AllCases);
 BENCHMARK(BM_DijkstraFlood)->Apply(AllCases);
 
