@@ -38,8 +38,8 @@ const std::vector<BenchCase>& Cases() {
 // Product A* on case state.range(0). With `prepare_map_each_time`, every iteration prepares
 // the map too (labels, margins, components), as a one-off `ltlcg plan` does; without, the map
 // is prepared once and only PlanTask is timed, as the service plans on a session's map: the
-// planner's own work (automaton, heuristic, search, waypoints), which `ltlcg bench plan`
-// compares with the chained 2D searches.
+// planner's own work (automaton, heuristic, search and waypoints; `ltlcg bench plan` compares
+// all but the waypoints with the chained 2D searches).
 void RunProductAStar(benchmark::State& state, bool prepare_map_each_time) {
   const BenchCase& c = Cases()[state.range(0)];
   state.SetLabel(c.name);
