@@ -37,7 +37,7 @@ std::unique_ptr<CostToGoField> CostToGoField::SteeredAt(PaddedIndex target) cons
     ++copy->pages_allocated_;
   }
   copy->seeds_ = seeds_;
-  open_.ForEach([&](double /*key*/, QueueItem item) {
+  open_.ForEach([&](std::uint64_t /*key*/, QueueItem item) {
     // Entries of closed cells (Resume would skip them) are left behind. A seed's page may not
     // exist yet: the constructor queues seeds without touching their cells.
     if (item & kSeedTag) {
@@ -67,7 +67,7 @@ void CostToGoField::Resume(PaddedIndex query, std::int64_t budget, double need) 
   const std::int64_t stop_at = budget < 0 ? -1 : expanded_ + budget;
   while (!open_.empty() && expanded_ != stop_at) {
     // F(query) can no longer improve, or its bound is as high as asked.
-    if (open_.TopKey() >= SearchKey(std::min(F(query), need) + query_h)) return;
+    if (open_.TopKey() >= FixedSearchKey(std::min(F(query), need) + query_h)) return;
     const QueueItem item = open_.Top();
     open_.Pop();
     Seed* const seed = item & kSeedTag ? &seeds_[item & ~kSeedTag] : nullptr;
@@ -79,7 +79,7 @@ void CostToGoField::Resume(PaddedIndex query, std::int64_t budget, double need) 
     if (seed && refiner_ && page.closed[off] == kOpen) {
       // Worth refining only up to where the seed would be behind the next entry or past what
       // this question needs (plus a step, so a seed is not asked again for every expansion).
-      const double next = open_.empty() ? kInf : open_.TopKey();
+      const double next = open_.empty() ? kInf : FixedKeyValue(open_.TopKey());
       const double enough = std::min(next, std::min(F(query), need) + query_h);
       const double seed_need = enough - TargetDistance(cell) + kRefineStep;
       const Refined refined = refiner_(cell, seed_need);  // may resume other states' fields

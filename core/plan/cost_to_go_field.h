@@ -90,7 +90,7 @@ class CostToGoField {
   double Exact(PaddedIndex p) {
     if (!graph_->Safe(p)) return std::numeric_limits<double>::infinity();
     double& f = F(p);
-    if (!open_.empty() && open_.TopKey() < SearchKey(f + TargetDistance(p))) Resume(p, -1);
+    if (!open_.empty() && open_.TopKey() < FixedSearchKey(f + TargetDistance(p))) Resume(p, -1);
     return f;
   }
 
@@ -122,7 +122,7 @@ class CostToGoField {
     if (!graph_->Safe(p)) return std::numeric_limits<double>::infinity();
     const double h = TargetDistance(p);
     const double f = StoredF(p);
-    if (open_.empty() || open_.TopKey() >= SearchKey(std::min(f, need) + h)) {
+    if (open_.empty() || open_.TopKey() >= FixedSearchKey(std::min(f, need) + h)) {
       return FrontierBound(p, h);
     }
     Resume(p, -1, need);
@@ -141,7 +141,7 @@ class CostToGoField {
   // TargetDistance(p). Reads without touching memory: a cell this search never reached has no
   // page, and asking whether it is settled must not give it one.
   bool Settled(PaddedIndex p, double target_distance) const {
-    return open_.empty() || open_.TopKey() >= SearchKey(StoredF(p) + target_distance);
+    return open_.empty() || open_.TopKey() >= FixedSearchKey(StoredF(p) + target_distance);
   }
   bool Settled(PaddedIndex p) const { return Settled(p, TargetDistance(p)); }
   // Octile (4-connected: Manhattan) distance from p to the target cell. Inline: every queued
@@ -203,10 +203,10 @@ class CostToGoField {
   // stepped to from the expanded cell's coordinates. Forced inline: left to -O2, the call
   // from Resume's move loop stopped inlining the heap's Push, and search time rose 15 to 30 %.
   [[gnu::always_inline]] void PushCell(PaddedIndex p, double f, double target_distance) {
-    open_.Push(SearchKey(f + target_distance), p);
+    open_.Push(FixedSearchKey(f + target_distance), p);
   }
   void PushSeed(std::uint32_t i) {
-    open_.Push(SearchKey(seeds_[i].value + TargetDistance(seeds_[i].cell)), kSeedTag | i);
+    open_.Push(FixedSearchKey(seeds_[i].value + TargetDistance(seeds_[i].cell)), kSeedTag | i);
   }
   // Expands until F(p) is settled, its frontier bound reaches `need`, or `budget` cells were
   // expanded (budget < 0: no limit).
@@ -219,7 +219,7 @@ class CostToGoField {
   double FrontierBound(PaddedIndex p, double target_distance) const {
     const double f = StoredF(p);
     if (open_.empty()) return f;
-    return std::max(0.0, std::min(f, open_.TopKey() - target_distance));
+    return std::max(0.0, std::min(f, FixedKeyValue(open_.TopKey()) - target_distance));
   }
 
   const GridGraph* graph_;

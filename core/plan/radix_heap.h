@@ -1,8 +1,8 @@
-// A monotone priority queue over non-negative double keys (Ahuja, Mehlhorn, Orlin and Tarjan's
-// radix heap, on the keys' IEEE-754 bit patterns, which order non-negative doubles like the
-// doubles themselves): the queue of the reverse searches (cost_to_go_field.h), whose keys
-// never drop below the last one taken out, as in every Dijkstra or A* with a consistent
-// heuristic.
+// A monotone priority queue over unsigned 64-bit keys (Ahuja, Mehlhorn, Orlin and Tarjan's
+// radix heap): the queue of the reverse searches (cost_to_go_field.h), whose keys, f rounded to
+// fixed point (search_key.h's FixedSearchKey), never drop below the last one taken out, as in
+// every Dijkstra or A* with a consistent heuristic. (A non-negative double's IEEE-754 bit
+// pattern would serve as a key too, as it orders like the double; sessions 11 to 22 used it.)
 //
 // An entry lives in the bucket of the highest bit in which its key differs from the last key
 // taken out (bucket 0: equal to it). Taking out the minimum first empties the lowest non-empty
@@ -13,8 +13,8 @@
 // moving anything: a caller may look at it and still push a key between the last one taken
 // out and it (the reverse search's re-queued seeds do).
 //
-// Keys below the last one taken out (a consistent heuristic's rounding, one unit in the last
-// place) are raised to it, so the order is exact up to such rounding. Equal keys come out first
+// Keys below the last one taken out (a consistent heuristic's rounding, a quantum below it)
+// are raised to it, so the order is exact up to such rounding. Equal keys come out first
 // in, first out: entries with one key always share a bucket and move in order. For the reverse
 // searches, whose keys are rounded so that a plateau of optimal paths has one key
 // (search_key.h), this expands a plateau breadth-first: the cells settled form a band rather
@@ -40,19 +40,17 @@ class RadixHeap {
   bool empty() const { return size_ == 0; }
   std::size_t size() const { return size_; }
 
-  void Push(double key, const Item& item) {
-    assert(key >= 0);
-    std::uint64_t bits = std::bit_cast<std::uint64_t>(key);
-    if (bits < last_) bits = last_;
-    Place({bits, item});
+  void Push(std::uint64_t key, const Item& item) {
+    if (key < last_) key = last_;
+    Place({key, item});
     ++size_;
   }
 
   // The smallest key; the queue must not be empty.
-  double TopKey() const {
+  std::uint64_t TopKey() const {
     assert(size_ > 0);
-    if (head_ < buckets_[0].size()) return std::bit_cast<double>(last_);
-    return std::bit_cast<double>(smallest_[LowestNonEmpty()]);
+    if (head_ < buckets_[0].size()) return last_;
+    return smallest_[LowestNonEmpty()];
   }
   // An entry with the smallest key; the queue must not be empty.
   const Item& Top() {
@@ -72,10 +70,10 @@ class RadixHeap {
   template <typename F>
   void ForEach(F&& f) const {
     for (std::size_t i = head_; i < buckets_[0].size(); ++i) {
-      f(std::bit_cast<double>(buckets_[0][i].bits), buckets_[0][i].item);
+      f(buckets_[0][i].bits, buckets_[0][i].item);
     }
     for (std::size_t b = 1; b < buckets_.size(); ++b) {
-      for (const Entry& e : buckets_[b]) f(std::bit_cast<double>(e.bits), e.item);
+      for (const Entry& e : buckets_[b]) f(e.bits, e.item);
     }
   }
 

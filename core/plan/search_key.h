@@ -1,5 +1,6 @@
 // The order key of the planner's A* searches (product_search.h, cost_to_go_field.h,
-// grid_search.h): f = g + h rounded down to a multiple of 2^-30 cell units.
+// grid_search.h): f = g + h rounded down to a multiple of 2^-30 cell units; the reverse
+// searches hold it as a fixed-point integer (FixedSearchKey).
 //
 // Why round: on an 8-connected grid every cell of the parallelogram of optimal paths between
 // two cells has the same exact f, but the computed values differ in their last bits (g and h
@@ -25,6 +26,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 
 namespace ltlcg::plan {
 
@@ -33,6 +35,25 @@ inline double SearchKey(double f) {
   if (!(f < 0x1p22)) return f;  // also +inf
   // f >= 0: truncation is floor, and both conversions are exact below 2^52.
   return static_cast<double>(static_cast<std::int64_t>(f * kScale)) / kScale;
+}
+
+// The same key as a fixed-point integer, SearchKey(f) * 2^30, for the reverse searches' radix
+// heap (radix_heap.h): it orders keys like SearchKey and converts back exactly, but spares the
+// searches' inner loop the conversion back to double (a plan 2-8 % faster, BENCHMARKS.md,
+// session 23). Exact for 0 <= f < 2^33: below 2^22 both round f * 2^30 down to an integer, and
+// from 2^22 on f * 2^30 is one already, so SearchKey's unrounded f is kept too. Below 0 (a
+// question's need can be) the key is 0, the smallest; +inf, NaN and from 2^33 on (no grid
+// path is that long: the map cell limit is 2^31) it is kInfiniteFixedKey.
+inline constexpr std::uint64_t kInfiniteFixedKey = ~std::uint64_t{0};
+
+inline std::uint64_t FixedSearchKey(double f) {
+  if (!(f < 0x1p33)) return kInfiniteFixedKey;
+  return f > 0 ? static_cast<std::uint64_t>(f * 0x1p30) : 0;
+}
+
+inline double FixedKeyValue(std::uint64_t key) {
+  if (key == kInfiniteFixedKey) return std::numeric_limits<double>::infinity();
+  return static_cast<double>(key) * 0x1p-30;
 }
 
 }  // namespace ltlcg::plan

@@ -1,7 +1,8 @@
 // The radix heap of radix_heap.h against a sorted reference: the same keys come out in the
 // same order under monotone random pushes and pops, TopKey reads the next key without moving
 // the heap on, keys below the last one taken out are raised to it, equal keys come out first
-// in, first out, and ForEach sees every queued entry once.
+// in, first out, and ForEach sees every queued entry once. Keys are the reverse searches'
+// fixed-point search keys (search_key.h).
 #include "core/plan/radix_heap.h"
 
 #include <algorithm>
@@ -10,16 +11,19 @@
 #include <random>
 #include <vector>
 
+#include "core/plan/search_key.h"
 #include "gtest/gtest.h"
 
 namespace ltlcg::plan {
 namespace {
 
+std::uint64_t K(double f) { return FixedSearchKey(f); }
+
 TEST(RadixHeapTest, PopsInKeyOrderUnderMonotonePushes) {
   std::mt19937 rng(7);
   for (int round = 0; round < 200; ++round) {
     RadixHeap<int> heap;
-    std::multimap<double, int> reference;
+    std::multimap<std::uint64_t, int> reference;
     double last = 0;
     int next_id = 0;
     // Keys on a grid of orthogonal and diagonal steps, as the searches make them, so ties and
@@ -29,12 +33,12 @@ TEST(RadixHeapTest, PopsInKeyOrderUnderMonotonePushes) {
     for (int op = 0; op < 2000; ++op) {
       if (reference.empty() || action(rng) != 0) {
         const double key = last + steps(rng) + std::sqrt(2.0) * steps(rng);
-        heap.Push(key, next_id);
-        reference.emplace(key, next_id);
+        heap.Push(K(key), next_id);
+        reference.emplace(K(key), next_id);
         ++next_id;
       } else {
         ASSERT_FALSE(heap.empty());
-        const double smallest = reference.begin()->first;
+        const std::uint64_t smallest = reference.begin()->first;
         ASSERT_EQ(heap.TopKey(), smallest);
         const int id = heap.Top();
         // The first pushed of the entries with the smallest key (a multimap keeps equal keys
@@ -43,7 +47,7 @@ TEST(RadixHeapTest, PopsInKeyOrderUnderMonotonePushes) {
         ASSERT_EQ(id, first->second) << "not the first pushed entry with the smallest key";
         reference.erase(first);
         heap.Pop();
-        last = smallest;
+        last = FixedKeyValue(smallest);
       }
       ASSERT_EQ(heap.size(), reference.size());
     }
@@ -52,16 +56,16 @@ TEST(RadixHeapTest, PopsInKeyOrderUnderMonotonePushes) {
 
 TEST(RadixHeapTest, RaisesKeysBelowTheLastTakenOut) {
   RadixHeap<int> heap;
-  heap.Push(5.0, 1);
-  heap.Push(9.0, 2);
-  EXPECT_EQ(heap.TopKey(), 5.0);
+  heap.Push(K(5.0), 1);
+  heap.Push(K(9.0), 2);
+  EXPECT_EQ(heap.TopKey(), K(5.0));
   heap.Pop();
-  // One unit in the last place below 5, as a consistent heuristic's rounding can give.
-  heap.Push(std::nextafter(5.0, 0.0), 3);
-  EXPECT_EQ(heap.TopKey(), 5.0);
+  // A quantum below 5, as a consistent heuristic's rounding can give.
+  heap.Push(K(5.0) - 1, 3);
+  EXPECT_EQ(heap.TopKey(), K(5.0));
   EXPECT_EQ(heap.Top(), 3);
   heap.Pop();
-  EXPECT_EQ(heap.TopKey(), 9.0);
+  EXPECT_EQ(heap.TopKey(), K(9.0));
   EXPECT_EQ(heap.Top(), 2);
   heap.Pop();
   EXPECT_TRUE(heap.empty());
@@ -71,19 +75,19 @@ TEST(RadixHeapTest, RaisesKeysBelowTheLastTakenOut) {
 // back with a key between the two; it must come out before the next.
 TEST(RadixHeapTest, AKeyBetweenTheLastTakenOutAndTheNextKeepsItsPlace) {
   RadixHeap<int> heap;
-  heap.Push(10.0, 1);
-  heap.Push(10.75, 2);
-  heap.Push(40.0, 3);
+  heap.Push(K(10.0), 1);
+  heap.Push(K(10.75), 2);
+  heap.Push(K(40.0), 3);
   EXPECT_EQ(heap.Top(), 1);
   heap.Pop();
-  EXPECT_EQ(heap.TopKey(), 10.75);
-  heap.Push(10.5, 4);
-  EXPECT_EQ(heap.TopKey(), 10.5);
+  EXPECT_EQ(heap.TopKey(), K(10.75));
+  heap.Push(K(10.5), 4);
+  EXPECT_EQ(heap.TopKey(), K(10.5));
   EXPECT_EQ(heap.Top(), 4);
   heap.Pop();
-  EXPECT_EQ(heap.TopKey(), 10.75);
+  EXPECT_EQ(heap.TopKey(), K(10.75));
   heap.Pop();
-  EXPECT_EQ(heap.TopKey(), 40.0);
+  EXPECT_EQ(heap.TopKey(), K(40.0));
   heap.Pop();
   EXPECT_TRUE(heap.empty());
 }
@@ -91,20 +95,20 @@ TEST(RadixHeapTest, AKeyBetweenTheLastTakenOutAndTheNextKeepsItsPlace) {
 TEST(RadixHeapTest, EqualKeysComeOutFirstInFirstOut) {
   RadixHeap<int> heap;
   // Pushed before and after the heap moved on, and into a bucket above 0 and into bucket 0.
-  heap.Push(3.0, 0);
-  heap.Push(1.0, 1);
-  heap.Push(3.0, 2);
+  heap.Push(K(3.0), 0);
+  heap.Push(K(1.0), 1);
+  heap.Push(K(3.0), 2);
   EXPECT_EQ(heap.Top(), 1);
   heap.Pop();
-  heap.Push(3.0, 3);
+  heap.Push(K(3.0), 3);
   std::vector<int> order;
   for (int i = 0; i < 2; ++i) {
     order.push_back(heap.Top());
     heap.Pop();
   }
-  heap.Push(3.0, 4);  // now in bucket 0, behind the one left there
+  heap.Push(K(3.0), 4);  // now in bucket 0, behind the one left there
   while (!heap.empty()) {
-    EXPECT_EQ(heap.TopKey(), 3.0);
+    EXPECT_EQ(heap.TopKey(), K(3.0));
     order.push_back(heap.Top());
     heap.Pop();
   }
@@ -113,12 +117,12 @@ TEST(RadixHeapTest, EqualKeysComeOutFirstInFirstOut) {
 
 TEST(RadixHeapTest, ForEachSkipsEntriesAlreadyTakenOut) {
   RadixHeap<int> heap;
-  for (int i = 0; i < 5; ++i) heap.Push(2.0, i);
-  heap.Push(7.0, 5);
+  for (int i = 0; i < 5; ++i) heap.Push(K(2.0), i);
+  heap.Push(K(7.0), 5);
   heap.Pop();
   heap.Pop();
   std::vector<int> seen;
-  heap.ForEach([&](double, int id) { seen.push_back(id); });
+  heap.ForEach([&](std::uint64_t, int id) { seen.push_back(id); });
   std::sort(seen.begin(), seen.end());
   EXPECT_EQ(seen, (std::vector<int>{2, 3, 4, 5}));
 }
@@ -126,12 +130,12 @@ TEST(RadixHeapTest, ForEachSkipsEntriesAlreadyTakenOut) {
 TEST(RadixHeapTest, ForEachSeesEveryQueuedEntry) {
   RadixHeap<int> heap;
   std::vector<double> keys = {0.0, 1.0, 1.5, 1e6, 3.25, 0.5};
-  for (int i = 0; i < static_cast<int>(keys.size()); ++i) heap.Push(keys[i], i);
+  for (int i = 0; i < static_cast<int>(keys.size()); ++i) heap.Push(K(keys[i]), i);
   heap.Pop();  // key 0
   heap.Pop();  // key 0.5, after a refill spread the rest over other buckets
   std::vector<int> seen;
-  heap.ForEach([&](double key, int id) {
-    EXPECT_EQ(key, keys[id]);
+  heap.ForEach([&](std::uint64_t key, int id) {
+    EXPECT_EQ(key, K(keys[id]));
     seen.push_back(id);
   });
   std::sort(seen.begin(), seen.end());
