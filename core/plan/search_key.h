@@ -25,8 +25,8 @@
 // coarser than the quantum).
 #pragma once
 
+#include <bit>
 #include <cstdint>
-#include <limits>
 
 namespace ltlcg::plan {
 
@@ -37,22 +37,27 @@ inline double SearchKey(double f) {
   return static_cast<double>(static_cast<std::int64_t>(f * kScale)) / kScale;
 }
 
-// The same key as a fixed-point integer, SearchKey(f) * 2^30, for the reverse searches' radix
-// heap (radix_heap.h): it orders keys like SearchKey and converts back exactly, but spares the
-// searches' inner loop the conversion back to double (a plan 2-8 % faster, BENCHMARKS.md,
-// session 23). Exact for 0 <= f < 2^33: below 2^22 both round f * 2^30 down to an integer, and
-// from 2^22 on f * 2^30 is one already, so SearchKey's unrounded f is kept too. Below 0 (a
-// question's need can be) the key is 0, the smallest; +inf, NaN and from 2^33 on (no grid
-// path is that long: the map cell limit is 2^31) it is kInfiniteFixedKey.
-inline constexpr std::uint64_t kInfiniteFixedKey = ~std::uint64_t{0};
+// The same key as an integer, for the reverse searches' radix heap (radix_heap.h): it orders
+// keys like SearchKey and converts back exactly, but spares the searches' inner loop the
+// conversion back to double (a plan 1-8 % faster, BENCHMARKS.md, session 23).
+//  - Below 2^33: fixed point, SearchKey(f) * 2^30. Below 2^22 both round f * 2^30 down to an
+//    integer; from 2^22 on f * 2^30 is one already, so SearchKey's unrounded f is kept too.
+//  - From 2^33 on, and +inf: the double's own bit pattern with the top bit set, above every
+//    fixed-point key (those stay below 2^63), and ordered like the doubles, which SearchKey
+//    leaves unrounded there. No plan on a map within the default cell limit gets there, but a
+//    product path's cost-to-go can exceed 2^33 cells on a huge map with many states.
+//  - Below 0 (a question's need can be) the key is 0, the smallest.
+inline constexpr std::uint64_t kUnscaledSearchKey = std::uint64_t{1} << 63;
 
 inline std::uint64_t FixedSearchKey(double f) {
-  if (!(f < 0x1p33)) return kInfiniteFixedKey;
-  return f > 0 ? static_cast<std::uint64_t>(f * 0x1p30) : 0;
+  if (f < 0x1p33) [[likely]] {
+    return f > 0 ? static_cast<std::uint64_t>(f * 0x1p30) : 0;
+  }
+  return kUnscaledSearchKey | std::bit_cast<std::uint64_t>(f);
 }
 
 inline double FixedKeyValue(std::uint64_t key) {
-  if (key == kInfiniteFixedKey) return std::numeric_limits<double>::infinity();
+  if (key & kUnscaledSearchKey) return std::bit_cast<double>(key & ~kUnscaledSearchKey);
   return static_cast<double>(key) * 0x1p-30;
 }
 

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <random>
 #include <vector>
@@ -113,6 +114,21 @@ TEST(RadixHeapTest, EqualKeysComeOutFirstInFirstOut) {
     heap.Pop();
   }
   EXPECT_EQ(order, (std::vector<int>{0, 2, 3, 4}));
+}
+
+// Keys from 2^33 cells on are the doubles' bit patterns with the top bit set (search_key.h), so
+// they live in the top bucket until the heap reaches them.
+TEST(RadixHeapTest, OrdersKeysAcrossTheFixedPointLimit) {
+  RadixHeap<int> heap;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const std::vector<double> keys = {0x1p40, 1.0, kInf, 0x1p33 - 1, 0x1p34, 0x1p33};
+  for (int i = 0; i < static_cast<int>(keys.size()); ++i) heap.Push(K(keys[i]), i);
+  std::vector<int> order;
+  while (!heap.empty()) {
+    order.push_back(heap.Top());
+    heap.Pop();
+  }
+  EXPECT_EQ(order, (std::vector<int>{1, 3, 5, 4, 0, 2}));
 }
 
 TEST(RadixHeapTest, ForEachSkipsEntriesAlreadyTakenOut) {

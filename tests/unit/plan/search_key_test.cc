@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <vector>
 
 #include "gtest/gtest.h"
 
@@ -50,12 +51,13 @@ TEST(SearchKey, LeavesInfinityAndHugeValuesAlone) {
   EXPECT_EQ(SearchKey(0.0), 0.0);
 }
 
-// The reverse searches compare fixed-point keys where the other searches compare SearchKey: the
-// two must agree exactly, in value and in order, on every key a search can form (below 2^33,
-// on both sides of 2^22 where SearchKey stops rounding).
+// The reverse searches compare integer keys where the other searches compare SearchKey: the
+// two must agree exactly, in value and in order, on every key a search can form (on both sides
+// of 2^22, where SearchKey stops rounding, and of 2^33, where the integer key stops being fixed
+// point).
 TEST(FixedSearchKey, IsSearchKeyExactlyAndOrdersLikeIt) {
   std::mt19937_64 rng(23);
-  for (const double top : {1.0, 5000.0, 0x1p22, 0x1p23, 0x1p33}) {
+  for (const double top : {1.0, 5000.0, 0x1p22, 0x1p23, 0x1p33, 0x1p34, 0x1p50}) {
     std::uniform_real_distribution<double> value(0, top);
     for (int i = 0; i < 20000; ++i) {
       const double f = value(rng), g = value(rng);
@@ -64,20 +66,23 @@ TEST(FixedSearchKey, IsSearchKeyExactlyAndOrdersLikeIt) {
           << f << " " << g;
     }
   }
-  for (const double f : {0x1p22 - kQuantum, 0x1p22, 0x1p22 + 0.1, 0x1p33 - 1}) {
-    EXPECT_EQ(FixedKeyValue(FixedSearchKey(f)), SearchKey(f)) << f;
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const std::vector<double> ascending = {0.0,        kQuantum,     1.0,        0x1p22 - kQuantum,
+                                         0x1p22,     0x1p22 + 0.1, 0x1p33 - 1, 0x1p33,
+                                         0x1p33 + 2, 0x1p40,       kInf};
+  for (std::size_t i = 0; i < ascending.size(); ++i) {
+    EXPECT_EQ(FixedKeyValue(FixedSearchKey(ascending[i])), SearchKey(ascending[i]));
+    if (i > 0) {
+      EXPECT_LT(FixedSearchKey(ascending[i - 1]), FixedSearchKey(ascending[i]));
+    }
   }
 }
 
-TEST(FixedSearchKey, ClampsBelowZeroAndSaturatesAtInfinity) {
-  constexpr double kInf = std::numeric_limits<double>::infinity();
+TEST(FixedSearchKey, KeysBelowZeroAreZero) {
+  // A question's need can be negative; such a key orders before every other.
+  EXPECT_EQ(FixedSearchKey(-3.5), 0u);
+  EXPECT_EQ(FixedSearchKey(-0.0), 0u);
   EXPECT_EQ(FixedSearchKey(0.0), 0u);
-  EXPECT_EQ(FixedSearchKey(-3.5), 0u);  // a question's need can be negative; 0 orders first
-  EXPECT_EQ(FixedSearchKey(kInf), kInfiniteFixedKey);
-  EXPECT_EQ(FixedSearchKey(std::nan("")), kInfiniteFixedKey);
-  EXPECT_EQ(FixedSearchKey(0x1p33), kInfiniteFixedKey);
-  EXPECT_LT(FixedSearchKey(0x1p33 - 1), kInfiniteFixedKey);
-  EXPECT_EQ(FixedKeyValue(kInfiniteFixedKey), kInf);
 }
 
 }  // namespace
