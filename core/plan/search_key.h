@@ -44,8 +44,9 @@ inline double SearchKey(double f) {
 //    integer; from 2^22 on f * 2^30 is one already, so SearchKey's unrounded f is kept too.
 //  - From 2^33 on, and +inf: the double's own bit pattern with the top bit set, above every
 //    fixed-point key (those stay below 2^63), and ordered like the doubles, which SearchKey
-//    leaves unrounded there. No plan on a map within the default cell limit gets there, but a
-//    product path's cost-to-go can exceed 2^33 cells on a huge map with many states.
+//    leaves unrounded there. One task segment on a map within the default cell limit (16 M
+//    cells) stays below 2^25, but a product path's cost-to-go sums its segments, and on a
+//    huge map with many automaton states it can pass 2^33.
 //  - Below 0 (a question's need can be) the key is 0, the smallest.
 inline constexpr std::uint64_t kUnscaledSearchKey = std::uint64_t{1} << 63;
 
