@@ -80,7 +80,8 @@ class CostToGoField {
   using SeedRefiner = std::function<Refined(PaddedIndex seed, double need)>;
 
   // class_kind[k] classifies the cells of class k; terminal cells not listed in `seeds` act as
-  // blocked. `target` steers the search (the cell the first question will be about).
+  // blocked. `target` steers the search: the cell the first question will be about, or one
+  // central to the cells the questions will be about.
   CostToGoField(const GridGraph& graph, Connectivity connectivity,
                 std::span<const std::int32_t> cell_class, std::vector<Kind> class_kind,
                 std::span<const Seed> seeds, PaddedIndex target, SeedRefiner refiner = {});

@@ -182,6 +182,7 @@ absl::StatusOr<LtlHeuristic> LtlHeuristic::Build(const ProductProblem& problem,
   h.potential_ = RegionPotentials(lc, h.reachable_, h.region_class_, h.boxes_);
   h.state_.assign(lc.num_states, kUnknown);
   h.busy_.assign(lc.num_states, 0);
+  h.refines_seeds_.assign(lc.num_states, 0);
   h.latest_.assign(lc.num_states, 0);
   h.fields_.resize(lc.num_states);
   h.kinds_.resize(lc.num_states);
@@ -240,7 +241,7 @@ void LtlHeuristic::ListRegionCells(const GridGraph& graph,
   region_cells_ = std::move(cells);
 }
 
-double LtlHeuristic::Potential(PaddedIndex p, StateId q) const {
+std::int32_t LtlHeuristic::RegionOf(PaddedIndex p) const {
   const std::int32_t k = problem_->ClassAt(p);
   std::int32_t r = class_region_[k];
   if (r < 0) {
@@ -254,6 +255,11 @@ double LtlHeuristic::Potential(PaddedIndex p, StateId q) const {
                                  region_cells_.begin() + region_start_[r + 1], p)) {
     r = -1;  // unsafe, or outside the start's component
   }
+  return r;
+}
+
+double LtlHeuristic::Potential(PaddedIndex p, StateId q) const {
+  const std::int32_t r = RegionOf(p);
   if (r < 0) return kInf;
   return potential_[static_cast<std::size_t>(r) * classes_->num_states + q];
 }
@@ -271,6 +277,7 @@ void LtlHeuristic::StartState(StateId q) {
       kind[k] = CostToGoField::Kind::kBlocked;
     } else if (IsEvent(lc, q, k)) {
       kind[k] = CostToGoField::Kind::kTerminal;
+      if (!Zero(lc.Next(q, k), k)) refines_seeds_[q] = 1;
     }
   }
   kinds_[q].resize(lc.class_of_letter.size());
@@ -366,15 +373,16 @@ CostToGoField& LtlHeuristic::FieldAt(StateId q, PaddedIndex p, bool forward) {
       nearest_distance = d;
     }
   }
+  auto target = [&] { return forward ? p : RefinementTarget(q, p); };
   if (best == fields.size()) {
     best = nearest;
     if (best == fields.size()) {
-      StartField(q, p);
+      StartField(q, target());
       best = fields.size() - 1;
     } else if (nearest_distance > kNewFieldDistance && fields.size() < kMaxFieldsPerState) {
       // The new search starts as a copy of the nearest one, re-steered: what that search
       // settled is not flooded again.
-      fields.push_back(fields[best]->SteeredAt(p));
+      fields.push_back(fields[best]->SteeredAt(target()));
       ++fields_computed_;
       best = fields.size() - 1;
     }
@@ -383,6 +391,21 @@ CostToGoField& LtlHeuristic::FieldAt(StateId q, PaddedIndex p, bool forward) {
   // entry into q (seed refinement asks elsewhere and must not move it).
   if (forward) latest_[q] = best;
   return *fields[best];
+}
+
+PaddedIndex LtlHeuristic::RefinementTarget(StateId q, PaddedIndex p) const {
+  // A search steered at p answers later questions about the region's other cells only after
+  // raising its whole frontier by their distance from p: an ellipse around the segment from
+  // q's seeds to p for every such question. Steered at the region's centre, no cell of the
+  // region is more than half its extent away. A search that refines its own seeds stays at
+  // p: steered elsewhere, it would take its seeds in another order and ask the next state
+  // about other regions (gen100/P64/seq8's last state: 632 -> 3,568 reverse expansions).
+  // Whole-class regions keep p too: their box can span the map.
+  if (refines_seeds_[q] || class_region_[problem_->ClassAt(p)] >= 0) return p;
+  const std::int32_t r = RegionOf(p);
+  if (r < 0) return p;
+  const CellBox& box = boxes_[r];
+  return problem_->graph->Pad({(box.min_col + box.max_col) / 2, (box.min_row + box.max_row) / 2});
 }
 
 std::int64_t LtlHeuristic::field_expanded() const {

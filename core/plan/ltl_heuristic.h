@@ -51,8 +51,10 @@
 //                put y behind the next entry in line (CostToGoField::SeedRefiner); q''s search
 //                refines its own seeds the same way. Questions go to q''s searches like the
 //                forward search's: one where y is settled, else the one steered nearest to y
-//                (a new one at y while it is far from all and there are fewer than
-//                kMaxFieldsPerState). This is LazySP's idea applied to the heuristic:
+//                (a new one while y is far from all and there are fewer than
+//                kMaxFieldsPerState, steered at y, or at the centre of y's region when q''s
+//                own seeds need no refinement: RefinementTarget). This is LazySP's idea
+//                applied to the heuristic:
 //                distances are computed only for the hops that decide the order, and only as
 //                far as they decide it. A state whose searches are running further up (an
 //                automaton cycle) keeps g there, which is still a valid seed.
@@ -161,6 +163,11 @@ class LtlHeuristic {
   // (not to refine a seed), so a new search becomes the one its lower bounds resume.
   CostToGoField& FieldAt(StateId q, PaddedIndex p, bool forward);
   CostToGoField& StartField(StateId q, PaddedIndex target);
+  // Where a new search of q that answers a seed refinement at p heads: the centre of p's
+  // region's box when q's own seeds need no refinement, else p.
+  PaddedIndex RefinementTarget(StateId q, PaddedIndex p) const;
+  // The region of safe event cell p, -1 for other cells. O(cells of p's class).
+  std::int32_t RegionOf(PaddedIndex p) const;
   // A lower bound of the cost-to-go once the robot, in state q, steps onto seed cell y.
   CostToGoField::Refined RefinedSeed(StateId q, PaddedIndex y, double need);
   void StartState(StateId q);
@@ -195,6 +202,9 @@ class LtlHeuristic {
   std::vector<double> potential_;    // R x Q, potential_[r * Q + q]
   std::vector<std::uint8_t> state_;  // per state: kUnknown / kReady / kDead
   std::vector<std::uint8_t> busy_;   // per state: its fields are running (see FieldValue)
+  // Per state (once started): some event of q leads to a node with h > 0, so q's searches ask
+  // other states' searches to refine their seeds.
+  std::vector<std::uint8_t> refines_seeds_;
   std::vector<std::size_t> latest_;  // per state: its field steered at the latest entry
   // Per state: the cell kinds (per letter) and seeds of its fields, and the fields started so
   // far.
