@@ -24,6 +24,7 @@
 #include "core/automaton/dfa_io.h"
 #include "core/automaton/equivalence.h"
 #include "core/automaton/lasso_word.h"
+#include "core/automaton/readable_obligations.h"
 #include "core/ltl/dialects.h"
 #include "core/ltl/parser.h"
 #include "core/ltl/printer.h"
@@ -115,12 +116,19 @@ absl::StatusOr<std::string> Print(const ltl::Formula& f, const std::string& out)
       absl::StrCat("output syntax must be spot or lbt, not '", out, "'"));
 }
 
+// The automaton with its states' obligations, as the text forms show them.
 absl::StatusOr<automaton::PlanningDfa> BuildDfa(const ltl::Formula& f,
                                                 const std::optional<std::string>& letters) {
-  if (!letters) return automaton::BuildPlanningDfaFullAlphabet(f);
-  auto parsed = automaton::ParseLetters(*letters);
-  if (!parsed.ok()) return parsed.status();
-  return automaton::BuildPlanningDfa(f, *std::move(parsed));
+  absl::StatusOr<automaton::PlanningDfa> dfa;
+  if (!letters) {
+    dfa = automaton::BuildPlanningDfaFullAlphabet(f);
+  } else {
+    auto parsed = automaton::ParseLetters(*letters);
+    if (!parsed.ok()) return parsed.status();
+    dfa = automaton::BuildPlanningDfa(f, *std::move(parsed));
+  }
+  if (dfa.ok()) dfa->obligations = automaton::ReadableObligations(f, *dfa);
+  return dfa;
 }
 
 absl::StatusOr<std::string> FormatDfa(const automaton::PlanningDfa& dfa, const std::string& format,
@@ -284,7 +292,7 @@ absl::StatusOr<json> HandleRequest(const json& request) {
   } else if (*op == "dfa") {
     auto f = FormulaField(request, "formula", *options);
     if (!f.ok()) return f.status();
-    auto dfa = automaton::BuildPlanningDfaFullAlphabet(*f);
+    auto dfa = BuildDfa(*f, std::nullopt);
     if (!dfa.ok()) return dfa.status();
     out["dfa"] = json::parse(automaton::DfaToJson(*dfa));
   } else {

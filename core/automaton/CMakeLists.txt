@@ -5,6 +5,7 @@ ltlcg_library(ltlcg_automaton
     bdd.cc
     progression.cc
     build_planning_dfa.cc
+    readable_obligations.cc
     minimize_dfa.cc
     sink_states.cc
     accepts_over.cc

@@ -10,7 +10,6 @@
 #include "core/automaton/minimize_dfa.h"
 #include "core/automaton/progression.h"
 #include "core/automaton/sink_states.h"
-#include "core/ltl/simplify.h"
 
 namespace ltlcg::automaton {
 namespace {
@@ -80,30 +79,6 @@ class ObligationSpace {
   // Stopping on letter `c` forever satisfies obligation `r`.
   bool HoldsOnConstant(Bdd::Ref r, int c) {
     return bdd_.Evaluate(r, [&](int v) { return AtomConstant(v, c); });
-  }
-
-  // A readable formula for a BDD: Shannon expansion with the trivial cases folded.
-  Formula ToFormula(Bdd::Ref r) {
-    if (r == Bdd::kTrue) return Formula::True();
-    if (r == Bdd::kFalse) return Formula::False();
-    if (auto it = to_formula_memo_.find(r); it != to_formula_memo_.end()) return it->second;
-    const Formula& a = atoms_[bdd_.var(r)];
-    const Bdd::Ref hi = bdd_.high(r), lo = bdd_.low(r);
-    Formula out;
-    if (lo == Bdd::kFalse) {
-      out = Formula::And(a, ToFormula(hi));
-    } else if (hi == Bdd::kFalse) {
-      out = Formula::And(Formula::Not(a), ToFormula(lo));
-    } else if (hi == Bdd::kTrue) {
-      out = Formula::Or(a, ToFormula(lo));
-    } else if (lo == Bdd::kTrue) {
-      out = Formula::Or(Formula::Not(a), ToFormula(hi));
-    } else {
-      out =
-          Formula::Or(Formula::And(a, ToFormula(hi)), Formula::And(Formula::Not(a), ToFormula(lo)));
-    }
-    to_formula_memo_.emplace(r, out);
-    return out;
   }
 
   absl::Status CheckSize() const {
@@ -181,7 +156,6 @@ class ObligationSpace {
   std::vector<std::vector<Bdd::Ref>> atom_progress_;
   std::vector<std::vector<std::int8_t>> atom_constant_;
   absl::flat_hash_map<std::uint64_t, Bdd::Ref> from_formula_memo_;
-  absl::flat_hash_map<Bdd::Ref, Formula> to_formula_memo_;
   std::vector<absl::flat_hash_map<Bdd::Ref, Bdd::Ref>> compose_memo_;
   std::int64_t max_nodes_;
 };
@@ -235,9 +209,6 @@ absl::StatusOr<PlanningDfa> BuildPlanningDfa(const ltl::Formula& formula,
   PlanningDfa raw;
   raw.propositions = props;
   raw.letters = classes;
-  // Readable obligations: the formula progressed along the BFS tree (what a user would write
-  // next), unless the BDD's own formula is smaller. Both denote the state's BDD.
-  raw.obligations.push_back(formula);
   for (std::size_t q = 0; q < states.size(); ++q) {
     if (cancel != nullptr) {
       if (absl::Status s = cancel->Check(); !s.ok()) return s;
@@ -253,12 +224,6 @@ absl::StatusOr<PlanningDfa> BuildPlanningDfa(const ltl::Formula& formula,
                                                            formula.ToString()));
         }
         states.push_back(succ);
-        // Simplified: progression leaves subsumed disjuncts behind (F(h & F g) after h is
-        // F g | F(h & F g)), which would name done parts of the task as still to do.
-        Formula progressed = ltl::Simplify(automaton::Progress(raw.obligations[q], classes[c]));
-        Formula canonical = space.ToFormula(succ);
-        raw.obligations.push_back(canonical.tree_size() < progressed.tree_size() ? canonical
-                                                                                 : progressed);
       }
       raw.next.push_back(it->second);
     }
@@ -292,7 +257,6 @@ absl::StatusOr<PlanningDfa> BuildPlanningDfa(const ltl::Formula& formula,
       out.stop_accepts[q * k + a] = min.stop_accepts[q * num_classes + class_of[a]];
     }
   }
-  out.obligations = std::move(min.obligations);
   // Whether an accepting stop is reachable does not depend on which letters share a column.
   out.sink = ComputeSinkStates(min);
   return out;

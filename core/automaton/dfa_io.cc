@@ -30,6 +30,11 @@ std::string LetterText(const std::vector<std::string>& letter) {
   return absl::StrCat("{", absl::StrJoin(letter, ","), "}");
 }
 
+// Obligations are optional (planning_dfa.h); they are printed when there is one per state.
+bool HasObligations(const PlanningDfa& dfa) {
+  return dfa.obligations.size() == static_cast<std::size_t>(dfa.num_states);
+}
+
 }  // namespace
 
 std::string DfaToJson(const PlanningDfa& dfa) {
@@ -51,14 +56,14 @@ std::string DfaToJson(const PlanningDfa& dfa) {
     next.push_back(std::move(row));
     stop.push_back(std::move(stop_row));
     sink.push_back(static_cast<bool>(dfa.IsSink(q)));
-    obligations.push_back(ltl::ToSpot(dfa.obligations[q]));
+    if (HasObligations(dfa)) obligations.push_back(ltl::ToSpot(dfa.obligations[q]));
   }
   j["states"] = std::move(states);
   j["initial"] = dfa.initial;
   j["transitions"] = std::move(next);
   j["stop_accepts"] = std::move(stop);
   j["sink"] = std::move(sink);
-  j["obligations"] = std::move(obligations);
+  if (HasObligations(dfa)) j["obligations"] = std::move(obligations);
   return j.dump();
 }
 
@@ -67,8 +72,10 @@ std::string DfaToDot(const PlanningDfa& dfa) {
   std::string out = "digraph planning_dfa {\n  rankdir=LR;\n  node [shape=box, style=rounded];\n";
   absl::StrAppend(&out, "  init [shape=point];\n  init -> ", dfa.initial, ";\n");
   for (StateId q = 0; q < dfa.num_states; ++q) {
-    absl::StrAppend(&out, "  ", q,
-                    " [label=", Quote(absl::StrCat(q, "\n", ltl::ToSpot(dfa.obligations[q]))),
+    const std::string label = HasObligations(dfa)
+                                  ? absl::StrCat(q, "\n", ltl::ToSpot(dfa.obligations[q]))
+                                  : absl::StrCat(q);
+    absl::StrAppend(&out, "  ", q, " [label=", Quote(label),
                     dfa.IsSink(q) ? ", style=\"rounded,dashed\"" : "", "];\n");
   }
   for (StateId q = 0; q < dfa.num_states; ++q) {
@@ -120,7 +127,9 @@ std::string DfaToHoa(const PlanningDfa& dfa, const std::string& name) {
                   "/* ltlcg planning automaton: mark {0} on an edge = stopping right after it "
                   "is accepted (exact on stutter-ended words) */\n--BODY--\n");
   for (StateId q = 0; q < dfa.num_states; ++q) {
-    absl::StrAppend(&out, "State: ", q, " ", Quote(ltl::ToSpot(dfa.obligations[q])), "\n");
+    absl::StrAppend(&out, "State: ", q);
+    if (HasObligations(dfa)) absl::StrAppend(&out, " ", Quote(ltl::ToSpot(dfa.obligations[q])));
+    absl::StrAppend(&out, "\n");
     std::set<std::string> written;
     for (std::size_t a = 0; a < k; ++a) {
       if (!written.insert(guards[a]).second) continue;  // same projection: same edge

@@ -3,7 +3,9 @@
 // JSON: {"propositions": [..], "letters": [[..], ..], "num_states": n, "states": [0..n-1],
 //   "initial": q0, "transitions": [[next per letter] per state],
 //   "stop_accepts": [[bool per letter] per state], "sink": [bool per state],
-//   "obligations": [Spot string per state]}.
+//   "obligations": [Spot string per state]}, the last only for an automaton with obligations
+//   (planning_dfa.h; ReadableObligations adds them). DOT and HOA name states by their
+//   obligations likewise when there are some.
 //
 // DOT (Graphviz): one node per state labelled with its id and obligation (sinks dashed); edges
 // between the same two states are merged and labelled with their letters ({a,b} style).

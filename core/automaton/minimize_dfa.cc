@@ -69,14 +69,15 @@ PlanningDfa MinimizePlanningDfa(const PlanningDfa& dfa) {
   out.initial = 0;
   out.next.resize(order.size() * k);
   out.stop_accepts.resize(order.size() * k);
-  out.obligations.reserve(order.size());
+  const bool obligations = !dfa.obligations.empty();
+  if (obligations) out.obligations.reserve(order.size());
   for (std::size_t i = 0; i < order.size(); ++i) {
     const std::size_t q = static_cast<std::size_t>(rep[order[i]]);
     for (std::size_t a = 0; a < k; ++a) {
       out.next[i * k + a] = number[block[dfa.next[q * k + a]]];
       out.stop_accepts[i * k + a] = dfa.stop_accepts[q * k + a];
     }
-    out.obligations.push_back(dfa.obligations[q]);
+    if (obligations) out.obligations.push_back(dfa.obligations[q]);
   }
   out.sink.assign(order.size(), 0);
   return out;

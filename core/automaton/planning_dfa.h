@@ -36,7 +36,9 @@ struct PlanningDfa {
   std::vector<std::uint8_t> stop_accepts;
   // sink[state]: no continuation over these letters ever stops accepted (dead state).
   std::vector<std::uint8_t> sink;
-  // obligations[state]: what is left to do, for diagnostics and task-progress reports.
+  // obligations[state]: what is left to do, for display and diagnostics; empty unless the
+  // caller filled it (ReadableObligations, readable_obligations.h). The planners do not read
+  // it.
   std::vector<ltl::Formula> obligations;
 
   std::size_t num_letters() const { return letters.size(); }

@@ -7,6 +7,7 @@
 #include "absl/strings/str_join.h"
 #include "core/automaton/accepts_over.h"
 #include "core/automaton/build_planning_dfa.h"
+#include "core/automaton/readable_obligations.h"
 #include "core/plan/safe_components.h"
 
 namespace ltlcg::plan {
@@ -185,10 +186,14 @@ std::string DiagnoseInfeasible(const DiagnosisInput& in, const CancelToken& canc
                            alternatives.empty() && !combination_unreachable && start_ok)) {
     std::vector<std::string> obligations;
     if (in.reached != nullptr && in.dfa != nullptr) {
+      // The planners' automata carry no obligations (planning_dfa.h): worded here, once.
+      const std::vector<ltl::Formula> worded =
+          in.dfa->obligations.empty() ? automaton::ReadableObligations(*in.formula, *in.dfa)
+                                      : in.dfa->obligations;
       for (std::size_t q = 0; q < in.reached->size() && obligations.size() < 4; ++q) {
         if ((*in.reached)[q] && !in.dfa->IsSink(static_cast<automaton::StateId>(q)) &&
-            q < in.dfa->obligations.size()) {
-          obligations.push_back(in.dfa->obligations[q].ToString());
+            q < worded.size()) {
+          obligations.push_back(worded[q].ToString());
         }
       }
     }

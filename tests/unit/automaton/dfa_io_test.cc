@@ -4,6 +4,7 @@
 #include "absl/strings/match.h"
 #include "absl/strings/str_split.h"
 #include "core/automaton/build_planning_dfa.h"
+#include "core/automaton/readable_obligations.h"
 #include "gtest/gtest.h"
 #include "nlohmann/json.hpp"
 #include "tests/unit/automaton/test_util.h"
@@ -16,6 +17,8 @@ using testing::Parse;
 TEST(DfaIo, JsonHasEveryTableAndMatchesTheAutomaton) {
   auto dfa = BuildPlanningDfaFullAlphabet(Parse("F(a & F b) & G !c"));
   ASSERT_TRUE(dfa.ok());
+  EXPECT_FALSE(nlohmann::json::parse(DfaToJson(*dfa)).contains("obligations"));
+  dfa->obligations = ReadableObligations(Parse("F(a & F b) & G !c"), *dfa);
   const auto j = nlohmann::json::parse(DfaToJson(*dfa));
   for (const char* key : {"states", "initial", "letters", "transitions", "stop_accepts", "sink",
                           "obligations", "propositions", "num_states"}) {
@@ -65,6 +68,7 @@ TEST(DfaIo, HoaOverMapLettersMergesLettersWithTheSameProjection) {
 TEST(DfaIo, DotQuotesNamesAndMarksSinks) {
   auto dfa = BuildPlanningDfaFullAlphabet(Parse("\"x \\\"y\" U a"));
   ASSERT_TRUE(dfa.ok()) << dfa.status();
+  dfa->obligations = ReadableObligations(Parse("\"x \\\"y\" U a"), *dfa);
   const std::string dot = DfaToDot(*dfa);
   EXPECT_TRUE(absl::StartsWith(dot, "digraph planning_dfa {"));
   EXPECT_TRUE(absl::StrContains(dot, "\\\\\\\"y")) << dot;  // \" inside the name, escaped again

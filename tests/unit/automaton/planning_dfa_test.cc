@@ -7,6 +7,7 @@
 #include "core/automaton/lasso_word.h"
 #include "core/automaton/minimize_dfa.h"
 #include "core/automaton/progression.h"
+#include "core/automaton/readable_obligations.h"
 #include "core/automaton/sink_states.h"
 #include "core/ltl/lasso_eval.h"
 #include "core/ltl/random_formula.h"
@@ -119,12 +120,17 @@ TEST(PlanningDfa, SequencedTaskHasOneStatePerStageAndAFalseSink) {
   // Stages: need a, need b, need c, done, violated.
   EXPECT_EQ(dfa->num_states, 5);
   EXPECT_EQ(dfa->initial, 0);
-  EXPECT_EQ(dfa->obligations[0], Parse("F(a & F(b & F c)) & G !d"));
+  // The tables only: planning reads no obligations.
+  EXPECT_TRUE(dfa->obligations.empty());
+  const std::vector<ltl::Formula> obligations =
+      ReadableObligations(Parse("F(a & F(b & F c)) & G !d"), *dfa);
+  ASSERT_EQ(obligations.size(), 5u);
+  EXPECT_EQ(obligations[0], Parse("F(a & F(b & F c)) & G !d"));
   int sinks = 0;
   for (StateId q = 0; q < dfa->num_states; ++q) {
     if (dfa->IsSink(q)) {
       ++sinks;
-      EXPECT_EQ(dfa->obligations[q], ltl::Formula::False());
+      EXPECT_EQ(obligations[q], ltl::Formula::False());
     }
   }
   EXPECT_EQ(sinks, 1);
@@ -289,9 +295,11 @@ TEST(PlanningDfa, ConcurrentBuildsAgreeWithSequentialOnes) {
     threads.emplace_back([&, t] {
       for (std::size_t i = t; i < formulas.size(); i += 4) {
         auto dfa = BuildPlanningDfaFullAlphabet(formulas[i]);
-        same[i] = dfa.ok() && dfa->next == expected[i].next &&
-                  dfa->stop_accepts == expected[i].stop_accepts &&
-                  dfa->obligations == expected[i].obligations;
+        // Obligations intern formulas, which is shared between threads too.
+        same[i] =
+            dfa.ok() && dfa->next == expected[i].next &&
+            dfa->stop_accepts == expected[i].stop_accepts &&
+            ReadableObligations(formulas[i], *dfa) == ReadableObligations(formulas[i], expected[i]);
       }
     });
   }
