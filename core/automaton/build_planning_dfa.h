@@ -12,8 +12,8 @@
 // (minimize_dfa.h), its stop-accept table filled (HoldsOnConstantWord) and its dead states
 // marked (sink_states.h). The states' readable obligations are left out (empty): planning
 // reads only the tables, and ReadableObligations (readable_obligations.h) adds them for
-// display; they were half of the construction's cost for a small task on a map (BENCHMARKS.md,
-// session 24).
+// display; they were a third to a half of the construction's cost for a small task on a map
+// (BENCHMARKS.md, session 24).
 //
 // Complexity: O(S * C * P) for S obligations, C distinct projected letters and P the cost of
 // one BDD composition (memoised per letter), plus one unfolding per atom and letter (each atom's

@@ -398,9 +398,10 @@ PaddedIndex LtlHeuristic::RefinementTarget(StateId q, PaddedIndex p) const {
   // raising its whole frontier by their distance from p: an ellipse around the segment from
   // q's seeds to p for every such question. Steered at the region's centre, no cell of the
   // region is more than half its extent away. A search that refines its own seeds stays at
-  // p: steered elsewhere, it would take its seeds in another order and ask the next state
-  // about other regions (gen100/P64/seq8's last state: 632 -> 3,568 reverse expansions).
-  // Whole-class regions keep p too: their box can span the map.
+  // p: steered elsewhere, it takes its seeds in another order and asks the next state about
+  // other regions (with every refinement search at a centre, gen100/P64/seq8's last state
+  // went from 632 to 3,568 reverse expansions). Whole-class regions keep p too: their box can
+  // span the map.
   if (refines_seeds_[q] || class_region_[problem_->ClassAt(p)] >= 0) return p;
   const std::int32_t r = RegionOf(p);
   if (r < 0) return p;

@@ -54,10 +54,10 @@
 //                (a new one while y is far from all and there are fewer than
 //                kMaxFieldsPerState, steered at y, or at the centre of y's region when q''s
 //                own seeds need no refinement: RefinementTarget). This is LazySP's idea
-//                applied to the heuristic:
-//                distances are computed only for the hops that decide the order, and only as
-//                far as they decide it. A state whose searches are running further up (an
-//                automaton cycle) keeps g there, which is still a valid seed.
+//                applied to the heuristic: distances are computed only for the hops that
+//                decide the order, and only as far as they decide it. A state whose searches
+//                are running further up (an automaton cycle) keeps g there, which is still a
+//                valid seed.
 // Restricting eq. 3 and eq. 5 to event cells is what keeps the bound informative: with every
 // label allowed, the ubiquitous empty label would be a free stepping stone between any two
 // regions and g would collapse to a few cells.
