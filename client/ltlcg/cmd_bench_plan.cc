@@ -7,7 +7,8 @@
 // One line per case: product A* total (map prepare + task prepare + search), expansions (and
 // those of the heuristic's lazy reverse searches, part of search time), the heuristic at the
 // start over the optimal cost (how much of the task the bound foresaw),
-// product Dijkstra (time, expansions, same cost?), the chained 2D bound (time, cost), the
+// product Dijkstra (time, expansions, same cost?), the chained 2D bound (time, cost; and its
+// segments searched from their ends, the direction of the heuristic's searches), the
 // plain 8-connected Dijkstra flood, and the ratios the targets are stated in: total / flood
 // (target <= 1 on the bench maps), A* / Dijkstra expansions (target <= 0.2 on open maps) and
 // A* search / chained 2D time (target <= 3; also with the task preparation added).
@@ -50,7 +51,8 @@ void PrintRow(const plan::BenchRow& r) {
   } else {
     std::cout << " | Dijkstra skipped";
   }
-  std::cout << " | chained2D " << r.chained_ms << " ms | flood " << r.flood_ms << " ms";
+  std::cout << " | chained2D " << r.chained_ms << " ms (from the goals " << r.chained_from_goals_ms
+            << " ms) | flood " << r.flood_ms << " ms";
   std::cout << std::setprecision(2) << " || total/flood "
             << (r.flood_ms > 0 ? r.total_ms() / r.flood_ms : 0) << " (first round "
             << (r.first_flood_ms > 0 ? r.first_total_ms / r.first_flood_ms : 0) << ")";

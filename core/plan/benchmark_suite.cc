@@ -196,7 +196,8 @@ absl::StatusOr<BenchRow> RunBenchCase(const BenchCase& c, const BenchOptions& op
   row.propositions = static_cast<std::int32_t>(c.grid->Propositions().size());
   row.formula = c.formula.ToString();
   row.rounds = std::max(1, options.rounds);
-  std::vector<double> map_ms, task_ms, search_ms, dijkstra_ms, chained_ms, flood_ms;
+  std::vector<double> map_ms, task_ms, search_ms, dijkstra_ms, chained_ms, chained_from_goals_ms,
+      flood_ms;
   for (int round = 0; round < row.rounds; ++round) {
     // Every round redoes all of it in the same order, so each variant is measured as often,
     // cold in round 0 and then with the allocator's pages already mapped.
@@ -239,12 +240,17 @@ absl::StatusOr<BenchRow> RunBenchCase(const BenchCase& c, const BenchOptions& op
       ProductPath path;
       for (const map::Cell& cell : astar->cells) path.cells.push_back(graph.Pad(cell));
       path.states = astar->states;
-      auto chained =
-          ChainedLowerBound(graph, c.connectivity, graph.Pad(c.start), VisitTargets(path));
+      const std::vector<PaddedIndex> targets = VisitTargets(path);
+      auto chained = ChainedLowerBound(graph, c.connectivity, graph.Pad(c.start), targets);
       if (!chained.ok()) return chained.status();
       chained_ms.push_back(chained->ms);
       row.chained_cost = c.grid->resolution() * chained->cost_cells;
       row.chained_expanded = chained->expanded;
+      auto from_goals = ChainedLowerBound(graph, c.connectivity, graph.Pad(c.start), targets,
+                                          ChainDirection::kFromGoal);
+      if (!from_goals.ok()) return from_goals.status();
+      chained_from_goals_ms.push_back(from_goals->ms);
+      row.chained_from_goals_expanded = from_goals->expanded;
     }
     auto flood = DijkstraFlood(graph, Connectivity::k8, graph.Pad(c.start));
     if (!flood.ok()) return flood.status();
@@ -257,6 +263,7 @@ absl::StatusOr<BenchRow> RunBenchCase(const BenchCase& c, const BenchOptions& op
   row.search_ms = Median(search_ms);
   row.dijkstra_ms = Median(dijkstra_ms);
   row.chained_ms = Median(chained_ms);
+  row.chained_from_goals_ms = Median(chained_from_goals_ms);
   row.flood_ms = Median(flood_ms);
   return row;
 }
@@ -285,6 +292,8 @@ nlohmann::ordered_json BenchRowToJson(const BenchRow& r) {
   }
   j["chained_2d"] = {
       {"ms", r.chained_ms}, {"expanded", r.chained_expanded}, {"cost", r.chained_cost}};
+  j["chained_2d_from_goals"] = {{"ms", r.chained_from_goals_ms},
+                                {"expanded", r.chained_from_goals_expanded}};
   j["flood"] = {{"ms", r.flood_ms}, {"settled", r.flood_settled}};
   j["total_over_flood"] = r.flood_ms > 0 ? r.total_ms() / r.flood_ms : 0;
   j["start_h_over_cost"] = r.cost > 0 ? r.heuristic_at_start / r.cost : 0;
@@ -301,6 +310,9 @@ nlohmann::ordered_json BenchRowToJson(const BenchRow& r) {
   if (r.chained_ms > 0) {
     j["search_over_chained"] = r.search_ms / r.chained_ms;
     j["plan_over_chained"] = r.plan_ms() / r.chained_ms;
+  }
+  if (r.chained_from_goals_ms > 0) {
+    j["plan_over_chained_from_goals"] = r.plan_ms() / r.chained_from_goals_ms;
   }
   return j;
 }

@@ -6,7 +6,8 @@
 // Each case runs, in one process and one after another on the same prepared map: product A*
 // (prepare = map preparation + automaton + heuristic, search), product Dijkstra (same graph,
 // h = 0; the cost must be identical), the chained 2D lower bound (2D A* between the A* path's
-// visit targets), and one plain 8-connected Dijkstra flood from the start (the yardstick).
+// visit targets, from the robot's side and again from each segment's end), and one plain
+// 8-connected Dijkstra flood from the start (the yardstick).
 // All of that repeats for a few rounds and the reported times are each variant's median: the
 // first round of a case pays the first touch of its memory (page faults cost about 4 ms per
 // MB on the VMs this runs on), which a long-running planning service pays once, not per plan.
@@ -64,6 +65,10 @@ struct BenchRow {
   std::int64_t dijkstra_expanded = 0;
   double chained_ms = 0, chained_cost = 0;
   std::int64_t chained_expanded = 0;
+  // The same segments searched from their ends (ChainDirection::kFromGoal): not a target,
+  // but how much of the A* / chained ratio is the direction the heuristic searches in.
+  double chained_from_goals_ms = 0;
+  std::int64_t chained_from_goals_expanded = 0;
   double flood_ms = 0;
   std::int64_t flood_settled = 0;
   // Times above are medians over `rounds`; these are the first (cold) round's.

@@ -153,13 +153,16 @@ std::vector<PaddedIndex> VisitTargets(const ProductPath& path) {
 absl::StatusOr<ChainedBound> ChainedLowerBound(const GridGraph& graph, Connectivity connectivity,
                                                PaddedIndex start,
                                                const std::vector<PaddedIndex>& targets,
+                                               ChainDirection direction,
                                                const CancelToken& cancel) {
   const auto t0 = std::chrono::steady_clock::now();
   ChainedBound out;
   GridAStar astar(graph, connectivity);
   PaddedIndex from = start;
   for (PaddedIndex to : targets) {
-    absl::StatusOr<double> c = astar.Cost(from, to, cancel);
+    absl::StatusOr<double> c = direction == ChainDirection::kFromStart
+                                   ? astar.Cost(from, to, cancel)
+                                   : astar.Cost(to, from, cancel);
     if (!c.ok()) return c.status();
     out.cost_cells += *c;
     ++out.segments;

@@ -7,7 +7,12 @@
 //  - ChainedLowerBound: plain 2D A* between consecutive visit targets of a product path. Its
 //    cost is a lower bound on the product path's cost (the product path visits the same
 //    targets in the same order, under more constraints) and its time is what a planner that
-//    already knew the visit order would need.
+//    already knew the visit order would need. Each segment is searched from the robot's side
+//    (the yardstick issue 3 states its target against) or, to see how much a search's
+//    direction costs on a map, from the segment's end: the direction the LTL heuristic's
+//    cost-to-go searches run in (cost_to_go_field.h). The two can differ by an order of
+//    magnitude on one segment, either way (a wall near one end makes the search that starts
+//    there flood the area in front of it).
 // Same moves and costs as the product graph (grid_graph.h). Complexity O(N log N).
 #pragma once
 
@@ -81,9 +86,11 @@ struct ChainedBound {
   double ms = 0;
 };
 
-absl::StatusOr<ChainedBound> ChainedLowerBound(const GridGraph& graph, Connectivity connectivity,
-                                               PaddedIndex start,
-                                               const std::vector<PaddedIndex>& targets,
-                                               const CancelToken& cancel = {});
+enum class ChainDirection { kFromStart, kFromGoal };
+
+absl::StatusOr<ChainedBound> ChainedLowerBound(
+    const GridGraph& graph, Connectivity connectivity, PaddedIndex start,
+    const std::vector<PaddedIndex>& targets, ChainDirection direction = ChainDirection::kFromStart,
+    const CancelToken& cancel = {});
 
 }  // namespace ltlcg::plan

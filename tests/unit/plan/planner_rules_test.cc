@@ -157,6 +157,33 @@ TEST(PlannerRules, OnAnOpenMapTheSearchesFollowOneOptimalPath) {
   ASSERT_TRUE(chained.ok()) << chained.status();
   EXPECT_NEAR(chained->cost_cells, r.cost, 1e-9);
   EXPECT_LE(chained->expanded, 2 * path_cells);
+  auto from_goals =
+      ChainedLowerBound(graph, Connectivity::k8, graph.Pad({5, 5}),
+                        {graph.Pad({190, 60}), graph.Pad({10, 190})}, ChainDirection::kFromGoal);
+  ASSERT_TRUE(from_goals.ok()) << from_goals.status();
+  EXPECT_EQ(from_goals->cost_cells, chained->cost_cells);
+  EXPECT_EQ(from_goals->segments, 2);
+  EXPECT_LE(from_goals->expanded, 2 * path_cells);
+}
+
+// A wall across the way, close to one end of a segment: the search that starts at that end
+// floods the area in front of the wall before it finds the way round, the one that starts at
+// the far end meets the wall last. Same cost either way; the expansions are what differ.
+TEST(PlannerRules, ChainedSearchesFromEitherEndCostTheSameButNotTheSameWork) {
+  std::vector<std::string> rows(120, std::string(120, '.'));
+  for (int r = 20; r < 100; ++r) rows[r][100] = '#';  // a wall two cells in front of the goal
+  const auto m = Prepare(rows);
+  const GridGraph& graph = *m->graph;
+  const PaddedIndex start = graph.Pad({5, 60}), goal = graph.Pad({102, 60});
+  auto forward = ChainedLowerBound(graph, Connectivity::k8, start, {goal});
+  auto backward =
+      ChainedLowerBound(graph, Connectivity::k8, start, {goal}, ChainDirection::kFromGoal);
+  ASSERT_TRUE(forward.ok()) << forward.status();
+  ASSERT_TRUE(backward.ok()) << backward.status();
+  EXPECT_EQ(forward->cost_cells, backward->cost_cells);
+  EXPECT_GT(forward->cost_cells, 97);  // round the wall, not through it
+  // 9,897 against 1,292 expansions when this was written.
+  EXPECT_GT(forward->expanded, 4 * backward->expanded);
 }
 
 TEST(PlannerRules, BadInputIsAnError) {
