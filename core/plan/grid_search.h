@@ -11,8 +11,9 @@
 //    (the yardstick issue 3 states its target against) or, to see how much a search's
 //    direction costs on a map, from the segment's end: the direction the LTL heuristic's
 //    cost-to-go searches run in (cost_to_go_field.h). The two can differ by an order of
-//    magnitude on one segment, either way (a wall near one end makes the search that starts
-//    there flood the area in front of it).
+//    magnitude on one segment, either way: an A* floods the cells that the octile distance
+//    puts nearer the goal than the way round an obstacle, and how many there are depends on
+//    the side the search comes from.
 // Same moves and costs as the product graph (grid_graph.h). Complexity O(N log N).
 #pragma once
 

@@ -166,9 +166,10 @@ TEST(PlannerRules, OnAnOpenMapTheSearchesFollowOneOptimalPath) {
   EXPECT_LE(from_goals->expanded, 2 * path_cells);
 }
 
-// A wall across the way, close to one end of a segment: the search that starts at that end
-// floods the area in front of the wall before it finds the way round, the one that starts at
-// the far end meets the wall last. Same cost either way; the expansions are what differ.
+// A wall across the way two cells in front of the goal, the map's edge 17 cells behind it: the
+// search from the start floods the wide area in front of the wall, where every cell looks
+// nearer the goal than the way round; the one from the goal floods only the strip between the
+// wall and the edge. Same cost either way; the expansions are what differ.
 TEST(PlannerRules, ChainedSearchesFromEitherEndCostTheSameButNotTheSameWork) {
   std::vector<std::string> rows(120, std::string(120, '.'));
   for (int r = 20; r < 100; ++r) rows[r][100] = '#';  // a wall two cells in front of the goal
