@@ -14,6 +14,9 @@
 // A* search / chained 2D time (target <= 3; also with the task preparation added).
 // Each case runs --rounds times (every variant once per round); times are medians, and the
 // first (cold) round's total / flood is printed too. --json prints one JSON array instead.
+// Exit 1 when any case fails its cross-checks (plan::BenchRowFailures: A* and product Dijkstra
+// disagree, the chained lower bound exceeds the A* cost, h at the start exceeds it), after the
+// whole report, with each failure on stderr; an infeasible case has no chain to run.
 #include <iomanip>
 #include <iostream>
 #include <string>
@@ -47,19 +50,26 @@ void PrintRow(const plan::BenchRow& r) {
   }
   if (r.dijkstra_run) {
     std::cout << " | Dijkstra " << r.dijkstra_ms << " ms, " << r.dijkstra_expanded << " exp, "
-              << (r.dijkstra_cost == r.cost ? "same cost" : "COST DIFFERS");
+              << (r.dijkstra_status == r.status && plan::SameBenchCost(r.dijkstra_cost, r.cost)
+                      ? "same cost"
+                      : "COST DIFFERS");
   } else {
     std::cout << " | Dijkstra skipped";
   }
-  std::cout << " | chained2D " << r.chained_ms << " ms (from the goals " << r.chained_from_goals_ms
-            << " ms) | flood " << r.flood_ms << " ms";
+  if (r.chained_run) {
+    std::cout << " | chained2D " << r.chained_ms << " ms (from the goals "
+              << r.chained_from_goals_ms << " ms)";
+  } else {
+    std::cout << " | chained2D not run (no path)";
+  }
+  std::cout << " | flood " << r.flood_ms << " ms";
   std::cout << std::setprecision(2) << " || total/flood "
             << (r.flood_ms > 0 ? r.total_ms() / r.flood_ms : 0) << " (first round "
             << (r.first_flood_ms > 0 ? r.first_total_ms / r.first_flood_ms : 0) << ")";
   if (r.dijkstra_run && r.dijkstra_expanded > 0) {
     std::cout << ", exp A*/Dij " << static_cast<double>(r.expanded) / r.dijkstra_expanded;
   }
-  if (r.chained_ms > 0) {
+  if (r.chained_run && r.chained_ms > 0) {
     std::cout << ", search/chained " << r.search_ms / r.chained_ms << ", (task+search)/chained "
               << r.plan_ms() / r.chained_ms;
   }
@@ -99,6 +109,7 @@ int RunBenchPlan(const std::vector<std::string>& argv) {
   }
   const bool json = args->Has("json");
   nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  int failed = 0;
   for (const plan::BenchCase& c : cases) {
     auto row = plan::RunBenchCase(c, options);
     if (!row.ok()) {
@@ -110,8 +121,19 @@ int RunBenchPlan(const std::vector<std::string>& argv) {
     } else {
       PrintRow(*row);
     }
+    // The whole report is still printed: the failing row's figures help find the cause.
+    const std::vector<std::string> failures = plan::BenchRowFailures(*row);
+    for (const std::string& f : failures) {
+      std::cerr << "ltlcg bench plan: " << c.name << ": " << f << "\n";
+    }
+    failed += failures.empty() ? 0 : 1;
   }
   if (json) std::cout << out.dump(2) << "\n";
+  if (failed > 0) {
+    std::cerr << "ltlcg bench plan: " << failed << " of " << cases.size()
+              << " cases failed their cross-checks\n";
+    return kExitFailure;
+  }
   return kExitOk;
 }
 

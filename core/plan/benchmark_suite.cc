@@ -1,6 +1,7 @@
 #include "core/plan/benchmark_suite.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <random>
@@ -230,6 +231,7 @@ absl::StatusOr<BenchRow> RunBenchCase(const BenchCase& c, const BenchOptions& op
       auto dijkstra = PlanTask(**prepared, req);
       if (!dijkstra.ok()) return dijkstra.status();
       row.dijkstra_run = true;
+      row.dijkstra_status = dijkstra->status == PlanStatus::kOk ? "OK" : "INFEASIBLE";
       dijkstra_ms.push_back(dijkstra->timings.prepare_ms + dijkstra->timings.search_ms);
       row.dijkstra_cost = dijkstra->cost;
       row.dijkstra_expanded = dijkstra->expanded;
@@ -243,6 +245,7 @@ absl::StatusOr<BenchRow> RunBenchCase(const BenchCase& c, const BenchOptions& op
       const std::vector<PaddedIndex> targets = VisitTargets(path);
       auto chained = ChainedLowerBound(graph, c.connectivity, graph.Pad(c.start), targets);
       if (!chained.ok()) return chained.status();
+      row.chained_run = true;
       chained_ms.push_back(chained->ms);
       row.chained_cost = c.grid->resolution() * chained->cost_cells;
       row.chained_expanded = chained->expanded;
@@ -251,6 +254,7 @@ absl::StatusOr<BenchRow> RunBenchCase(const BenchCase& c, const BenchOptions& op
       if (!from_goals.ok()) return from_goals.status();
       chained_from_goals_ms.push_back(from_goals->ms);
       row.chained_from_goals_expanded = from_goals->expanded;
+      row.chained_from_goals_cost = c.grid->resolution() * from_goals->cost_cells;
     }
     auto flood = DijkstraFlood(graph, Connectivity::k8, graph.Pad(c.start));
     if (!flood.ok()) return flood.status();
@@ -266,6 +270,41 @@ absl::StatusOr<BenchRow> RunBenchCase(const BenchCase& c, const BenchOptions& op
   row.chained_from_goals_ms = Median(chained_from_goals_ms);
   row.flood_ms = Median(flood_ms);
   return row;
+}
+
+bool SameBenchCost(double a, double b) {
+  return std::abs(a - b) <= 1e-9 * std::max({1.0, std::abs(a), std::abs(b)});
+}
+
+std::vector<std::string> BenchRowFailures(const BenchRow& r) {
+  std::vector<std::string> failures;
+  if (r.dijkstra_run) {
+    if (r.dijkstra_status != r.status) {
+      failures.push_back(absl::StrCat("product A* says ", r.status, ", product Dijkstra says ",
+                                      r.dijkstra_status));
+    } else if (!SameBenchCost(r.dijkstra_cost, r.cost)) {
+      failures.push_back(absl::StrCat("product A* cost ", r.cost,
+                                      " differs from product Dijkstra's ", r.dijkstra_cost));
+    }
+  }
+  if (r.chained_run) {
+    if (r.chained_cost > r.cost && !SameBenchCost(r.chained_cost, r.cost)) {
+      failures.push_back(absl::StrCat("the chained 2D searches cost ", r.chained_cost,
+                                      ", more than the A* path's ", r.cost,
+                                      " that they are a lower bound of"));
+    }
+    if (!SameBenchCost(r.chained_from_goals_cost, r.chained_cost)) {
+      failures.push_back(absl::StrCat("the chained 2D searches cost ", r.chained_cost,
+                                      " from the robot's side and ", r.chained_from_goals_cost,
+                                      " from the goals' side"));
+    }
+  }
+  if (r.status == "OK" && r.heuristic_at_start > r.cost &&
+      !SameBenchCost(r.heuristic_at_start, r.cost)) {
+    failures.push_back(absl::StrCat("h at the start ", r.heuristic_at_start,
+                                    " exceeds the optimal cost ", r.cost));
+  }
+  return failures;
 }
 
 nlohmann::ordered_json BenchRowToJson(const BenchRow& r) {
@@ -288,12 +327,16 @@ nlohmann::ordered_json BenchRowToJson(const BenchRow& r) {
     j["product_dijkstra"] = {{"ms", r.dijkstra_ms},
                              {"expanded", r.dijkstra_expanded},
                              {"cost", r.dijkstra_cost},
-                             {"same_cost", r.dijkstra_cost == r.cost}};
+                             {"status", r.dijkstra_status},
+                             {"same_cost", SameBenchCost(r.dijkstra_cost, r.cost)}};
   }
-  j["chained_2d"] = {
-      {"ms", r.chained_ms}, {"expanded", r.chained_expanded}, {"cost", r.chained_cost}};
-  j["chained_2d_from_goals"] = {{"ms", r.chained_from_goals_ms},
-                                {"expanded", r.chained_from_goals_expanded}};
+  if (r.chained_run) {
+    j["chained_2d"] = {
+        {"ms", r.chained_ms}, {"expanded", r.chained_expanded}, {"cost", r.chained_cost}};
+    j["chained_2d_from_goals"] = {{"ms", r.chained_from_goals_ms},
+                                  {"expanded", r.chained_from_goals_expanded},
+                                  {"cost", r.chained_from_goals_cost}};
+  }
   j["flood"] = {{"ms", r.flood_ms}, {"settled", r.flood_settled}};
   j["total_over_flood"] = r.flood_ms > 0 ? r.total_ms() / r.flood_ms : 0;
   j["start_h_over_cost"] = r.cost > 0 ? r.heuristic_at_start / r.cost : 0;
@@ -307,11 +350,12 @@ nlohmann::ordered_json BenchRowToJson(const BenchRow& r) {
     j["expanded_with_heuristic_over_dijkstra"] =
         static_cast<double>(r.expanded + r.heuristic_expanded) / r.dijkstra_expanded;
   }
-  if (r.chained_ms > 0) {
+  j["failures"] = BenchRowFailures(r);
+  if (r.chained_run && r.chained_ms > 0) {
     j["search_over_chained"] = r.search_ms / r.chained_ms;
     j["plan_over_chained"] = r.plan_ms() / r.chained_ms;
   }
-  if (r.chained_from_goals_ms > 0) {
+  if (r.chained_run && r.chained_from_goals_ms > 0) {
     j["plan_over_chained_from_goals"] = r.plan_ms() / r.chained_from_goals_ms;
   }
   return j;

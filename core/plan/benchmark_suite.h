@@ -61,13 +61,16 @@ struct BenchRow {
   double heuristic_at_start = 0;        // h at the start node (m); <= cost
   double cost = 0;
   bool dijkstra_run = false;
+  std::string dijkstra_status;  // OK | INFEASIBLE, when run
   double dijkstra_ms = 0, dijkstra_cost = 0;
   std::int64_t dijkstra_expanded = 0;
+  // The chained searches need the A* path's visit targets: only run when the status is OK.
+  bool chained_run = false;
   double chained_ms = 0, chained_cost = 0;
   std::int64_t chained_expanded = 0;
   // The same segments searched from their ends (ChainDirection::kFromGoal): not a target,
   // but how much of the A* / chained ratio is the direction the heuristic searches in.
-  double chained_from_goals_ms = 0;
+  double chained_from_goals_ms = 0, chained_from_goals_cost = 0;
   std::int64_t chained_from_goals_expanded = 0;
   double flood_ms = 0;
   std::int64_t flood_settled = 0;
@@ -92,6 +95,19 @@ struct BenchOptions {
 // Errors: the map or the formula fails to prepare, or A* differs between rounds (INTERNAL).
 absl::StatusOr<BenchRow> RunBenchCase(const BenchCase& c, const BenchOptions& options = {});
 
+// Whether two of a row's costs (metres) are the same: costs are resolution x (straight +
+// sqrt 2 x diagonal moves), so equal move counts give equal costs up to the rounding of
+// summing steps, and different counts differ far above the tolerance (1e-9 relative).
+bool SameBenchCost(double a, double b);
+
+// The cross-checks a row must pass, one sentence per failure (empty: all hold): product A*
+// found what product Dijkstra found (status, and the same cost), the chained 2D searches cost
+// at most the A* path (they are a lower bound of it) and the same from either end, and h at
+// the start is at most the cost (the heuristic is admissible). A benchmark that reports times for
+// wrong answers would compare nothing, so `ltlcg bench plan` fails when any of these does.
+std::vector<std::string> BenchRowFailures(const BenchRow& row);
+
+// The row as JSON (the `ltlcg bench plan --json` array's element), its failures included.
 nlohmann::ordered_json BenchRowToJson(const BenchRow& row);
 
 }  // namespace ltlcg::plan

@@ -1,5 +1,6 @@
 # Unit and property tests of core/plan (search rules, heuristic consistency, diagnoses,
-# waypoints, and the randomised A* vs product Dijkstra comparison).
+# waypoints, the randomised A* vs product Dijkstra comparison, and the benchmark's own
+# cross-checks).
 ltlcg_test(plan_test
   SOURCES
     plan_test_util.cc
@@ -17,6 +18,7 @@ ltlcg_test(plan_test
     safe_components_test.cc
     radix_heap_test.cc
     search_key_test.cc
+    benchmark_suite_test.cc
   DEPS ltlcg_plan ltlcg_map ltlcg_automaton ltlcg_ltl
   LABELS unit
   TIMEOUT 120)
