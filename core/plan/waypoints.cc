@@ -1,6 +1,7 @@
 #include "core/plan/waypoints.h"
 
-#include <cstdlib>
+#include <cstddef>
+#include <cstdint>
 
 namespace ltlcg::plan {
 
