@@ -15,8 +15,9 @@
 // Each case runs --rounds times (every variant once per round); times are medians, and the
 // first (cold) round's total / flood is printed too. --json prints one JSON array instead.
 // Exit 1 when any case fails its cross-checks (plan::BenchRowFailures: A* and product Dijkstra
-// disagree, the chained lower bound exceeds the A* cost, h at the start exceeds it), after the
-// whole report, with each failure on stderr; an infeasible case has no chain to run.
+// disagree, the chained lower bound exceeds the A* cost or differs between its two directions,
+// h at the start exceeds the cost), after the whole report, with each failure on stderr. An
+// infeasible case has no path, so no chain to run.
 #include <iomanip>
 #include <iostream>
 #include <string>

@@ -181,6 +181,11 @@ absl::StatusOr<std::vector<BenchCase>> SharedBenchCases(const std::string& bench
 
 namespace {
 
+// The row's status words, as `ltlcg plan --json` prints them.
+const char* StatusName(PlanStatus status) {
+  return status == PlanStatus::kOk ? "OK" : "INFEASIBLE";
+}
+
 double Median(std::vector<double> v) {
   if (v.empty()) return 0;
   std::sort(v.begin(), v.end());
@@ -215,7 +220,7 @@ absl::StatusOr<BenchRow> RunBenchCase(const BenchCase& c, const BenchOptions& op
     // An infeasible task's answer includes its diagnosis.
     search_ms.push_back(astar->timings.search_ms + astar->timings.diagnose_ms);
     if (round == 0) {
-      row.status = astar->status == PlanStatus::kOk ? "OK" : "INFEASIBLE";
+      row.status = StatusName(astar->status);
       row.automaton_states = astar->dfa->num_states;
       row.expanded = astar->expanded;
       row.heuristic_expanded = astar->heuristic_expanded;
@@ -231,7 +236,7 @@ absl::StatusOr<BenchRow> RunBenchCase(const BenchCase& c, const BenchOptions& op
       auto dijkstra = PlanTask(**prepared, req);
       if (!dijkstra.ok()) return dijkstra.status();
       row.dijkstra_run = true;
-      row.dijkstra_status = dijkstra->status == PlanStatus::kOk ? "OK" : "INFEASIBLE";
+      row.dijkstra_status = StatusName(dijkstra->status);
       dijkstra_ms.push_back(dijkstra->timings.prepare_ms + dijkstra->timings.search_ms);
       row.dijkstra_cost = dijkstra->cost;
       row.dijkstra_expanded = dijkstra->expanded;
