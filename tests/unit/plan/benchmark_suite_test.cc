@@ -91,8 +91,9 @@ TEST(BenchmarkSuite, EveryFeasibleCasePassesItsCrossChecks) {
     EXPECT_TRUE(j["product_dijkstra"]["same_cost"].get<bool>()) << c.name;
     EXPECT_THAT(j["failures"], IsEmpty()) << c.name;
   }
-  // The sequences of 2 and 4 objects and the disjunction have paths on this map.
-  EXPECT_GE(feasible, 3);
+  // On this map all but the sequence of 8 objects have paths (gen48/P64/seq8 is infeasible),
+  // so both kinds of row are checked.
+  EXPECT_EQ(feasible, 5);
 }
 
 TEST(BenchmarkSuite, AnInfeasibleCaseRunsNoChainAndReportsNoRatioAgainstIt) {
