@@ -51,9 +51,7 @@ void PrintRow(const plan::BenchRow& r) {
   }
   if (r.dijkstra_run) {
     std::cout << " | Dijkstra " << r.dijkstra_ms << " ms, " << r.dijkstra_expanded << " exp, "
-              << (r.dijkstra_status == r.status && plan::SameBenchCost(r.dijkstra_cost, r.cost)
-                      ? "same cost"
-                      : "COST DIFFERS");
+              << (plan::DijkstraAgrees(r) ? "same cost" : "COST DIFFERS");
   } else {
     std::cout << " | Dijkstra skipped";
   }

@@ -281,13 +281,17 @@ bool SameBenchCost(double a, double b) {
   return std::abs(a - b) <= 1e-9 * std::max({1.0, std::abs(a), std::abs(b)});
 }
 
+bool DijkstraAgrees(const BenchRow& r) {
+  return r.dijkstra_run && r.dijkstra_status == r.status && SameBenchCost(r.dijkstra_cost, r.cost);
+}
+
 std::vector<std::string> BenchRowFailures(const BenchRow& r) {
   std::vector<std::string> failures;
-  if (r.dijkstra_run) {
+  if (r.dijkstra_run && !DijkstraAgrees(r)) {
     if (r.dijkstra_status != r.status) {
       failures.push_back(absl::StrCat("product A* says ", r.status, ", product Dijkstra says ",
                                       r.dijkstra_status));
-    } else if (!SameBenchCost(r.dijkstra_cost, r.cost)) {
+    } else {
       failures.push_back(absl::StrCat("product A* cost ", r.cost,
                                       " differs from product Dijkstra's ", r.dijkstra_cost));
     }

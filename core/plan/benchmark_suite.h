@@ -100,6 +100,9 @@ absl::StatusOr<BenchRow> RunBenchCase(const BenchCase& c, const BenchOptions& op
 // summing steps, and different counts differ far above the tolerance (1e-9 relative).
 bool SameBenchCost(double a, double b);
 
+// Product Dijkstra ran and found what product A* found: the same status and the same cost.
+bool DijkstraAgrees(const BenchRow& row);
+
 // The cross-checks a row must pass, one sentence per failure (empty: all hold): product A*
 // found what product Dijkstra found (status, and the same cost), the chained 2D searches cost
 // at most the A* path (they are a lower bound of it) and the same from either end, and h at
