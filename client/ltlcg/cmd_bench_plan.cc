@@ -13,7 +13,10 @@
 // (target <= 1 on the bench maps), A* / Dijkstra expansions (target <= 0.2 on open maps) and
 // A* search / chained 2D time (target <= 3; also with the task preparation added).
 // Each case runs --rounds times (every variant once per round); times are medians, and the
-// first (cold) round's total / flood is printed too. --json prints one JSON array instead.
+// first (cold) round's total / flood is printed too. The text report ends with how many cases
+// meet each target and which miss it (plan::BenchTargetSummary). --json prints one JSON array
+// instead, each row with its target verdicts (`targets`). A missed target does not change the
+// exit code: targets are goals, the cross-checks below are correctness.
 // Exit 1 when any case fails its cross-checks (plan::BenchRowFailures: A* and product Dijkstra
 // disagree, the chained lower bound exceeds the A* cost or differs between its two directions,
 // h at the start exceeds the cost), after the whole report, with each failure on stderr. An
@@ -21,6 +24,7 @@
 #include <iomanip>
 #include <iostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "absl/strings/numbers.h"
@@ -62,15 +66,15 @@ void PrintRow(const plan::BenchRow& r) {
     std::cout << " | chained2D not run (no path)";
   }
   std::cout << " | flood " << r.flood_ms << " ms";
-  std::cout << std::setprecision(2) << " || total/flood "
-            << (r.flood_ms > 0 ? r.total_ms() / r.flood_ms : 0) << " (first round "
-            << (r.first_flood_ms > 0 ? r.first_total_ms / r.first_flood_ms : 0) << ")";
+  std::cout << std::setprecision(2) << " || total/flood " << r.total_over_flood()
+            << " (first round " << (r.first_flood_ms > 0 ? r.first_total_ms / r.first_flood_ms : 0)
+            << ")";
   if (r.dijkstra_run && r.dijkstra_expanded > 0) {
-    std::cout << ", exp A*/Dij " << static_cast<double>(r.expanded) / r.dijkstra_expanded;
+    std::cout << ", exp A*/Dij " << r.expanded_over_dijkstra();
   }
   if (r.chained_run && r.chained_ms > 0) {
     std::cout << ", search/chained " << r.search_ms / r.chained_ms << ", (task+search)/chained "
-              << r.plan_ms() / r.chained_ms;
+              << r.plan_over_chained();
   }
   std::cout << "\n" << std::flush;
 }
@@ -109,6 +113,7 @@ int RunBenchPlan(const std::vector<std::string>& argv) {
   const bool json = args->Has("json");
   nlohmann::ordered_json out = nlohmann::ordered_json::array();
   int failed = 0;
+  std::vector<plan::BenchRow> rows;
   for (const plan::BenchCase& c : cases) {
     auto row = plan::RunBenchCase(c, options);
     if (!row.ok()) {
@@ -126,8 +131,13 @@ int RunBenchPlan(const std::vector<std::string>& argv) {
       std::cerr << "ltlcg bench plan: " << c.name << ": " << f << "\n";
     }
     failed += failures.empty() ? 0 : 1;
+    rows.push_back(*std::move(row));
   }
-  if (json) std::cout << out.dump(2) << "\n";
+  if (json) {
+    std::cout << out.dump(2) << "\n";
+  } else {
+    for (const std::string& line : plan::BenchTargetSummary(rows)) std::cout << line << "\n";
+  }
   if (failed > 0) {
     std::cerr << "ltlcg bench plan: " << failed << " of " << cases.size()
               << " cases failed their cross-checks\n";

@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "absl/strings/str_join.h"
 #include "core/ltl/parser.h"
 #include "core/map/map_json.h"
 #include "core/plan/grid_search.h"
@@ -316,6 +318,61 @@ std::vector<std::string> BenchRowFailures(const BenchRow& r) {
   return failures;
 }
 
+BenchTargetVerdicts JudgeBenchTargets(const BenchRow& r) {
+  BenchTargetVerdicts v;
+  v.within_flood = r.total_ms() <= r.flood_ms;
+  if (r.dijkstra_run) v.same_cost_as_dijkstra = DijkstraAgrees(r);
+  if (r.dijkstra_run && r.status == "OK" && r.dijkstra_status == "OK") {
+    v.expanded_within_fifth_of_dijkstra = 5 * r.expanded <= r.dijkstra_expanded;
+  }
+  if (r.chained_run && r.chained_ms > 0) v.plan_within_3x_chained = r.plan_ms() <= 3 * r.chained_ms;
+  return v;
+}
+
+std::vector<std::string> BenchTargetSummary(const std::vector<BenchRow>& rows) {
+  struct Target {
+    const char* statement;
+    std::optional<bool> (*verdict)(const BenchTargetVerdicts&);
+    double (BenchRow::*ratio)() const;  // printed with a miss; null: no ratio to print
+  };
+  static constexpr Target kTargets[] = {
+      {"prepare + search <= one Dijkstra flood",
+       [](const BenchTargetVerdicts& v) { return std::optional<bool>(v.within_flood); },
+       &BenchRow::total_over_flood},
+      {"the same cost as product Dijkstra",
+       [](const BenchTargetVerdicts& v) { return v.same_cost_as_dijkstra; }, nullptr},
+      {"A* expansions <= 1/5 of product Dijkstra's",
+       [](const BenchTargetVerdicts& v) { return v.expanded_within_fifth_of_dijkstra; },
+       &BenchRow::expanded_over_dijkstra},
+      {"task prepare + search <= 3x the chained 2D searches",
+       [](const BenchTargetVerdicts& v) { return v.plan_within_3x_chained; },
+       &BenchRow::plan_over_chained},
+  };
+  std::vector<BenchTargetVerdicts> verdicts;
+  for (const BenchRow& r : rows) verdicts.push_back(JudgeBenchTargets(r));
+  std::vector<std::string> lines;
+  for (const Target& t : kTargets) {
+    int judged = 0, met = 0;
+    std::vector<std::string> misses;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const std::optional<bool> verdict = t.verdict(verdicts[i]);
+      if (!verdict.has_value()) continue;
+      ++judged;
+      if (*verdict) {
+        ++met;
+      } else {
+        misses.push_back(t.ratio != nullptr
+                             ? absl::StrFormat("%s %.2f", rows[i].name, (rows[i].*t.ratio)())
+                             : rows[i].name);
+      }
+    }
+    std::string line = absl::StrCat("target ", t.statement, ": ", met, " of ", judged);
+    if (!misses.empty()) absl::StrAppend(&line, " (misses: ", absl::StrJoin(misses, ", "), ")");
+    lines.push_back(std::move(line));
+  }
+  return lines;
+}
+
 nlohmann::ordered_json BenchRowToJson(const BenchRow& r) {
   nlohmann::ordered_json j;
   j["name"] = r.name;
@@ -347,7 +404,7 @@ nlohmann::ordered_json BenchRowToJson(const BenchRow& r) {
                                   {"cost", r.chained_from_goals_cost}};
   }
   j["flood"] = {{"ms", r.flood_ms}, {"settled", r.flood_settled}};
-  j["total_over_flood"] = r.flood_ms > 0 ? r.total_ms() / r.flood_ms : 0;
+  j["total_over_flood"] = r.total_over_flood();
   j["start_h_over_cost"] = r.cost > 0 ? r.heuristic_at_start / r.cost : 0;
   j["rounds"] = r.rounds;
   j["first_round"] = {
@@ -355,18 +412,26 @@ nlohmann::ordered_json BenchRowToJson(const BenchRow& r) {
       {"flood_ms", r.first_flood_ms},
       {"total_over_flood", r.first_flood_ms > 0 ? r.first_total_ms / r.first_flood_ms : 0}};
   if (r.dijkstra_run && r.dijkstra_expanded > 0) {
-    j["expanded_over_dijkstra"] = static_cast<double>(r.expanded) / r.dijkstra_expanded;
+    j["expanded_over_dijkstra"] = r.expanded_over_dijkstra();
     j["expanded_with_heuristic_over_dijkstra"] =
         static_cast<double>(r.expanded + r.heuristic_expanded) / r.dijkstra_expanded;
   }
   j["failures"] = BenchRowFailures(r);
   if (r.chained_run && r.chained_ms > 0) {
     j["search_over_chained"] = r.search_ms / r.chained_ms;
-    j["plan_over_chained"] = r.plan_ms() / r.chained_ms;
+    j["plan_over_chained"] = r.plan_over_chained();
   }
   if (r.chained_run && r.chained_from_goals_ms > 0) {
     j["plan_over_chained_from_goals"] = r.plan_ms() / r.chained_from_goals_ms;
   }
+  const BenchTargetVerdicts v = JudgeBenchTargets(r);
+  nlohmann::ordered_json& targets = j["targets"] = nlohmann::ordered_json::object();
+  targets["within_flood"] = v.within_flood;
+  if (v.same_cost_as_dijkstra) targets["same_cost_as_dijkstra"] = *v.same_cost_as_dijkstra;
+  if (v.expanded_within_fifth_of_dijkstra) {
+    targets["expanded_within_fifth_of_dijkstra"] = *v.expanded_within_fifth_of_dijkstra;
+  }
+  if (v.plan_within_3x_chained) targets["plan_within_3x_chained"] = *v.plan_within_3x_chained;
   return j;
 }
 

@@ -16,6 +16,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -82,6 +83,17 @@ struct BenchRow {
   // The planner's own work once the map is prepared (automaton, heuristic, search), the
   // figure compared with the chained 2D searches.
   double plan_ms() const { return task_prepare_ms + search_ms; }
+  // The ratios the targets are stated in (0 where the denominator was not measured).
+  double total_over_flood() const { return Ratio(total_ms(), flood_ms); }
+  double expanded_over_dijkstra() const {
+    return Ratio(static_cast<double>(expanded), static_cast<double>(dijkstra_expanded));
+  }
+  double plan_over_chained() const { return Ratio(plan_ms(), chained_ms); }
+
+ private:
+  static double Ratio(double numerator, double denominator) {
+    return denominator > 0 ? numerator / denominator : 0;
+  }
 };
 
 struct BenchOptions {
@@ -110,7 +122,29 @@ bool DijkstraAgrees(const BenchRow& row);
 // wrong answers would compare nothing, so `ltlcg bench plan` fails when any of these does.
 std::vector<std::string> BenchRowFailures(const BenchRow& row);
 
-// The row as JSON (the `ltlcg bench plan --json` array's element), its failures included.
+// Issue 3 section 4's targets, judged on one row. Unlike the cross-checks these are goals,
+// not correctness: a missed target is reported, it does not fail the bench. Each verdict is
+// empty where its target does not apply to the row.
+struct BenchTargetVerdicts {
+  // prepare_ms + search_ms (map and task preparation, search) at most one plain 8-connected
+  // Dijkstra flood of the same map from the same start.
+  bool within_flood = false;
+  // The same answer as product Dijkstra (DijkstraAgrees); when Dijkstra ran.
+  std::optional<bool> same_cost_as_dijkstra;
+  // Forward A* expansions at most a fifth of product Dijkstra's; when both found a path.
+  std::optional<bool> expanded_within_fifth_of_dijkstra;
+  // task prepare + search at most 3x the chained 2D searches; when the chain ran and took a
+  // measurable time.
+  std::optional<bool> plan_within_3x_chained;
+};
+BenchTargetVerdicts JudgeBenchTargets(const BenchRow& row);
+
+// How many rows meet each target, and which miss it with what ratio, as lines for the end of
+// the text report ("total <= flood: 27 of 29 (misses: gen100/P64/seq8 2.17, ...)").
+std::vector<std::string> BenchTargetSummary(const std::vector<BenchRow>& rows);
+
+// The row as JSON (the `ltlcg bench plan --json` array's element), its failures and target
+// verdicts included.
 nlohmann::ordered_json BenchRowToJson(const BenchRow& row);
 
 }  // namespace ltlcg::plan

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "absl/strings/str_join.h"
+#include "absl/strings/str_split.h"
 #include "gmock/gmock.h"
 #include "gtest/gtest.h"
 #include "nlohmann/json.hpp"
@@ -19,6 +21,8 @@ namespace {
 
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
+using ::testing::MatchesRegex;
+using ::testing::StartsWith;
 using Json = nlohmann::ordered_json;
 
 // 10 x 8 cells of 0.5 m: a wall at col 4, rows 1-3; a chair at (8,2) (radius 1.5 x resolution,
@@ -286,7 +290,23 @@ TEST(BenchPlanCli, ReportsEveryCaseAndRefusesBadFlags) {
   for (const Json& row : rows) {
     EXPECT_TRUE(row["failures"].empty()) << row["name"];
     EXPECT_THAT(row["name"].get<std::string>(), HasSubstr("gen16/"));
+    // Every generated case is feasible or not, and has product Dijkstra, so the flood and cost
+    // targets are judged on each; whether they are met depends on the machine's timing.
+    EXPECT_TRUE(row["targets"]["within_flood"].is_boolean()) << row["name"];
+    EXPECT_EQ(row["targets"]["same_cost_as_dijkstra"], true) << row["name"];
   }
+  // The text report: a line per case, then a line per target with its count over the cases.
+  const ToolRun text =
+      RunTool({Bin("ltlcg"), "bench", "plan", "--sizes", "16", "--no-shared", "--rounds", "1"},
+              std::chrono::minutes(5));
+  ASSERT_EQ(text.status.exit_code, 0) << text.err;
+  const std::vector<std::string> lines = absl::StrSplit(text.out, '\n', absl::SkipEmpty());
+  ASSERT_EQ(lines.size(), 6u + 4u) << text.out;
+  EXPECT_THAT(lines[6],
+              MatchesRegex("target prepare \\+ search <= one Dijkstra flood: [0-6] of 6.*"));
+  EXPECT_EQ(lines[7], "target the same cost as product Dijkstra: 6 of 6");
+  EXPECT_THAT(lines[8], StartsWith("target A* expansions <= 1/5 of product Dijkstra's: "));
+  EXPECT_THAT(lines[9], StartsWith("target task prepare + search <= 3x the chained 2D searches: "));
   for (const std::vector<std::string>& bad : std::vector<std::vector<std::string>>{
            {"--sizes", "15", "--no-shared"},
            {"--sizes", "16", "--no-shared", "--rounds", "0"},

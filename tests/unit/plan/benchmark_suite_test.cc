@@ -172,6 +172,91 @@ TEST(BenchmarkSuite, RowsWhoseAnswersDisagreeFail) {
   EXPECT_FALSE(SameBenchCost(41, 29 * std::sqrt(2.0)));
 }
 
+// A row that meets every target: A* 1.5 ms of which 1.2 after map preparation, the flood 2 ms,
+// the chain 0.5 ms, A* 20 of Dijkstra's 200 expansions.
+BenchRow RowMeetingEveryTarget(const std::string& name) {
+  BenchRow r;
+  r.name = name;
+  r.status = "OK";
+  r.cost = 10;
+  r.map_prepare_ms = 0.3;
+  r.task_prepare_ms = 0.2;
+  r.search_ms = 1.0;
+  r.expanded = 20;
+  r.dijkstra_run = true;
+  r.dijkstra_status = "OK";
+  r.dijkstra_cost = 10;
+  r.dijkstra_expanded = 200;
+  r.chained_run = true;
+  r.chained_ms = 0.5;
+  r.flood_ms = 2.0;
+  return r;
+}
+
+TEST(BenchmarkSuite, TargetsAreJudgedPerRowAndCountedWithTheirMisses) {
+  const BenchRow met = RowMeetingEveryTarget("met");
+  const BenchTargetVerdicts v = JudgeBenchTargets(met);
+  EXPECT_TRUE(v.within_flood);
+  EXPECT_EQ(v.same_cost_as_dijkstra, true);
+  EXPECT_EQ(v.expanded_within_fifth_of_dijkstra, true);
+  EXPECT_EQ(v.plan_within_3x_chained, true);
+
+  // Each target at its limit is met, and just past it is missed.
+  BenchRow at_limits = met;
+  at_limits.map_prepare_ms = 0;
+  at_limits.task_prepare_ms = 0.5;  // total 1.5 ms, one flood; plan 1.5 ms, three chains
+  at_limits.flood_ms = 1.5;
+  at_limits.expanded = 40;  // a fifth of 200
+  EXPECT_TRUE(JudgeBenchTargets(at_limits).within_flood);
+  EXPECT_EQ(JudgeBenchTargets(at_limits).expanded_within_fifth_of_dijkstra, true);
+  EXPECT_EQ(JudgeBenchTargets(at_limits).plan_within_3x_chained, true);
+  BenchRow slow = met;
+  slow.name = "slow";
+  slow.search_ms = 3.5;  // total 4 ms: 2 floods; plan 3.7 ms: 7.4 chains
+  BenchRow wide = met;
+  wide.name = "wide";
+  wide.expanded = 50;
+  BenchRow wrong = met;
+  wrong.name = "wrong";
+  wrong.dijkstra_cost = 9.5;
+  EXPECT_FALSE(JudgeBenchTargets(slow).within_flood);
+  EXPECT_EQ(JudgeBenchTargets(slow).plan_within_3x_chained, false);
+  EXPECT_EQ(JudgeBenchTargets(wide).expanded_within_fifth_of_dijkstra, false);
+  EXPECT_EQ(JudgeBenchTargets(wrong).same_cost_as_dijkstra, false);
+
+  // Where a target has nothing to compare with, it is not judged: no Dijkstra (too large), no
+  // path (no chain, no expansion ratio).
+  BenchRow no_dijkstra = met;
+  no_dijkstra.name = "no_dijkstra";
+  no_dijkstra.dijkstra_run = false;
+  BenchRow infeasible = met;
+  infeasible.name = "infeasible";
+  infeasible.status = "INFEASIBLE";
+  infeasible.dijkstra_status = "INFEASIBLE";
+  infeasible.dijkstra_cost = infeasible.cost = 0;
+  infeasible.chained_run = false;
+  EXPECT_FALSE(JudgeBenchTargets(no_dijkstra).same_cost_as_dijkstra.has_value());
+  EXPECT_FALSE(JudgeBenchTargets(no_dijkstra).expanded_within_fifth_of_dijkstra.has_value());
+  EXPECT_EQ(JudgeBenchTargets(infeasible).same_cost_as_dijkstra, true);
+  EXPECT_FALSE(JudgeBenchTargets(infeasible).expanded_within_fifth_of_dijkstra.has_value());
+  EXPECT_FALSE(JudgeBenchTargets(infeasible).plan_within_3x_chained.has_value());
+
+  EXPECT_THAT(
+      BenchTargetSummary({met, slow, wide, wrong, no_dijkstra, infeasible}),
+      ElementsAre("target prepare + search <= one Dijkstra flood: 5 of 6 (misses: slow 2.00)",
+                  "target the same cost as product Dijkstra: 4 of 5 (misses: wrong)",
+                  "target A* expansions <= 1/5 of product Dijkstra's: 3 of 4 (misses: wide 0.25)",
+                  "target task prepare + search <= 3x the chained 2D searches: 4 of 5 (misses: "
+                  "slow 7.40)"));
+
+  const nlohmann::ordered_json j = BenchRowToJson(slow);
+  EXPECT_EQ(j["targets"].dump(),
+            R"({"within_flood":false,"same_cost_as_dijkstra":true,)"
+            R"("expanded_within_fifth_of_dijkstra":true,"plan_within_3x_chained":false})");
+  EXPECT_EQ(BenchRowToJson(infeasible)["targets"].dump(),
+            R"({"within_flood":true,"same_cost_as_dijkstra":true})");
+}
+
 TEST(BenchmarkSuite, SharedCasesComeFromTheBenchFolder) {
   EXPECT_EQ(SharedBenchCases("/nonexistent/bench").status().code(), absl::StatusCode::kNotFound);
   auto shared = SharedBenchCases(LTLCG_SHARED_DIR "/bench");
