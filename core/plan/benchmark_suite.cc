@@ -318,6 +318,32 @@ std::vector<std::string> BenchRowFailures(const BenchRow& r) {
   return failures;
 }
 
+namespace {
+
+// Each target once: its JSON key, how the summary states it, its verdict, and the ratio a
+// miss is printed with.
+struct Target {
+  const char* json_key;
+  const char* statement;
+  std::optional<bool> (*verdict)(const BenchTargetVerdicts&);
+  double (BenchRow::*ratio)() const;  // null: no ratio to print
+};
+constexpr Target kTargets[] = {
+    {"within_flood", "prepare + search <= one Dijkstra flood",
+     [](const BenchTargetVerdicts& v) { return std::optional<bool>(v.within_flood); },
+     &BenchRow::total_over_flood},
+    {"same_cost_as_dijkstra", "the same cost as product Dijkstra",
+     [](const BenchTargetVerdicts& v) { return v.same_cost_as_dijkstra; }, nullptr},
+    {"expanded_within_fifth_of_dijkstra", "A* expansions <= 1/5 of product Dijkstra's",
+     [](const BenchTargetVerdicts& v) { return v.expanded_within_fifth_of_dijkstra; },
+     &BenchRow::expanded_over_dijkstra},
+    {"plan_within_3x_chained", "task prepare + search <= 3x the chained 2D searches",
+     [](const BenchTargetVerdicts& v) { return v.plan_within_3x_chained; },
+     &BenchRow::plan_over_chained},
+};
+
+}  // namespace
+
 BenchTargetVerdicts JudgeBenchTargets(const BenchRow& r) {
   BenchTargetVerdicts v;
   v.within_flood = r.total_ms() <= r.flood_ms;
@@ -330,24 +356,6 @@ BenchTargetVerdicts JudgeBenchTargets(const BenchRow& r) {
 }
 
 std::vector<std::string> BenchTargetSummary(const std::vector<BenchRow>& rows) {
-  struct Target {
-    const char* statement;
-    std::optional<bool> (*verdict)(const BenchTargetVerdicts&);
-    double (BenchRow::*ratio)() const;  // printed with a miss; null: no ratio to print
-  };
-  static constexpr Target kTargets[] = {
-      {"prepare + search <= one Dijkstra flood",
-       [](const BenchTargetVerdicts& v) { return std::optional<bool>(v.within_flood); },
-       &BenchRow::total_over_flood},
-      {"the same cost as product Dijkstra",
-       [](const BenchTargetVerdicts& v) { return v.same_cost_as_dijkstra; }, nullptr},
-      {"A* expansions <= 1/5 of product Dijkstra's",
-       [](const BenchTargetVerdicts& v) { return v.expanded_within_fifth_of_dijkstra; },
-       &BenchRow::expanded_over_dijkstra},
-      {"task prepare + search <= 3x the chained 2D searches",
-       [](const BenchTargetVerdicts& v) { return v.plan_within_3x_chained; },
-       &BenchRow::plan_over_chained},
-  };
   std::vector<BenchTargetVerdicts> verdicts;
   for (const BenchRow& r : rows) verdicts.push_back(JudgeBenchTargets(r));
   std::vector<std::string> lines;
@@ -426,12 +434,9 @@ nlohmann::ordered_json BenchRowToJson(const BenchRow& r) {
   }
   const BenchTargetVerdicts v = JudgeBenchTargets(r);
   nlohmann::ordered_json& targets = j["targets"] = nlohmann::ordered_json::object();
-  targets["within_flood"] = v.within_flood;
-  if (v.same_cost_as_dijkstra) targets["same_cost_as_dijkstra"] = *v.same_cost_as_dijkstra;
-  if (v.expanded_within_fifth_of_dijkstra) {
-    targets["expanded_within_fifth_of_dijkstra"] = *v.expanded_within_fifth_of_dijkstra;
+  for (const Target& t : kTargets) {
+    if (const std::optional<bool> verdict = t.verdict(v)) targets[t.json_key] = *verdict;
   }
-  if (v.plan_within_3x_chained) targets["plan_within_3x_chained"] = *v.plan_within_3x_chained;
   return j;
 }
 
