@@ -50,7 +50,7 @@ void PrintRow(const plan::BenchRow& r) {
             << r.map_prepare_ms << " + task " << r.task_prepare_ms << " + search " << r.search_ms
             << "), " << r.expanded << " exp + " << r.heuristic_expanded << " h-exp";
   if (r.cost > 0) {
-    std::cout << std::setprecision(2) << ", h(start)/cost " << r.heuristic_at_start / r.cost
+    std::cout << std::setprecision(2) << ", h(start)/cost " << r.start_h_over_cost()
               << std::setprecision(1);
   }
   if (r.dijkstra_run) {
@@ -67,13 +67,12 @@ void PrintRow(const plan::BenchRow& r) {
   }
   std::cout << " | flood " << r.flood_ms << " ms";
   std::cout << std::setprecision(2) << " || total/flood " << r.total_over_flood()
-            << " (first round " << (r.first_flood_ms > 0 ? r.first_total_ms / r.first_flood_ms : 0)
-            << ")";
+            << " (first round " << r.first_total_over_flood() << ")";
   if (r.dijkstra_run && r.dijkstra_expanded > 0) {
     std::cout << ", exp A*/Dij " << r.expanded_over_dijkstra();
   }
   if (r.chained_run && r.chained_ms > 0) {
-    std::cout << ", search/chained " << r.search_ms / r.chained_ms << ", (task+search)/chained "
+    std::cout << ", search/chained " << r.search_over_chained() << ", (task+search)/chained "
               << r.plan_over_chained();
   }
   std::cout << "\n" << std::flush;

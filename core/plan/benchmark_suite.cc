@@ -413,12 +413,11 @@ nlohmann::ordered_json BenchRowToJson(const BenchRow& r) {
   }
   j["flood"] = {{"ms", r.flood_ms}, {"settled", r.flood_settled}};
   j["total_over_flood"] = r.total_over_flood();
-  j["start_h_over_cost"] = r.cost > 0 ? r.heuristic_at_start / r.cost : 0;
+  j["start_h_over_cost"] = r.start_h_over_cost();
   j["rounds"] = r.rounds;
-  j["first_round"] = {
-      {"astar_total_ms", r.first_total_ms},
-      {"flood_ms", r.first_flood_ms},
-      {"total_over_flood", r.first_flood_ms > 0 ? r.first_total_ms / r.first_flood_ms : 0}};
+  j["first_round"] = {{"astar_total_ms", r.first_total_ms},
+                      {"flood_ms", r.first_flood_ms},
+                      {"total_over_flood", r.first_total_over_flood()}};
   if (r.dijkstra_run && r.dijkstra_expanded > 0) {
     j["expanded_over_dijkstra"] = r.expanded_over_dijkstra();
     j["expanded_with_heuristic_over_dijkstra"] =
@@ -426,7 +425,7 @@ nlohmann::ordered_json BenchRowToJson(const BenchRow& r) {
   }
   j["failures"] = BenchRowFailures(r);
   if (r.chained_run && r.chained_ms > 0) {
-    j["search_over_chained"] = r.search_ms / r.chained_ms;
+    j["search_over_chained"] = r.search_over_chained();
     j["plan_over_chained"] = r.plan_over_chained();
   }
   if (r.chained_run && r.chained_from_goals_ms > 0) {

@@ -83,12 +83,16 @@ struct BenchRow {
   // The planner's own work once the map is prepared (automaton, heuristic, search), the
   // figure compared with the chained 2D searches.
   double plan_ms() const { return task_prepare_ms + search_ms; }
-  // The ratios the targets are stated in (0 where the denominator was not measured).
+  // The ratios the report prints and the targets are stated in (0 where the denominator was
+  // not measured).
   double total_over_flood() const { return Ratio(total_ms(), flood_ms); }
+  double first_total_over_flood() const { return Ratio(first_total_ms, first_flood_ms); }
   double expanded_over_dijkstra() const {
     return Ratio(static_cast<double>(expanded), static_cast<double>(dijkstra_expanded));
   }
+  double search_over_chained() const { return Ratio(search_ms, chained_ms); }
   double plan_over_chained() const { return Ratio(plan_ms(), chained_ms); }
+  double start_h_over_cost() const { return Ratio(heuristic_at_start, cost); }
 
  private:
   static double Ratio(double numerator, double denominator) {
